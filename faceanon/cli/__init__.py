@@ -9,6 +9,7 @@ Each subcommand lives in its own module and is imported only when it is run, so 
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import sys
 
 import click
@@ -44,8 +45,9 @@ class FaceanonGroup(click.Group):
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         # Help from the table: listing commands must not import torch or training code.
         rows = [(name, COMMANDS[name][2]) for name in self.list_commands(ctx)]
-        with formatter.section("Commands"):
-            formatter.write_dl(rows)
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         if args and args[0] not in COMMANDS and args[0] not in ("--help", "-h", "--version"):
