@@ -103,3 +103,21 @@ class StreamInfo:
     source: str = ""
     kind: str = "video"  # video | image | camera | stream | pipe
     extra: dict = field(default_factory=dict)
+
+
+# The part-map classes (paper §III-D "Training Dataset": 10 facial components + background).
+# G outputs logits over these; G^s takes a one-hot map over these; B() of Algorithm 2 is "label != 0".
+PART_LABELS: tuple[str, ...] = (
+    "background",  # 0
+    "skin",  # 1
+    "nose",  # 2
+    "eyes",  # 3
+    "eyebrows",  # 4
+    "ears",  # 5
+    "mouth",  # 6  inner mouth
+    "lip",  # 7
+    "hair",  # 8
+    "neck",  # 9
+    "eyeglass",  # 10
+)
+N_PARTS = len(PART_LABELS)
