@@ -1,0 +1,152 @@
+"""Part map -> alpha, feathering, colour matching and paste-back: the pixel side of Algorithm 2.
+
+Pure functions over numpy arrays. Conventions: frames and crops are (H, W, 3) uint8 RGB; alpha
+mattes are (h, w) float32 in [0, 1]; part maps are (h, w) uint8 labels of
+``faceanon.types.PART_LABELS`` (0 = background); integer boxes are ``(x1, y1, x2, y2)`` with
+exclusive ends and may reach outside the frame (out-of-frame pixels are padded on read and
+dropped on write).
+
+Privacy rule kept here: every matte has alpha == 1 over its *core* (the detected face), so a
+detected face is always fully replaced; feathering only ever extends outward from the core.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from faceanon import geometry
+
+IntBox = tuple[int, int, int, int]
+
+
+def face_region(face_box, mask_scale: float) -> IntBox:
+    """The square region anonymized for one face: the face box grown by ``mask_scale``."""
+    return geometry.to_int(geometry.square(geometry.expand(face_box, mask_scale)))
+
+
+def cut(frame: np.ndarray, box: IntBox) -> np.ndarray:
+    """Copy of ``frame[y1:y2, x1:x2]``; parts outside the frame are filled by edge replication."""
+    h, w = frame.shape[:2]
+    x1, y1, x2, y2 = box
+    pad = (max(0, -y1), max(0, y2 - h), max(0, -x1), max(0, x2 - w))
+    inner = frame[max(0, y1) : min(h, y2), max(0, x1) : min(w, x2)]
+    if inner.size == 0:
+        return np.zeros((y2 - y1, x2 - x1, 3), np.uint8)
+    if any(pad):
+        return cv2.copyMakeBorder(inner, *pad, borderType=cv2.BORDER_REPLICATE)
+    return inner.copy()
+
+
+def visible_fraction(box: IntBox, width: int, height: int) -> float:
+    """Share of ``box``'s area that lies inside a ``width`` x ``height`` frame."""
+    x1, y1, x2, y2 = box
+    inside = max(0, min(x2, width) - max(x1, 0)) * max(0, min(y2, height) - max(y1, 0))
+    return inside / max(1, (x2 - x1) * (y2 - y1))
+
+
+def _smoothstep(t: np.ndarray) -> np.ndarray:
+    t = np.clip(t, 0.0, 1.0)
+    return (t * t * (3 - 2 * t)).astype(np.float32)
+
+
+def box_alpha(region: IntBox, core_box, feather_px: float) -> np.ndarray:
+    """Matte over ``region``: 1 inside ``core_box`` (frame px), falling smoothly to 0 over
+    ``feather_px`` outside it, with rounded outer corners. Used by blur/mosaic/solid and as the
+    fail-closed fallback: the whole detected box is covered."""
+    x1, y1, x2, y2 = region
+    ys = np.arange(y1, y2, dtype=np.float32)[:, None] + 0.5
+    xs = np.arange(x1, x2, dtype=np.float32)[None, :] + 0.5
+    c = geometry.as_boxes(core_box)[0]
+    dx = np.maximum(np.maximum(c[0] - xs, xs - c[2]), 0.0)
+    dy = np.maximum(np.maximum(c[1] - ys, ys - c[3]), 0.0)
+    dist = np.sqrt(dx * dx + dy * dy)
+    if feather_px <= 0:
+        return (dist <= 0).astype(np.float32)
+    return 1.0 - _smoothstep(dist / feather_px)
+
+
+def ellipse_alpha(region: IntBox, core_box) -> np.ndarray:
+    """Matte over ``region`` that is 1 inside the ellipse inscribed in ``core_box`` and 0 outside
+    (hard edge: it is combined with a feathered part-map matte, see :func:`part_alpha`)."""
+    x1, y1, x2, y2 = region
+    ys = np.arange(y1, y2, dtype=np.float32)[:, None] + 0.5
+    xs = np.arange(x1, x2, dtype=np.float32)[None, :] + 0.5
+    cx, cy, w, h = (float(v[0]) for v in geometry.center_size(core_box))
+    r = ((xs - cx) / max(w / 2, 1e-3)) ** 2 + ((ys - cy) / max(h / 2, 1e-3)) ** 2
+    return (r <= 1.0).astype(np.float32)
+
+
+def part_alpha(parts: np.ndarray, size: tuple[int, int], feather_px: float) -> np.ndarray:
+    """B(G(f_D)) of Algorithm 2 as a soft matte: 1 where the part map is not background.
+
+    ``parts`` (S, S) uint8 labels are resized (nearest) to ``size = (w, h)``; the binary mask is
+    grown by half the feather and blurred so the synthesized face blends into the kept background.
+    """
+    mask = (parts != 0).astype(np.uint8)
+    mask = cv2.resize(mask, size, interpolation=cv2.INTER_NEAREST).astype(np.float32)
+    if feather_px >= 1:
+        k = int(feather_px) | 1
+        mask = cv2.dilate(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+        mask = cv2.GaussianBlur(mask, (0, 0), sigmaX=feather_px / 2)
+    return np.clip(mask, 0.0, 1.0)
+
+
+def color_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``src`` with its per-channel mean/std in Lab matched to ``ref``'s, both measured where
+    ``mask`` > 0.5 (the face skin). Keeps a synthesized face from looking pasted on."""
+    m = mask > 0.5
+    if m.sum() < 16:
+        return src
+    s = cv2.cvtColor(src, cv2.COLOR_RGB2LAB).astype(np.float32)
+    r = cv2.cvtColor(ref, cv2.COLOR_RGB2LAB).astype(np.float32)
+    s_mean, s_std = s[m].mean(0), s[m].std(0) + 1e-3
+    r_mean, r_std = r[m].mean(0), r[m].std(0) + 1e-3
+    # Limit the std ratio: matching a flat region's std would amplify noise.
+    ratio = np.clip(r_std / s_std, 0.5, 2.0)
+    out = (s - s_mean) * ratio + r_mean
+    return cv2.cvtColor(np.clip(out, 0, 255).astype(np.uint8), cv2.COLOR_LAB2RGB)
+
+
+def blurred(crop: np.ndarray, face_px: float) -> np.ndarray:
+    """Heavy blur for a face ``face_px`` wide: downscale to ~6 px across the face, upscale, and
+    Gaussian-smooth, so no identity detail survives whatever the face size."""
+    h, w = crop.shape[:2]
+    f = max(1.0, face_px / 6.0)
+    small = cv2.resize(crop, (max(1, round(w / f)), max(1, round(h / f))), interpolation=cv2.INTER_AREA)
+    up = cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR)
+    return cv2.GaussianBlur(up, (0, 0), sigmaX=max(1.0, face_px / 12.0))
+
+
+def mosaic(crop: np.ndarray, face_px: float, blocks: int = 8) -> np.ndarray:
+    """Pixelation with ``blocks`` blocks across the face."""
+    h, w = crop.shape[:2]
+    f = max(1.0, face_px / blocks)
+    small = cv2.resize(crop, (max(1, round(w / f)), max(1, round(h / f))), interpolation=cv2.INTER_AREA)
+    return cv2.resize(small, (w, h), interpolation=cv2.INTER_NEAREST)
+
+
+def solid(crop: np.ndarray, color: tuple[int, int, int] = (0, 0, 0)) -> np.ndarray:
+    out = np.empty_like(crop)
+    out[:] = color
+    return out
+
+
+def paste(frame: np.ndarray, region: IntBox, content: np.ndarray, alpha: np.ndarray) -> None:
+    """Blend ``content`` into ``frame`` over ``region`` **in place**: out = a·content + (1−a)·frame.
+
+    Pixels where ``alpha == 0`` (and everything outside ``region``) stay byte-identical; pixels
+    where ``alpha == 1`` become exactly ``content``. The parts of ``region`` outside the frame are
+    dropped.
+    """
+    h, w = frame.shape[:2]
+    x1, y1, x2, y2 = region
+    fx1, fy1, fx2, fy2 = max(0, x1), max(0, y1), min(w, x2), min(h, y2)
+    if fx2 <= fx1 or fy2 <= fy1:
+        return
+    sl = (slice(fy1 - y1, fy2 - y1), slice(fx1 - x1, fx2 - x1))
+    a = alpha[sl][..., None]
+    dst = frame[fy1:fy2, fx1:fx2]
+    src = content[sl].astype(np.float32)
+    mixed = np.rint(a * src + (1.0 - a) * dst.astype(np.float32)).astype(np.uint8)
+    frame[fy1:fy2, fx1:fx2] = np.where(a > 0, mixed, dst)

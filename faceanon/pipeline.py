@@ -1,0 +1,301 @@
+"""Algorithm 2 of the paper, per frame, plus the loop over a stream.
+
+frame -> detect -> repeated tight detection (R_thr) -> track (smooth, hold) -> per face:
+crop + resize to S -> G -> G^s -> keep background with B(G(f_D)) -> colour match -> paste back,
+smallest face first. Classic modes (blur, mosaic, solid) use the same detection and regions.
+
+Fail closed: every region the tracker reports is anonymized. A face that cannot be synthesized
+(too small, mostly outside the frame, or any error in G/G^s) is blurred instead, and the matte
+always covers the detected box (blur) or the face oval inside it (synth) with alpha 1.
+
+This module never imports click or ``faceanon.training``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from faceanon import compositing, geometry
+from faceanon.config import MODES, CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
+from faceanon.errors import ConfigError
+from faceanon.tracking import Tracked, Tracker
+from faceanon.types import Detections, Frame, check_frame
+
+SKIN = 1
+MIN_SYNTH_PX = 16  # faces shorter than this are blurred: G^s has nothing to work with
+MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
+
+
+@dataclass
+class FrameResult:
+    """What :meth:`Anonymizer.process` did to one frame.
+
+    frame: the anonymized (H, W, 3) uint8 RGB frame (a new array).
+    faces: detections of this frame after refinement (frame px).
+    regions: (N, 4) float32 face boxes anonymized, including tracker-held ones, smallest first.
+    held: how many of ``regions`` were held by the tracker (not detected in this frame).
+    fallbacks: how many faces were blurred instead of synthesized (synth mode).
+    masks: [(region, alpha)] exactly as pasted: integer region box and its (h, w) float32 matte.
+    timings: seconds per stage: detect, refine, replace, composite.
+    """
+
+    frame: Frame
+    faces: Detections
+    regions: np.ndarray
+    held: int = 0
+    fallbacks: int = 0
+    masks: list[tuple[tuple[int, int, int, int], np.ndarray]] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+class Anonymizer:
+    """Anonymizes frames. Build with :func:`load_anonymizer`; call with an RGB frame.
+
+    ``detector`` implements ``detect(frame) -> Detections``; ``synthesizer`` is a
+    :class:`faceanon.synthesis.Synthesizer` (required for mode "synth", unused otherwise);
+    ``tracker`` is None for independent images.
+    """
+
+    def __init__(
+        self,
+        detector,
+        *,
+        composite: CompositeConfig = CompositeConfig(),
+        refine: RefineConfig = RefineConfig(),
+        tracker: Tracker | None = None,
+        synthesizer=None,
+        draw: bool = False,
+    ):
+        if composite.mode not in MODES:
+            raise ConfigError(f"unknown mode '{composite.mode}' (choose from {', '.join(MODES)})")
+        if composite.mode == "synth" and synthesizer is None:
+            raise ConfigError("mode 'synth' needs a synthesizer (G and G^s)")
+        self.detector = detector
+        self.composite = composite
+        self.refine = refine
+        self.tracker = tracker
+        self.synthesizer = synthesizer
+        self.draw = draw
+
+    @property
+    def mode(self) -> str:
+        return self.composite.mode
+
+    def reset(self) -> None:
+        """Start a new video: forget tracked faces."""
+        if self.tracker is not None:
+            self.tracker.reset()
+
+    def __call__(self, frame: Frame) -> Frame:
+        return self.process(frame).frame
+
+    def process(self, frame: Frame) -> FrameResult:
+        frame = check_frame(frame)
+        h, w = frame.shape[:2]
+        timings: dict[str, float] = {}
+        t = time.perf_counter()
+        faces = self.detector.detect(frame)
+        timings["detect"] = time.perf_counter() - t
+
+        t = time.perf_counter()
+        if self.refine.max_rounds > 0 and len(faces):
+            from faceanon.detection import refine_all
+
+            faces = refine_all(self.detector, frame, faces, self.refine)
+        timings["refine"] = time.perf_counter() - t
+
+        if self.tracker is not None:
+            tracked = self.tracker.update(faces, (w, h))
+        else:
+            tracked = [Tracked(b, i, float(s), False) for i, (b, s) in enumerate(zip(faces.boxes, faces.scores))]
+        # Paste smallest first so a larger face in front overwrites a smaller one behind it.
+        tracked.sort(key=lambda tr: float(geometry.area(tr.box)[0]))
+
+        t = time.perf_counter()
+        jobs, fallbacks = self._replace(frame, tracked)
+        timings["replace"] = time.perf_counter() - t
+
+        t = time.perf_counter()
+        out = frame.copy()
+        for region, content, alpha in jobs:
+            compositing.paste(out, region, content, alpha)
+        if self.draw:
+            _draw(out, tracked)
+        timings["composite"] = time.perf_counter() - t
+
+        regions = np.array([tr.box for tr in tracked], np.float32).reshape(-1, 4)
+        return FrameResult(
+            frame=out,
+            faces=faces,
+            regions=regions,
+            held=sum(tr.held for tr in tracked),
+            fallbacks=fallbacks,
+            masks=[(region, alpha) for region, _, alpha in jobs],
+            timings=timings,
+        )
+
+    # -- replacement --------------------------------------------------------------------------
+
+    def _replace(self, frame: Frame, tracked: list[Tracked]):
+        """Content and matte for every region, in paste order; returns (jobs, n_fallbacks)."""
+        cfg = self.composite
+        h, w = frame.shape[:2]
+        jobs: list = [None] * len(tracked)
+        to_synth: list[int] = []
+        for i, tr in enumerate(tracked):
+            region = compositing.face_region(tr.box, cfg.mask_scale)
+            face_h = float(tr.box[3] - tr.box[1])
+            if cfg.mode == "synth" and (
+                face_h >= MIN_SYNTH_PX and compositing.visible_fraction(region, w, h) >= MIN_VISIBLE
+            ):
+                to_synth.append(i)
+            else:
+                jobs[i] = self._classic(frame, tr.box, region, "blur" if cfg.mode == "synth" else cfg.mode)
+        fallbacks = sum(1 for i in range(len(tracked)) if cfg.mode == "synth" and i not in to_synth)
+        if to_synth:
+            try:
+                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth])
+                for i, job in zip(to_synth, synthesized):
+                    jobs[i] = job
+            except Exception:
+                # Fail closed: whatever went wrong in G/G^s, these faces are blurred, not left.
+                for i in to_synth:
+                    box = tracked[i].box
+                    jobs[i] = self._classic(frame, box, compositing.face_region(box, cfg.mask_scale), "blur")
+                fallbacks += len(to_synth)
+        return jobs, fallbacks
+
+    def _classic(self, frame: Frame, box, region, mode: str):
+        crop = compositing.cut(frame, region)
+        face_px = float(max(box[2] - box[0], box[3] - box[1]))
+        if mode == "blur":
+            content = compositing.blurred(crop, face_px)
+        elif mode == "mosaic":
+            content = compositing.mosaic(crop, face_px)
+        else:
+            content = compositing.solid(crop)
+        feather = self.composite.feather * (region[2] - region[0])
+        return region, content, compositing.box_alpha(region, box, feather)
+
+    def _synthesize(self, frame: Frame, boxes: list[np.ndarray]):
+        """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background."""
+        cfg = self.composite
+        s = self.synthesizer.input_size
+        regions = [compositing.face_region(b, cfg.mask_scale) for b in boxes]
+        crops = [compositing.cut(frame, r) for r in regions]
+        small = np.stack([_resize(c, (s, s)) for c in crops])
+        faces, parts = self.synthesizer(small)
+        jobs = []
+        for box, region, crop, face, part in zip(boxes, regions, crops, faces, parts):
+            size = (region[2] - region[0], region[3] - region[1])
+            f_a = _resize(face, size)
+            if cfg.color_match:
+                skin = cv2.resize((part == SKIN).astype(np.uint8), size, interpolation=cv2.INTER_NEAREST)
+                f_a = compositing.color_match(f_a, crop, skin)
+            feather = cfg.feather * size[0]
+            # B(G(f_D)) keeps the original background; the face oval is always replaced.
+            alpha = np.maximum(
+                compositing.part_alpha(part, size, feather), compositing.ellipse_alpha(region, box)
+            )
+            jobs.append((region, f_a, alpha))
+        return jobs
+
+
+def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    interp = cv2.INTER_AREA if size[0] < img.shape[1] else cv2.INTER_LINEAR
+    return cv2.resize(img, size, interpolation=interp)
+
+
+def _draw(out: Frame, tracked: list[Tracked]) -> None:
+    for tr in tracked:
+        x1, y1, x2, y2 = geometry.to_int(tr.box)
+        color = (255, 160, 0) if tr.held else (0, 255, 0)
+        cv2.rectangle(out, (x1, y1), (x2 - 1, y2 - 1), color, 2)
+        label = f"#{tr.track_id} {tr.score:.2f}" + (" held" if tr.held else "")
+        cv2.putText(out, label, (x1, max(12, y1 - 4)), cv2.FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv2.LINE_AA)
+
+
+def load_anonymizer(
+    mode: str = "auto",
+    *,
+    device: str = "auto",
+    threshold: float = 0.5,
+    mask_scale: float = 1.3,
+    detect_size: int | None = None,
+    tile: str = "auto",
+    backend: str = "auto",
+    r_thr: float = RefineConfig.r_thr,
+    max_rounds: int = RefineConfig.max_rounds,
+    feather: float = CompositeConfig.feather,
+    color_match: bool = True,
+    tracking: bool = True,
+    hold_frames: int = TrackingConfig.hold_frames,
+    seed: int = 0,
+    draw: bool = False,
+    weights_dir: Path | None = None,
+) -> Anonymizer:
+    """The one factory: plain values in, a ready :class:`Anonymizer` out.
+
+    mode "auto" is "synth" when generator weights are installed, else "blur". "synth" without
+    weights raises :class:`faceanon.errors.WeightsError`. ``tracking=False`` treats every frame
+    independently (images); videos should keep it on.
+    """
+    from faceanon import synthesis
+    from faceanon.detection import load_detector
+
+    if mode == "auto":
+        mode = "synth" if synthesis.generators_installed(weights_dir) else "blur"
+    if mode not in MODES:
+        raise ConfigError(f"unknown mode '{mode}' (choose from {', '.join(MODES)})")
+    if not 0.0 < threshold < 1.0:
+        raise ConfigError(f"--threshold must be between 0 and 1, got {threshold}")
+    if mask_scale < 1.0:
+        raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {mask_scale}")
+    if detect_size is not None and detect_size < 32:
+        raise ConfigError(f"--detect-size must be at least 32 pixels, got {detect_size}")
+    device = synthesis.resolve_device(device)
+    synthesizer = None
+    input_size = CompositeConfig.input_size
+    if mode == "synth":
+        synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed)
+        input_size = synthesizer.input_size
+    detector = load_detector(
+        DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile), backend=backend, device=device
+    )
+    return Anonymizer(
+        detector,
+        composite=CompositeConfig(
+            mode=mode, mask_scale=mask_scale, feather=feather, input_size=input_size, color_match=color_match
+        ),
+        refine=RefineConfig(r_thr=r_thr, max_rounds=max_rounds),
+        tracker=Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None,
+        synthesizer=synthesizer,
+        draw=draw,
+    )
+
+
+def run(
+    source: Iterable[Frame],
+    anonymizer: Anonymizer,
+    sink,
+    progress: Callable[[FrameResult], None] | None = None,
+) -> int:
+    """Anonymize every frame of ``source`` into ``sink`` (``sink.write(frame)``); returns the count.
+
+    The caller owns opening/closing source and sink (so it decides what an error or Ctrl-C leaves).
+    """
+    anonymizer.reset()
+    n = 0
+    for frame in source:
+        result = anonymizer.process(frame)
+        sink.write(result.frame)
+        n += 1
+        if progress is not None:
+            progress(result)
+    return n

@@ -1,0 +1,111 @@
+"""Temporal consistency: associate faces across frames, smooth their boxes, and keep anonymizing a
+face for a few frames after the detector loses it (fail-closed hold).
+
+Boxes are float (x1, y1, x2, y2) frame px. The box a track reports always *contains* the current
+detection (the smoothed box is unioned with the raw one), so smoothing can steady the replaced face
+but never uncover part of it when the face moves.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from faceanon import geometry
+from faceanon.config import TrackingConfig
+from faceanon.types import Detections
+
+
+@dataclass
+class Track:
+    id: int
+    box: np.ndarray  # (4,) smoothed box
+    velocity: np.ndarray  # (4,) per-frame change of the smoothed box
+    score: float
+    misses: int = 0  # frames since the last detection
+    hits: int = 1
+
+
+@dataclass(frozen=True)
+class Tracked:
+    """One region to anonymize in the current frame."""
+
+    box: np.ndarray  # (4,) float32 frame px
+    track_id: int
+    score: float
+    held: bool  # True when the detector did not see this face in this frame
+
+
+def _union(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.array([min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3])], np.float32)
+
+
+class Tracker:
+    """Greedy IoU tracker with exponential box smoothing and a hold of ``hold_frames``."""
+
+    def __init__(self, config: TrackingConfig = TrackingConfig()):
+        self.config = config
+        self.tracks: list[Track] = []
+        self._next_id = 0
+
+    def reset(self) -> None:
+        self.tracks = []
+        self._next_id = 0
+
+    def update(self, detections: Detections, frame_size: tuple[int, int] | None = None) -> list[Tracked]:
+        """Feed this frame's detections; returns every region to anonymize now (detected + held).
+
+        ``frame_size = (width, height)`` clips held boxes to the frame when given.
+        """
+        cfg = self.config
+        boxes = detections.boxes
+        matched_det: set[int] = set()
+        out: list[Tracked] = []
+        if self.tracks and len(boxes):
+            overlap = geometry.iou(np.stack([t.box for t in self.tracks]), boxes)
+            pairs = sorted(
+                ((overlap[i, j], i, j) for i in range(overlap.shape[0]) for j in range(overlap.shape[1])),
+                reverse=True,
+            )
+            used_t: set[int] = set()
+            for value, i, j in pairs:
+                if value < cfg.iou_match or i in used_t or j in matched_det:
+                    continue
+                used_t.add(i)
+                matched_det.add(j)
+                t = self.tracks[i]
+                raw = boxes[j]
+                smoothed = cfg.smoothing * t.box + (1 - cfg.smoothing) * raw
+                t.velocity = smoothed - t.box
+                t.box = smoothed.astype(np.float32)
+                t.score = float(detections.scores[j])
+                t.misses = 0
+                t.hits += 1
+                out.append(Tracked(_union(t.box, raw), t.id, t.score, held=False))
+        alive: list[Track] = []
+        for t in self.tracks:
+            if any(o.track_id == t.id for o in out):
+                alive.append(t)
+                continue
+            t.misses += 1
+            if t.misses > cfg.hold_frames:
+                continue
+            # Lost this frame: extrapolate and grow, so a face that keeps moving stays covered.
+            t.box = (t.box + t.velocity).astype(np.float32)
+            held_box = geometry.expand(t.box, 1.0 + cfg.hold_grow * t.misses)[0]
+            if frame_size is not None:
+                held_box = geometry.clip(held_box, *frame_size)[0]
+                if geometry.area(held_box)[0] <= 0:
+                    continue
+            alive.append(t)
+            out.append(Tracked(held_box, t.id, t.score, held=True))
+        for j in range(len(boxes)):
+            if j in matched_det:
+                continue
+            t = Track(self._next_id, boxes[j].copy(), np.zeros(4, np.float32), float(detections.scores[j]))
+            self._next_id += 1
+            alive.append(t)
+            out.append(Tracked(t.box.copy(), t.id, t.score, held=False))
+        self.tracks = alive
+        return out
