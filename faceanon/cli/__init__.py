@@ -16,7 +16,7 @@ import click
 
 # name -> (module, attribute, one-line help). Explicit table, no discovery magic.
 COMMANDS: dict[str, tuple[str, str, str]] = {
-    "anonymize": ("faceanon.cli.anonymize", "anonymize", "Anonymize videos, images, folders, cameras or stdin (default)."),
+    "anonymize": ("faceanon.cli.anonymize", "anonymize", "Anonymize files, folders, cameras, stdin (default)."),
     "train": ("faceanon.cli.train", "train", "Train G, F and G^s with the paper's Algorithm 1."),
     "export": ("faceanon.cli.train", "export", "Export trained generators into weights/ for --mode synth."),
     "data": ("faceanon.cli.data", "data", "Generate the offline training dataset."),
