@@ -21,8 +21,9 @@ from faceanon.types import Detections
 class Track:
     id: int
     box: np.ndarray  # (4,) smoothed box
-    velocity: np.ndarray  # (4,) per-frame change of the smoothed box
+    velocity: np.ndarray  # (4,) per-frame change of the raw detection
     score: float
+    raw: np.ndarray  # (4,) last raw detection
     misses: int = 0  # frames since the last detection
     hits: int = 1
 
@@ -63,7 +64,10 @@ class Tracker:
         matched_det: set[int] = set()
         out: list[Tracked] = []
         if self.tracks and len(boxes):
-            overlap = geometry.iou(np.stack([t.box for t in self.tracks]), boxes)
+            # Match on where the face should be now (last detection + its motion), not on the
+            # smoothed box, which lags behind a moving face.
+            predicted = np.stack([t.raw + t.velocity for t in self.tracks])
+            overlap = geometry.iou(predicted, boxes)
             pairs = sorted(
                 ((overlap[i, j], i, j) for i in range(overlap.shape[0]) for j in range(overlap.shape[1])),
                 reverse=True,
@@ -76,9 +80,9 @@ class Tracker:
                 matched_det.add(j)
                 t = self.tracks[i]
                 raw = boxes[j]
-                smoothed = cfg.smoothing * t.box + (1 - cfg.smoothing) * raw
-                t.velocity = smoothed - t.box
-                t.box = smoothed.astype(np.float32)
+                t.velocity = (raw - t.raw).astype(np.float32)
+                t.raw = raw.copy()
+                t.box = (cfg.smoothing * (t.box + t.velocity) + (1 - cfg.smoothing) * raw).astype(np.float32)
                 t.score = float(detections.scores[j])
                 t.misses = 0
                 t.hits += 1
@@ -92,8 +96,9 @@ class Tracker:
             if t.misses > cfg.hold_frames:
                 continue
             # Lost this frame: extrapolate and grow, so a face that keeps moving stays covered.
+            t.raw = (t.raw + t.velocity).astype(np.float32)
             t.box = (t.box + t.velocity).astype(np.float32)
-            held_box = geometry.expand(t.box, 1.0 + cfg.hold_grow * t.misses)[0]
+            held_box = geometry.expand(_union(t.box, t.raw), 1.0 + cfg.hold_grow * t.misses)[0]
             if frame_size is not None:
                 held_box = geometry.clip(held_box, *frame_size)[0]
                 if geometry.area(held_box)[0] <= 0:
@@ -103,7 +108,8 @@ class Tracker:
         for j in range(len(boxes)):
             if j in matched_det:
                 continue
-            t = Track(self._next_id, boxes[j].copy(), np.zeros(4, np.float32), float(detections.scores[j]))
+            box = boxes[j].copy()
+            t = Track(self._next_id, box, np.zeros(4, np.float32), float(detections.scores[j]), box.copy())
             self._next_id += 1
             alive.append(t)
             out.append(Tracked(t.box.copy(), t.id, t.score, held=False))

@@ -1,0 +1,79 @@
+import numpy as np
+import pytest
+
+from faceanon import compositing as c
+
+
+def _frame(h=120, w=160, seed=0):
+    return np.random.default_rng(seed).integers(0, 256, (h, w, 3), dtype=np.uint8)
+
+
+def test_paste_leaves_pixels_outside_matte_byte_identical():
+    frame = _frame()
+    orig = frame.copy()
+    region = (40, 30, 100, 90)
+    core = np.array([55, 45, 85, 75], np.float32)
+    alpha = c.box_alpha(region, core, feather_px=8)
+    content = np.full((60, 60, 3), 7, np.uint8)
+    c.paste(frame, region, content, alpha)
+    outside = np.ones(frame.shape[:2], bool)
+    y1, x1 = region[1], region[0]
+    sub = outside[y1 : y1 + 60, x1 : x1 + 60]
+    sub[alpha > 0] = False
+    assert np.array_equal(frame[outside], orig[outside])
+    # The detected box itself is fully replaced.
+    assert (frame[45:75, 55:85] == 7).all()
+
+
+def test_box_alpha_is_one_on_core_and_feathers_out():
+    region = (0, 0, 50, 50)
+    a = c.box_alpha(region, [10, 10, 40, 40], feather_px=5)
+    assert (a[10:40, 10:40] == 1).all()
+    assert a[0, 0] == 0 and 0 < a[25, 7] < 1
+
+
+def test_paste_region_partly_outside_frame():
+    frame = _frame(50, 50)
+    orig = frame.copy()
+    region = (-20, -20, 20, 20)
+    content = np.zeros((40, 40, 3), np.uint8)
+    c.paste(frame, region, content, np.ones((40, 40), np.float32))
+    assert (frame[:20, :20] == 0).all()
+    assert np.array_equal(frame[20:, :], orig[20:, :])
+
+
+def test_cut_pads_outside_frame():
+    frame = _frame(30, 30)
+    crop = c.cut(frame, (-5, -5, 10, 10))
+    assert crop.shape == (15, 15, 3)
+    assert np.array_equal(crop[5:, 5:], frame[:10, :10])
+    assert np.array_equal(crop[0, 5:], frame[0, :10])  # replicated edge
+
+
+def test_part_alpha_zero_where_background_far_from_face():
+    parts = np.zeros((64, 64), np.uint8)
+    parts[16:48, 16:48] = 1
+    a = c.part_alpha(parts, (128, 128), feather_px=6)
+    assert a[64, 64] == pytest.approx(1.0)
+    assert a[0, 0] == 0.0
+
+
+def test_blur_destroys_detail():
+    face = _frame(64, 64)
+    out = c.blurred(face, 64)
+    assert out.shape == face.shape
+    # high-frequency energy collapses
+    assert np.abs(np.diff(out.astype(int), axis=1)).mean() < 0.2 * np.abs(np.diff(face.astype(int), axis=1)).mean()
+
+
+def test_color_match_moves_mean_to_reference():
+    src = np.full((32, 32, 3), (200, 60, 60), np.uint8)
+    ref = np.full((32, 32, 3), (90, 140, 200), np.uint8)
+    out = c.color_match(src, ref, np.ones((32, 32), np.float32))
+    assert np.abs(out.astype(int).mean((0, 1)) - ref.astype(int).mean((0, 1))).max() < 6
+
+
+def test_face_region_is_square_and_grown():
+    x1, y1, x2, y2 = c.face_region([10, 10, 30, 50], 1.5)
+    assert x2 - x1 == y2 - y1
+    assert x1 <= 10 and y1 <= 10 and x2 >= 30 and y2 >= 50

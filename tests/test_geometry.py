@@ -1,0 +1,50 @@
+import numpy as np
+import pytest
+
+from faceanon import geometry as g
+
+
+def test_expand_square_keep_centre():
+    b = g.expand([10, 20, 30, 60], 2.0)[0]
+    np.testing.assert_allclose(b, [0, 0, 40, 80])
+    s = g.square([10, 20, 30, 60])[0]
+    np.testing.assert_allclose(s, [0, 20, 40, 60])
+
+
+def test_iou_known_values():
+    assert g.iou([0, 0, 10, 10], [0, 0, 10, 10])[0, 0] == pytest.approx(1.0)
+    assert g.iou([0, 0, 10, 10], [5, 0, 15, 10])[0, 0] == pytest.approx(50 / 150)
+    assert g.iou([0, 0, 10, 10], [20, 20, 30, 30])[0, 0] == 0.0
+    assert g.iou(np.zeros((0, 4)), [0, 0, 1, 1]).shape == (0, 1)
+
+
+def test_nms_keeps_best_of_overlapping():
+    boxes = [[0, 0, 10, 10], [1, 1, 11, 11], [50, 50, 60, 60]]
+    keep = g.nms(boxes, [0.5, 0.9, 0.3], 0.4)
+    assert list(keep) == [1, 2]
+
+
+def test_crop_frame_round_trip():
+    crop = [100, 50, 300, 250]
+    boxes = np.array([[10, 20, 90, 120]], np.float32)
+    back = g.frame_to_crop(g.crop_to_frame(boxes, crop, (64, 64)), crop, (64, 64))
+    np.testing.assert_allclose(back, boxes, atol=1e-4)
+    np.testing.assert_allclose(g.crop_to_frame([[0, 0, 64, 64]], crop, (64, 64))[0], crop)
+
+
+def test_to_int_rounds_outward():
+    assert g.to_int([1.2, 2.7, 3.1, 4.0]) == (1, 2, 4, 4)
+
+
+def test_clip():
+    np.testing.assert_allclose(g.clip([-5, -5, 50, 50], 40, 30)[0], [0, 0, 40, 30])
+
+
+@pytest.mark.parametrize("w,h", [(1920, 1080), (640, 360), (100, 100)])
+def test_tiles_cover_image_with_overlap(w, h):
+    tiles = g.tiles(w, h, 640, 0.25)
+    covered = np.zeros((h, w), bool)
+    for x1, y1, x2, y2 in tiles:
+        assert 0 <= x1 < x2 <= w and 0 <= y1 < y2 <= h
+        covered[y1:y2, x1:x2] = True
+    assert covered.all()
