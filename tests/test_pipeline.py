@@ -1,0 +1,163 @@
+"""Algorithm 2 orchestration with stand-in detectors/synthesizers (the real ones are tested in
+their own files): fail-closed behaviour, background preservation, tracker hold, ordering."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from faceanon.config import CompositeConfig, RefineConfig, TrackingConfig
+from faceanon.errors import ConfigError
+from faceanon.pipeline import Anonymizer
+from faceanon.tracking import Tracker
+from faceanon.types import Detections
+
+NO_REFINE = RefineConfig(max_rounds=0)
+
+
+class FixedDetector:
+    """Returns the given boxes for the first ``frames`` calls, then nothing."""
+
+    def __init__(self, boxes, frames=10**9):
+        self.boxes = np.array(boxes, np.float32).reshape(-1, 4)
+        self.frames = frames
+        self.calls = 0
+
+    def detect(self, frame):
+        self.calls += 1
+        if self.calls > self.frames:
+            return Detections.empty()
+        return Detections(self.boxes, np.full(len(self.boxes), 0.9, np.float32))
+
+
+class FlatSynth:
+    """G^s∘G stand-in: a flat new 'face' and a part map that marks a centred disc as skin."""
+
+    def __init__(self, size=32, fail=False):
+        self.input_size = size
+        self.fail = fail
+        self.calls = 0
+
+    def __call__(self, crops):
+        self.calls += 1
+        if self.fail:
+            raise RuntimeError("synthesis exploded")
+        n, s = len(crops), self.input_size
+        yy, xx = np.mgrid[:s, :s]
+        disc = ((yy - s / 2) ** 2 + (xx - s / 2) ** 2 <= (s / 3) ** 2).astype(np.uint8)
+        return np.full((n, s, s, 3), (10, 200, 30), np.uint8), np.repeat(disc[None], n, 0)
+
+
+def textured(h=240, w=320, seed=1):
+    return np.random.default_rng(seed).integers(0, 256, (h, w, 3), dtype=np.uint8)
+
+
+def changed_mask(a, b):
+    return (a != b).any(-1)
+
+
+def anonymizer(mode, det, synth=None, **kw):
+    return Anonymizer(det, composite=CompositeConfig(mode=mode, **kw), refine=NO_REFINE, synthesizer=synth)
+
+
+@pytest.mark.parametrize("mode", ["blur", "mosaic", "solid"])
+def test_classic_modes_change_face_and_nothing_far_away(mode):
+    frame = textured()
+    box = [100, 60, 160, 140]
+    res = anonymizer(mode, FixedDetector([box])).process(frame)
+    diff = changed_mask(frame, res.frame)
+    assert diff[60:140, 100:160].mean() > 0.95
+    (x1, y1, x2, y2), alpha = res.masks[0]
+    outside = np.ones_like(diff)
+    outside[max(0, y1) : y2, max(0, x1) : x2] = False
+    assert not diff[outside].any()
+    assert res.frame is not frame and not np.shares_memory(res.frame, frame)
+
+
+def test_input_frame_never_modified():
+    frame = textured()
+    copy = frame.copy()
+    anonymizer("blur", FixedDetector([[10, 10, 60, 60]]))(frame)
+    assert np.array_equal(frame, copy)
+
+
+def test_synth_keeps_background_outside_part_map_and_replaces_face_oval():
+    frame = textured()
+    box = [100, 60, 180, 140]
+    synth = FlatSynth()
+    res = anonymizer("synth", FixedDetector([box]), synth, color_match=False, feather=0.0).process(frame)
+    assert synth.calls == 1 and res.fallbacks == 0
+    # The face oval is the synthesized colour.
+    assert (res.frame[100, 140] == (10, 200, 30)).all()
+    # A corner of the region that G calls background and that lies outside the face oval is kept.
+    (x1, y1, x2, y2), alpha = res.masks[0]
+    assert alpha[1, 1] == 0
+    assert (res.frame[y1 + 1, x1 + 1] == frame[y1 + 1, x1 + 1]).all()
+
+
+def test_synthesis_error_fails_closed_to_blur():
+    frame = textured()
+    box = [100, 60, 160, 140]
+    res = anonymizer("synth", FixedDetector([box]), FlatSynth(fail=True)).process(frame)
+    assert res.fallbacks == 1
+    assert changed_mask(frame, res.frame)[60:140, 100:160].mean() > 0.95
+
+
+def test_tiny_face_and_edge_face_are_blurred_not_synthesized():
+    frame = textured()
+    synth = FlatSynth()
+    tiny = [50, 50, 58, 60]  # 10 px tall
+    edge = [-40, 100, 20, 170]  # mostly outside the frame
+    res = anonymizer("synth", FixedDetector([tiny, edge]), synth).process(frame)
+    assert synth.calls == 0 and res.fallbacks == 2
+    diff = changed_mask(frame, res.frame)
+    assert diff[50:60, 50:58].mean() > 0.9
+    assert diff[100:170, 0:20].mean() > 0.9
+
+
+def test_tracker_keeps_face_anonymized_after_detector_loses_it():
+    frames = [textured(seed=i) for i in range(4)]
+    det = FixedDetector([[100, 60, 160, 140]], frames=1)
+    anon = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE,
+                      tracker=Tracker(TrackingConfig(hold_frames=2)))
+    results = [anon.process(f) for f in frames]
+    assert [r.held for r in results] == [0, 1, 1, 0]
+    for f, r in zip(frames[:3], results[:3]):
+        assert (r.frame[60:140, 100:160] == 0).all()
+    assert np.array_equal(results[3].frame, frames[3])
+
+
+def test_larger_face_pasted_last():
+    frame = textured()
+    small, big = [120, 80, 150, 110], [90, 50, 190, 150]
+    res = anonymizer("solid", FixedDetector([big, small])).process(frame)
+    areas = [(b[2] - b[0]) * (b[3] - b[1]) for b in res.regions]
+    assert areas == sorted(areas)
+
+
+def test_no_faces_returns_identical_frame():
+    frame = textured()
+    res = anonymizer("blur", FixedDetector([])).process(frame)
+    assert np.array_equal(res.frame, frame) and len(res.regions) == 0
+
+
+def test_bad_mode_and_missing_synthesizer_are_config_errors():
+    with pytest.raises(ConfigError):
+        anonymizer("pixelate", FixedDetector([]))
+    with pytest.raises(ConfigError):
+        anonymizer("synth", FixedDetector([]))
+
+
+def test_rejects_non_rgb_uint8_frames():
+    anon = anonymizer("blur", FixedDetector([]))
+    with pytest.raises(ValueError):
+        anon(np.zeros((10, 10), np.uint8))
+    with pytest.raises(ValueError):
+        anon(np.zeros((10, 10, 3), np.float32))
+
+
+def test_pipeline_import_pulls_in_neither_click_nor_training():
+    code = "import sys, faceanon.pipeline; print('click' in sys.modules, any(m.startswith('faceanon.training') for m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "False"]
