@@ -1,0 +1,211 @@
+"""``faceanon [anonymize] INPUT... [-o OUT]``: the main job.
+
+Outputs are written to a temporary file beside the target and renamed when complete. Ctrl-C (or
+any error) while a file is being written removes its temporary file: an interrupted run leaves
+the files it finished, and none half-written. The input is never overwritten.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import click
+
+from faceanon.cli.common import fail, user_errors
+from faceanon.config import MODES
+from faceanon.errors import ConfigError, FaceanonError, InputError, OutputError
+
+STREAM_KINDS = ("camera", "url", "stdin")
+
+
+@dataclass
+class Job:
+    source: str  # what open_source gets
+    target: str  # output path or "-"
+    kind: str  # video | image | camera | url | stdin
+    label: str  # for messages
+
+
+def _parse_size(value: str | None) -> tuple[int, int] | None:
+    if value is None:
+        return None
+    try:
+        w, h = (int(v) for v in value.lower().split("x"))
+        if w <= 0 or h <= 0:
+            raise ValueError
+    except ValueError:
+        raise click.BadParameter(f"expected WIDTHxHEIGHT, e.g. 1280x720, got '{value}'") from None
+    return w, h
+
+
+def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> list[Job]:
+    """Turn INPUT... and -o into (source, target) jobs, refusing what must not be done."""
+    from faceanon import media
+
+    kinds = [media.classify(i) for i in inputs]
+    if "stdin" in kinds and len(inputs) > 1:
+        raise ConfigError("'-' (stdin) cannot be combined with other inputs")
+    many = len(inputs) > 1 or "dir" in kinds
+    if output == "-" and many:
+        raise ConfigError("-o - (stdout) takes a single input, not several or a folder")
+    if many and output is not None and Path(output).suffix and not Path(output).is_dir():
+        raise ConfigError(f"-o {output}: with several inputs or a folder, -o must be a folder")
+    jobs: list[Job] = []
+    for spec, kind in zip(inputs, kinds):
+        if kind == "dir":
+            root = Path(spec)
+            out_root = Path(output) if output else root.with_name(root.name.rstrip("/") + "_anonymized")
+            files = media.list_media(root)
+            if not files:
+                raise InputError(f"{spec}: folder holds no images or videos")
+            for f in files:
+                # Don't re-anonymize our own outputs when -o lies inside the input folder.
+                if out_root.resolve() in f.resolve().parents:
+                    continue
+                rel = f.relative_to(root)
+                target = media.default_output(out_root / rel, suffix="")
+                jobs.append(Job(str(f), str(target), media.classify(str(f)), str(rel)))
+        elif kind in STREAM_KINDS:
+            if output is None:
+                raise ConfigError(f"{spec}: a camera, stream or stdin input needs -o OUT (a file, or - for stdout)")
+            jobs.append(Job(spec, output, kind, spec))
+        else:
+            if not Path(spec).exists():
+                raise InputError(f"{spec}: no such file")
+            if output is None:
+                target = str(media.default_output(Path(spec)))
+            elif many or Path(output).is_dir():
+                target = str(Path(output) / media.default_output(Path(spec)).name)
+            else:
+                target = output
+            jobs.append(Job(spec, target, kind, spec))
+    real_inputs = [j.source for j in jobs if j.kind not in STREAM_KINDS]
+    for j in jobs:
+        if j.target == "-":
+            continue
+        media.check_output(j.target, real_inputs)
+        if Path(j.target).exists() and not overwrite:
+            raise OutputError(f"{j.target} already exists (use --overwrite to replace it)")
+    return jobs
+
+
+class Progress:
+    """tqdm bar (frames, fps) plus face counters for one job."""
+
+    def __init__(self, job: Job, total: int | None, quiet: bool):
+        from tqdm import tqdm
+
+        self.frames = self.faces = self.held = self.fallbacks = 0
+        self.start = time.perf_counter()
+        self.bar = None
+        if not quiet:
+            self.bar = tqdm(total=total, desc=Path(job.label).name[:40], unit="frame", dynamic_ncols=True,
+                            file=sys.stderr, leave=False)
+
+    def __call__(self, result) -> None:
+        self.frames += 1
+        self.faces += len(result.regions) - result.held
+        self.held += result.held
+        self.fallbacks += result.fallbacks
+        if self.bar is not None:
+            self.bar.update(1)
+            if self.frames % 10 == 0:
+                self.bar.set_postfix(faces=self.faces, refresh=False)
+
+    def close(self) -> float:
+        if self.bar is not None:
+            self.bar.close()
+        elapsed = time.perf_counter() - self.start
+        return self.frames / elapsed if elapsed > 0 else 0.0
+
+
+def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
+    from faceanon import media, pipeline
+
+    source = media.open_source(job.source, size=opts["size"], fps=opts["fps"], input_format=opts["input_format"])
+    with source:
+        info = source.info
+        audio = None if opts["no_audio"] or job.kind in STREAM_KINDS else job.source
+        sink = media.open_sink(job.target, info, audio_from=audio, crf=opts["crf"], codec=opts["codec"],
+                               fmt=opts["output_format"])
+        progress = Progress(job, info.n_frames, quiet or job.target == "-" and not sys.stderr.isatty())
+        try:
+            with sink:
+                n = pipeline.run(source, anonymizer, sink, progress)
+        finally:
+            fps = progress.close()
+    if n == 0:
+        raise InputError(f"{job.label}: no frames could be read")
+    if not quiet and job.target != "-":
+        extra = f", {progress.held} held by the tracker" if progress.held else ""
+        extra += f", {progress.fallbacks} blurred (synthesis not possible)" if progress.fallbacks else ""
+        click.echo(f"faceanon: {job.label} -> {job.target}: {n} frames, {progress.faces} faces{extra}, "
+                   f"{fps:.1f} fps", err=True)
+
+
+@click.command(context_settings={"help_option_names": ["-h", "--help"]})
+@click.argument("inputs", nargs=-1, required=True, metavar="INPUT...")
+@click.option("-o", "--output", default=None, metavar="OUT",
+              help="Output file or folder; '-' writes y4m (or raw) frames to stdout. "
+                   "Default: <stem>_anonymized<ext> beside each input.")
+@click.option("--mode", type=click.Choice(("auto", *MODES)), default="auto", show_default=True,
+              help="synth: new faces by G^s∘G (needs generator weights); auto: synth when installed, else blur.")
+@click.option("--threshold", type=float, default=0.5, show_default=True, help="Detector score threshold.")
+@click.option("--mask-scale", type=float, default=1.3, show_default=True,
+              help="Grow each face box by this factor before anonymizing.")
+@click.option("--detect-size", type=int, default=None,
+              help="Detect on the frame downscaled to this longer side (px); output keeps full resolution.")
+@click.option("--tile", type=click.Choice(("auto", "on", "off")), default="auto", show_default=True,
+              help="Detect on overlapping tiles too, to find small (distant) faces.")
+@click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
+@click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
+@click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed for synthesized faces.")
+@click.option("--no-audio", is_flag=True, help="Drop the audio track (copied by default).")
+@click.option("--crf", type=int, default=18, show_default=True, help="x264 quality (lower is better).")
+@click.option("--codec", default="libx264", show_default=True, help="ffmpeg video encoder for video outputs.")
+@click.option("--size", "size", default=None, metavar="WxH", help="Frame size of raw stdin input.")
+@click.option("--fps", type=float, default=None, help="Frame rate of raw stdin input (or to force for cameras).")
+@click.option("--input-format", type=click.Choice(("y4m", "raw")), default=None,
+              help="Format of '-' stdin input (default: y4m, detected from its header).")
+@click.option("--output-format", type=click.Choice(("y4m", "raw")), default=None,
+              help="Format of '-o -' stdout output (default y4m).")
+@click.option("--overwrite", is_flag=True, help="Replace outputs that already exist.")
+@click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
+@user_errors
+def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, r_thr, device, draw, seed,
+              no_audio, crf, codec, size, fps, input_format, output_format, overwrite, quiet):
+    """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
+    (cam:0, /dev/video0), stream URLs (rtsp://, http://) or '-' for frames on stdin."""
+    from faceanon.pipeline import load_anonymizer
+
+    opts = {"size": _parse_size(size), "fps": fps, "input_format": input_format, "no_audio": no_audio,
+            "crf": crf, "codec": codec, "output_format": output_format}
+    jobs = plan_jobs(inputs, output, overwrite)
+    kw = {} if r_thr is None else {"r_thr": r_thr}
+    video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,
+                                 detect_size=detect_size, tile=tile, seed=seed, draw=draw, **kw)
+    image_anon = None
+    failures = 0
+    for job in jobs:
+        if job.kind == "image":
+            # Images are independent: no tracker, so nothing is held over from another file.
+            if image_anon is None:
+                image_anon = load_anonymizer(video_anon.mode, device=device, threshold=threshold,
+                                             mask_scale=mask_scale, detect_size=detect_size, tile=tile,
+                                             seed=seed, draw=draw, tracking=False, **kw)
+            anon = image_anon
+        else:
+            anon = video_anon
+        try:
+            run_job(job, anon, opts, quiet)
+        except FaceanonError as e:
+            if len(jobs) == 1:
+                raise
+            failures += 1
+            click.echo(f"faceanon: error: {' '.join(str(e).split())}", err=True)
+    if failures:
+        fail(f"{failures} of {len(jobs)} inputs failed (see above)", 2)
