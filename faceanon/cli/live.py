@@ -1,0 +1,129 @@
+"""``faceanon live SOURCE --serve HOST:PORT``: anonymize a live source and serve a ground station."""
+
+from __future__ import annotations
+
+import os
+import signal
+import time
+
+import click
+
+from faceanon.cli.common import user_errors
+
+MODES = ("auto", "synth", "blur", "mosaic", "solid")
+
+
+@click.command("live")
+@click.argument("source")
+@click.option(
+    "--serve",
+    "address",
+    default="127.0.0.1:8080",
+    show_default=True,
+    metavar="HOST:PORT",
+    help="Where to listen. Only loopback unless a host such as 0.0.0.0 is given explicitly.",
+)
+@click.option(
+    "--token",
+    envvar="FACEANON_LIVE_TOKEN",
+    default=None,
+    help="Access token (also $FACEANON_LIVE_TOKEN); clients pass ?token=T or 'Authorization: Bearer T'.",
+)
+@click.option("--record", type=click.Path(dir_okay=False), default=None, help="Also record the anonymized stream.")
+@click.option("--mode", type=click.Choice(MODES), default="auto", show_default=True, help="How faces are replaced.")
+@click.option("--device", default="auto", show_default=True, help="auto, cpu, cuda, cuda:N.")
+@click.option("--threshold", type=float, default=0.5, show_default=True, help="Face detection threshold.")
+@click.option("--mask-scale", type=float, default=1.3, show_default=True, help="Region size relative to the face box.")
+@click.option("--detect-size", type=int, default=None, help="Detector input width (smaller is faster).")
+@click.option("--loop", is_flag=True, help="Replay a file SOURCE forever.")
+@click.option("--exit-at-end", is_flag=True, help="Quit when a file SOURCE has ended (default: keep serving).")
+@click.option("--jpeg-quality", type=click.IntRange(10, 100), default=80, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the synthesized faces.")
+@user_errors
+def live(
+    source: str,
+    address: str,
+    token: str | None,
+    record: str | None,
+    mode: str,
+    device: str,
+    threshold: float,
+    mask_scale: float,
+    detect_size: int | None,
+    loop: bool,
+    exit_at_end: bool,
+    jpeg_quality: int,
+    seed: int,
+) -> None:
+    """Anonymize SOURCE live and serve it to a ground-station web page.
+
+    SOURCE is a camera (cam:0, /dev/video0), an rtsp:// or http:// URL, or a video file (played at
+    its own frame rate). Only the newest frame is ever anonymized, so latency does not build up.
+    No frame leaves the process before it was anonymized.
+
+    \b
+    faceanon live cam:0                         page at http://127.0.0.1:8080/
+    faceanon live rtsp://drone/stream --serve 0.0.0.0:8080 --token s3cret --record patrol.mp4
+    faceanon live clip.mp4 --loop --mode blur
+    """
+    from faceanon.errors import OutputError
+    from faceanon.live import LiveSession, parse_address
+    from faceanon.live.server import is_loopback
+    from faceanon.pipeline import load_anonymizer
+
+    host, port = parse_address(address)
+    if record and os.path.exists(source) and os.path.exists(record) and os.path.samefile(source, record):
+        raise OutputError(f"--record {record} would overwrite the source")
+    if not is_loopback(host) and not token:
+        click.echo(
+            f"faceanon: warning: serving on {host} without --token: anyone who can reach this port sees the video",
+            err=True,
+        )
+    anonymizer = load_anonymizer(
+        mode, device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, seed=seed
+    )
+    session = LiveSession(
+        source, anonymizer, host=host, port=port, token=token, record=record, loop=loop, jpeg_quality=jpeg_quality
+    )
+    # SIGTERM (systemd, docker stop) shuts down as cleanly as Ctrl-C.
+    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    try:
+        session.start()
+        url = session.url + (f"?token={token}" if token else "")
+        click.echo(f"faceanon: live [{anonymizer.mode}] {source} -> {url}  (Ctrl-C to stop)", err=True)
+        _watch(session, exit_at_end)
+    except KeyboardInterrupt:
+        click.echo("faceanon: stopping", err=True)
+    finally:
+        session.stop()
+        signal.signal(signal.SIGTERM, previous)
+    if session.recorder is not None:
+        rec = session.recorder.stats()
+        if rec["state"] == "failed":
+            raise OutputError(f"recording {record} failed: {rec['error']}")
+        click.echo(f"faceanon: recorded {rec['frames']} frames to {record}", err=True)
+
+
+def _raise_interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
+def _watch(session, exit_at_end: bool) -> None:
+    """Echo source status changes to stderr until Ctrl-C (or the file's end with --exit-at-end)."""
+    last = None
+    ended_told = False
+    while True:
+        finished = session.wait_finished(0.5)
+        s = session.reader.stats()
+        state = (s["status"], s["message"])
+        if state != last and (last is not None or s["status"] != "live"):
+            msg = f" ({s['message']})" if s["message"] else ""
+            click.echo(f"faceanon: source {s['status']}{msg}", err=True)
+        last = state
+        if finished:
+            if exit_at_end:
+                return
+            if not ended_told:
+                click.echo("faceanon: source ended; still serving the last frame (Ctrl-C to stop)", err=True)
+                ended_told = True
+            time.sleep(0.5)
