@@ -1,0 +1,142 @@
+"""``faceanon train`` (Algorithm 1) and ``faceanon export`` (generators → weights/).
+
+Configuration precedence: TrainConfig defaults < ``--config file.json`` < (``--resume``: the run's
+own config) < ``--set KEY=VALUE`` < the named flags.
+"""
+
+from __future__ import annotations
+
+import json
+import shlex
+import sys
+from pathlib import Path
+
+import click
+
+from faceanon.cli.common import user_errors
+
+_FLAGS = ("size", "steps", "batch_size", "seed", "ngf", "n_blocks", "nf", "z_dim", "spade_hidden", "ndf", "ndf_s",
+          "vgg", "gan_mode_seg", "gan_mode_syn", "log_every", "image_every", "checkpoint_every")
+
+
+def _parse_set(items: tuple[str, ...]) -> dict:
+    from faceanon.errors import ConfigError
+
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ConfigError(f"--set expects KEY=VALUE, got {item!r}")
+        try:
+            out[key.strip()] = json.loads(value)
+        except ValueError:
+            out[key.strip()] = value  # a bare string, e.g. --set gan_mode_syn=hinge
+    return out
+
+
+@click.command("train")
+@click.option("--data", "data", required=True, type=click.Path(exists=True, file_okay=False),
+              help="faceanon.parts/1 dataset folder, or a CelebAMask-HQ folder (converted once into the cache).")
+@click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Run folder (RUN_DIR).")
+@click.option("--config", "config_file", type=click.Path(exists=True, dir_okay=False),
+              help="JSON file of TrainConfig fields.")
+@click.option("--set", "sets", multiple=True, metavar="KEY=VALUE", help="Any TrainConfig field (JSON value).")
+@click.option("--size", type=int, help="S, the square input size (64, 128, 256).")
+@click.option("--steps", type=int, help="Total Algorithm-1 iterations.")
+@click.option("--batch-size", "batch_size", type=int, help="Batch size (paper: 1).")
+@click.option("--seed", type=int, help="Seed of initialization, sampling and noise.")
+@click.option("--ngf", type=int, help="G / F base width.")
+@click.option("--n-blocks", "n_blocks", type=int, help="G / F residual blocks.")
+@click.option("--nf", type=int, help="G^s base width.")
+@click.option("--z-dim", "z_dim", type=int, help="G^s noise size (0 = none).")
+@click.option("--spade-hidden", "spade_hidden", type=int, help="SPADE modulation width.")
+@click.option("--ndf", type=int, help="D_X / D_Y base width.")
+@click.option("--ndf-s", "ndf_s", type=int, help="D^s base width.")
+@click.option("--vgg", type=click.Choice(["vgg16", "tiny"]), help="ψ: ImageNet VGG16 or a tiny random one (smoke).")
+@click.option("--gan-mode-seg", "gan_mode_seg", type=click.Choice(["log", "log_ns", "lsgan", "hinge"]))
+@click.option("--gan-mode-syn", "gan_mode_syn", type=click.Choice(["log", "log_ns", "lsgan", "hinge"]))
+@click.option("--log-every", "log_every", type=int)
+@click.option("--image-every", "image_every", type=int)
+@click.option("--checkpoint-every", "checkpoint_every", type=int)
+@click.option("--device", default="auto", show_default=True, help="auto, cpu or cuda[:N].")
+@click.option("--threads", type=int, help="CPU threads for torch (default: torch's choice).")
+@click.option("--resume", is_flag=True, help="Continue RUN_DIR/checkpoints/last.pt exactly where it stopped.")
+@click.option("--celeba-crop", "celeba_crop", type=click.Choice(["detector", "center"]), default="detector",
+              show_default=True, help="CelebAMask-HQ only: face-detector crops, or centred crops (aligned photos).")
+@user_errors
+def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **flags):
+    """Train G, F, D_X, D_Y, G^s and D^s_X,k with the paper's Algorithm 1.
+
+    \b
+    faceanon train --data data/faces64 --out runs/a --size 64 --steps 20000 --batch-size 4
+    faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
+    """
+    import torch
+    from tqdm import tqdm
+
+    from faceanon.training.config import TrainConfig
+    from faceanon.training.data import open_dataset
+    from faceanon.training.loop import load_state
+    from faceanon.training.loop import train as run_train
+
+    if threads:
+        torch.set_num_threads(threads)
+    values: dict = {}
+    if config_file:
+        values.update(TrainConfig.from_json(Path(config_file)).to_dict())
+    if resume:
+        values.update(load_state(Path(out) / "checkpoints" / "last.pt")["config"])
+    values.update(_parse_set(sets))
+    values.update({k: v for k, v in flags.items() if v is not None})
+    cfg = TrainConfig.from_dict(values)
+
+    prep = {}
+
+    def prep_progress(done: int, total: int) -> None:
+        if "bar" not in prep:
+            prep["bar"] = tqdm(total=total, desc="preparing CelebAMask-HQ", unit="img", file=sys.stderr)
+        prep["bar"].update(done - prep["bar"].n)
+
+    dataset = open_dataset(data, cfg.size, celeba_crop=celeba_crop, progress=prep_progress)
+    if "bar" in prep:
+        prep["bar"].close()
+    click.echo(f"faceanon: training on {len(dataset)} samples from {dataset.source} ({cfg.size}px)", err=True)
+    bar = {}
+
+    def on_step(step: int, logs: dict[str, float]) -> None:
+        if "bar" not in bar:
+            bar["bar"] = tqdm(total=cfg.steps, initial=step - 1, desc="train", unit="step", file=sys.stderr)
+        b = bar["bar"]
+        b.update(1)
+        if step % cfg.log_every == 0:
+            b.set_postfix({k.split("/")[0]: f"{v:.3f}" for k, v in logs.items() if k.endswith("/total")})
+
+    command = shlex.join(["faceanon", *sys.argv[1:]])
+    try:
+        trainer = run_train(cfg, dataset, out, device=device, resume=resume, command=command, on_step=on_step)
+    finally:
+        if "bar" in bar:
+            bar["bar"].close()
+    click.echo(f"faceanon: {trainer.step} steps done; checkpoint {Path(out) / 'checkpoints' / 'last.pt'}; "
+               f"export with: faceanon export {out}", err=True)
+
+
+@click.command("export")
+@click.argument("run_dir", type=click.Path(exists=True, file_okay=False))
+@click.option("--out", "out", type=click.Path(file_okay=False), help="Weights folder (default: weights/).")
+@click.option("--checkpoint", type=click.Path(exists=True, dir_okay=False),
+              help="A training checkpoint other than RUN_DIR/checkpoints/last.pt.")
+@click.option("--fp32", is_flag=True, help="Store float32 tensors (default float16, half the size).")
+@click.option("--no-manifest", "no_manifest", is_flag=True, help="Do not record the files in the folder's manifest.")
+@user_errors
+def export(run_dir, out, checkpoint, fp32, no_manifest):
+    """Write G.pt and G_s.pt from RUN_DIR into weights/ (sha256 manifest entries) for --mode synth."""
+    from faceanon import weights
+    from faceanon.training.loop import export as run_export
+
+    target = Path(out) if out else weights.weights_dir()
+    command = shlex.join(["faceanon", *sys.argv[1:]])
+    paths = run_export(run_dir, target, checkpoint=checkpoint, fp16=not fp32, command=command,
+                       register=not no_manifest)
+    for p in paths:
+        click.echo(f"faceanon: wrote {p} ({p.stat().st_size / 1e6:.2f} MB)", err=True)
