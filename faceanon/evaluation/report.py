@@ -1,0 +1,230 @@
+"""Writing an evaluation report: ``report.json`` (everything, machine-readable) and ``report.md``
+(for people: the paper's Table 1 in form, leaks with crops, perception, speed, per-file plots).
+
+The PNGs the Markdown links to live beside it: ``crops/`` and ``leaks/`` (written while
+evaluating) and ``plots/`` (written here).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from faceanon.errors import OutputError
+from faceanon.evaluation import plots
+
+
+def _f(v, digits: int = 3, pct: bool = False) -> str:
+    if v is None:
+        return "–"
+    if pct:
+        return f"{100 * v:.{max(0, digits - 2)}f} %"
+    if isinstance(v, int | np.integer):
+        return str(int(v))
+    return f"{v:.{digits}f}"
+
+
+def _save(path: Path, rgb: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if not cv2.imwrite(str(path), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)):
+        raise OutputError(f"cannot write {path}")
+
+
+def item_plots(item: dict, out_dir: Path, slug: str) -> dict[str, str]:
+    """Per-frame plots of one item (faces found / anonymized / leaks; ORB matched; VO top view);
+    returns {kind: relative png path}."""
+    frames = item["per_frame"]
+    out: dict[str, str] = {}
+    if len(frames) < 2:
+        return out
+    x = np.array([f["frame"] for f in frames], np.float64)
+    series = [("faces in original", [f["faces"] for f in frames])]
+    if any("regions" in f for f in frames):
+        series.append(("regions anonymized", [f.get("regions", np.nan) for f in frames]))
+    else:
+        series.append(("faces changed", [f["changed"] for f in frames]))
+    for name in sorted({k for f in frames for k in f["output_faces"]}):
+        series.append((f"faces in output ({name})", [f["output_faces"].get(name, np.nan) for f in frames]))
+    if any("leaks" in f for f in frames):
+        series.append(("leaks", [f.get("leaks", np.nan) for f in frames]))
+    img = plots.line_plot([(a, np.asarray(b, np.float64)) for a, b in series], x=x,
+                          title=f"{item['name']}: faces per frame", ylabel="count")
+    rel = f"plots/{slug}_faces.png"
+    _save(out_dir / rel, img)
+    out["faces"] = rel
+    orb = [("ORB matched inside faces", [np.nan if f["orb"]["inside"] is None else f["orb"]["inside"]
+                                         for f in frames]),
+           ("ORB matched outside", [np.nan if f["orb"]["outside"] is None else f["orb"]["outside"] for f in frames])]
+    img = plots.line_plot([(a, np.asarray(b, np.float64)) for a, b in orb], x=x, step=False,
+                          title=f"{item['name']}: share of original ORB keypoints matched", ylabel="share")
+    rel = f"plots/{slug}_orb.png"
+    _save(out_dir / rel, img)
+    out["orb"] = rel
+    vo = item.get("vo")
+    if vo and vo.get("positions_original"):
+        img = plots.trajectory_plot([("original", np.asarray(vo["positions_original"])),
+                                     ("anonymized", np.asarray(vo["positions_anonymized"]))],
+                                    title="monocular VO, top view (unit steps)")
+        rel = f"plots/{slug}_vo.png"
+        _save(out_dir / rel, img)
+        out["vo"] = rel
+    return out
+
+
+def markdown(report: dict, plot_paths: dict[str, dict[str, str]]) -> str:
+    """The report for people, as Markdown (links relative to the report folder)."""
+    s = report["summary"]
+    ident = report["identity"]
+    L: list[str] = ["# faceanon evaluation", ""]
+    if report.get("command"):
+        L += [f"`{report['command']}`", ""]
+    mode = report.get("mode")
+    L += [f"- inputs: {s['items']} file(s), {s['frames']} frame(s), {s['frames_evaluated']} evaluated, "
+          f"{s['faces']} original face(s)" + (f"; mode **{mode}**" if mode else "")]
+    if report.get("evaluated_on"):
+        L.append(f"- evaluated on: {report['evaluated_on']}")
+    if s["leaks"] is None:
+        L.append("- **leaks: NOT CHECKED** (dlib is not installed: `pip install 'faceanon[eval]'`)")
+    else:
+        L.append(f"- **leaks: {s['leaks']}**" + (" (goal: 0)" if s["leaks"] else " ✓"))
+    L.append(f"- re-identified at d < {ident['reid_threshold']}: {_f(s['reid_rate'], 3, pct=True)}; "
+             f"mean distance original ↔ anonymized {_f(s['mean_distance'])}")
+    L.append(f"- ORB keypoints still matched: outside faces {_f(s['orb_outside_matched'], 3, pct=True)}, "
+             f"inside {_f(s['orb_inside_matched'], 3, pct=True)}")
+    if s["background"]:
+        L.append(f"- pixels outside the face regions: **{s['background']}**")
+    L.append("")
+
+    L += ["## Identity (paper Table 1 in form)", ""]
+    if not ident["measured"]:
+        L += ["Not measured: dlib is not installed (`pip install 'faceanon[eval]'`).", ""]
+    else:
+        c = ident["criterion"]
+        L += ["| | same person | different people | original ↔ anonymized | re-identified (d < "
+              f"{ident['reid_threshold']}) |", "|---|---|---|---|---|"]
+        L.append(f"| mean distance | {_f(c['same_person']['mean'])} (n={c['same_person']['n']}) | "
+                 f"{_f(c['different_people']['mean'])} (n={c['different_people']['n']}) | "
+                 f"{_f(ident['original_vs_anonymized']['mean'])} (n={ident['original_vs_anonymized']['n']}) | "
+                 f"{_f(ident['reid_rate'], 3, pct=True)} |")
+        L.append("")
+        if c.get("note"):
+            L += [f"Criterion columns: {c['note']}.", ""]
+        if len(ident["per_group"]) > 1:
+            L += ["| group | faces | mean d | min d |", "|---|---|---|---|"]
+            for g, v in ident["per_group"].items():
+                L.append(f"| {g} | {v['n']} | {_f(v['mean'])} | {_f(v['min'])} |")
+            L.append("")
+        L += [f"Distance: {report['definitions']['distance']}.", ""]
+
+    L += ["## Leaks", "", report["definitions"]["leak"] + ".", ""]
+    if report["leaks"]:
+        L += ["| file | frame | detectors | distance | crop |", "|---|---|---|---|---|"]
+        for lk in report["leaks"]:
+            L.append(f"| {lk['item']} | {lk['frame']} | {', '.join(lk['detectors'])} | {lk['distance']:.3f} | "
+                     f"![leak]({lk['crop']}) |")
+        L.append("")
+    elif s["leaks"] is not None:
+        L += ["None found.", ""]
+
+    L += ["## Perception preserved (ORB-SLAM2 features)", ""]
+    orb = report["orb"]
+    if orb:
+        L += ["| region | keypoints original | keypoints anonymized | matched | share matched |",
+              "|---|---|---|---|---|"]
+        for region in ("outside", "inside"):
+            r = orb.get(region)
+            if r:
+                L.append(f"| {region} faces | {r['keypoints_original']} | {r['keypoints_anonymized']} | "
+                         f"{r['matched']} | {_f(r['matched_fraction'], 3, pct=True)} |")
+        L += ["", f"Matched: {report['definitions']['orb_matched']}.", ""]
+    bg = report["background"]
+    if bg:
+        L += ["| pixels outside face regions | value |", "|---|---|",
+              f"| changed at all (exact) | {_f(bg['changed_fraction'], 5, pct=True)} |",
+              f"| largest abs difference | {bg['max_abs_diff']} |",
+              f"| changed beyond codec noise | {_f(bg['beyond_noise_fraction'], 5, pct=True)} |",
+              f"| verdict | **{bg['verdict']}** |"]
+        if bg["items_changed"]:
+            L.append(f"| files changed | {', '.join(bg['items_changed'][:20])} |")
+        L += ["", f"Regions: {report['definitions']['face_regions']}. Noise: "
+              f"{report['definitions']['background_beyond_noise']}.", ""]
+    vo = report["vo"]
+    if vo:
+        L += ["| visual odometry (original vs anonymized) | value |", "|---|---|",
+              f"| videos / steps compared | {vo['videos']} / {vo['steps_compared']} |",
+              f"| rotation error, mean / max (deg) | {_f(vo['rotation_error_deg_mean'])} / "
+              f"{_f(vo['rotation_error_deg_max'])} |",
+              f"| translation direction error, mean / median (deg) | {_f(vo['translation_error_deg_mean'], 2)} / "
+              f"{_f(vo['translation_error_deg_median'], 2)} |",
+              f"| steps lost original / anonymized | {vo['lost_original']} / {vo['lost_anonymized']} |",
+              "", f"VO: {report['definitions']['vo']}.", ""]
+
+    sp = report["speed"]
+    if sp:
+        L += ["## Speed", "", "| measure | value |", "|---|---|",
+              f"| frames | {sp['frames']} |", f"| end-to-end fps (anonymizer only) | {_f(sp['fps'], 2)} |"]
+        for k, v in sp["ms_per_frame"].items():
+            L.append(f"| ms per frame: {k} | {_f(v, 1)} |")
+        L.append(f"| ms per face, replace stage ({mode or 'mode'}) | {_f(sp['replace_ms_per_face'], 2)} |")
+        L.append("")
+
+    L += ["## Files", "", "| file | frames | faces | mean d | re-id | leaks | ORB outside | background |",
+          "|---|---|---|---|---|---|---|---|"]
+    for it in report["items"]:
+        idn = it["identity"]
+        bgv = it["background"]["verdict"] if it["background"] else "–"
+        out = (it["orb"].get("outside") or {}).get("matched_fraction")
+        L.append(f"| {it['name']} | {it['frames']} | {it['faces']} | {_f(idn['original_vs_anonymized']['mean'])} | "
+                 f"{_f(idn['reid_rate'], 3, pct=True)} | {_f(it['leaks'])} | {_f(out, 3, pct=True)} | {bgv} |")
+    L.append("")
+    for it in report["items"]:
+        pp = plot_paths.get(it["name"], {})
+        if not pp and not it["crops"]:
+            continue
+        L += [f"### {it['name']}", ""]
+        for kind in ("faces", "orb", "vo"):
+            if kind in pp:
+                L += [f"![{kind}]({pp[kind]})", ""]
+        if it["crops"]:
+            L += [" ".join(f"![frame {c['frame']}]({c['png']})" for c in it["crops"]), ""]
+    return "\n".join(L) + "\n"
+
+
+def _jsonable(o):
+    if isinstance(o, dict):
+        return {str(k): _jsonable(v) for k, v in o.items()}
+    if isinstance(o, list | tuple):
+        return [_jsonable(v) for v in o]
+    if isinstance(o, np.integer):
+        return int(o)
+    if isinstance(o, np.floating):
+        return None if not np.isfinite(o) else float(o)
+    if isinstance(o, float) and not np.isfinite(o):
+        return None
+    if isinstance(o, np.ndarray):
+        return _jsonable(o.tolist())
+    if isinstance(o, Path):
+        return str(o)
+    return o
+
+
+def write_report(report: dict, out_dir: Path) -> tuple[Path, Path]:
+    """Write ``report.json`` and ``report.md`` (+ plots) into ``out_dir``; returns both paths."""
+    from faceanon.evaluation.evaluate import _slug
+
+    out_dir = Path(out_dir)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"cannot create report folder {out_dir}: {e.strerror}") from None
+    plot_paths = {it["name"]: item_plots(it, out_dir, _slug(it["name"])) for it in report["items"]}
+    jpath, mpath = out_dir / "report.json", out_dir / "report.md"
+    try:
+        jpath.write_text(json.dumps(_jsonable(report), indent=1) + "\n")
+        mpath.write_text(markdown(report, plot_paths))
+    except OSError as e:
+        raise OutputError(f"cannot write the report into {out_dir}: {e.strerror}") from None
+    return jpath, mpath
