@@ -185,6 +185,7 @@ class MjpegClient:
         return out
 
     def close(self):
+        self.resp.close()  # the response owns the socket once the server said "Connection: close"
         self.conn.close()
 
 
@@ -394,6 +395,15 @@ def test_slow_client_does_not_stall_a_fast_one():
     with running(LiveSession("cam:0", blur_anonymizer(), port=0, open_source=endless(frames, fps=30))) as s:
         slow = MjpegClient(s.port, rcvbuf=4096)
         slow.next_part()
+        stop = threading.Event()
+
+        def read_slowly():  # one frame every 0.5 s, in its own thread
+            with contextlib.suppress(Exception):
+                while not stop.wait(0.5):
+                    slow.next_part()
+
+        slow_thread = threading.Thread(target=read_slowly, daemon=True)
+        slow_thread.start()
         fast = MjpegClient(s.port)
         t0 = time.monotonic()
         published0 = s.store.published
@@ -401,8 +411,6 @@ def test_slow_client_does_not_stall_a_fast_one():
         while time.monotonic() - t0 < 2.5:
             fast.next_part()
             got += 1
-            if got % 10 == 0:
-                slow.next_part()  # the slow one reads a frame now and then
         published = s.store.published - published0
         assert published >= 15, f"worker too slow for this test ({published} frames)"
         assert got >= 0.8 * published, (got, published)
@@ -411,6 +419,8 @@ def test_slow_client_does_not_stall_a_fast_one():
         slow_c, fast_c = sorted(clients.values(), key=lambda c: c["id"])
         assert slow_c["skipped"] > fast_c["skipped"]
         assert slow_c["sent"] < fast_c["sent"]
+        stop.set()
+        slow_thread.join(10)
         slow.close()
         fast.close()
         wait_until(lambda: len(get_json(s.url + "stats")["clients"]) == 0, 5, what="clients to leave")

@@ -30,6 +30,7 @@ MODES = ("auto", "synth", "blur", "mosaic", "solid")
     help="Access token (also $FACEANON_LIVE_TOKEN); clients pass ?token=T or 'Authorization: Bearer T'.",
 )
 @click.option("--record", type=click.Path(dir_okay=False), default=None, help="Also record the anonymized stream.")
+@click.option("--overwrite", is_flag=True, help="Replace the --record file if it exists.")
 @click.option("--mode", type=click.Choice(MODES), default="auto", show_default=True, help="How faces are replaced.")
 @click.option("--device", default="auto", show_default=True, help="auto, cpu, cuda, cuda:N.")
 @click.option("--threshold", type=float, default=0.5, show_default=True, help="Face detection threshold.")
@@ -45,6 +46,7 @@ def live(
     address: str,
     token: str | None,
     record: str | None,
+    overwrite: bool,
     mode: str,
     device: str,
     threshold: float,
@@ -66,19 +68,26 @@ def live(
     faceanon live rtsp://drone/stream --serve 0.0.0.0:8080 --token s3cret --record patrol.mp4
     faceanon live clip.mp4 --loop --mode blur
     """
-    from faceanon.errors import OutputError
-    from faceanon.live import LiveSession, parse_address
+    from faceanon.errors import InputError, OutputError
+    from faceanon.live import LiveSession, is_live_spec, parse_address
     from faceanon.live.server import is_loopback
-    from faceanon.pipeline import load_anonymizer
 
     host, port = parse_address(address)
-    if record and os.path.exists(source) and os.path.exists(record) and os.path.samefile(source, record):
-        raise OutputError(f"--record {record} would overwrite the source")
+    if not is_live_spec(source) and not os.path.exists(source.removeprefix("file://")):
+        raise InputError(f"input {source}: no such file")  # before the seconds it takes to load models
+    if record:
+        from faceanon.media import check_output
+
+        check_output(record, [source])
+        if os.path.exists(record) and not overwrite:
+            raise OutputError(f"{record} already exists (use --overwrite to replace it)")
     if not is_loopback(host) and not token:
         click.echo(
             f"faceanon: warning: serving on {host} without --token: anyone who can reach this port sees the video",
             err=True,
         )
+    from faceanon.pipeline import load_anonymizer
+
     anonymizer = load_anonymizer(
         mode, device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, seed=seed
     )
@@ -87,21 +96,30 @@ def live(
     )
     # SIGTERM (systemd, docker stop) shuts down as cleanly as Ctrl-C.
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    interrupted = False
     try:
         session.start()
         url = session.url + (f"?token={token}" if token else "")
         click.echo(f"faceanon: live [{anonymizer.mode}] {source} -> {url}  (Ctrl-C to stop)", err=True)
         _watch(session, exit_at_end)
     except KeyboardInterrupt:
-        click.echo("faceanon: stopping", err=True)
+        interrupted = True
+        click.echo("faceanon: stopping (finalizing recording, closing clients)", err=True)
     finally:
-        session.stop()
-        signal.signal(signal.SIGTERM, previous)
+        # A second Ctrl-C must not cut the clean shutdown short (every join in stop() is bounded).
+        sigint = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        try:
+            session.stop()
+        finally:
+            signal.signal(signal.SIGINT, sigint)
+            signal.signal(signal.SIGTERM, previous)
     if session.recorder is not None:
         rec = session.recorder.stats()
         if rec["state"] == "failed":
             raise OutputError(f"recording {record} failed: {rec['error']}")
         click.echo(f"faceanon: recorded {rec['frames']} frames to {record}", err=True)
+    if interrupted:
+        raise KeyboardInterrupt  # user_errors: exit 130, like every other command
 
 
 def _raise_interrupt(signum, frame) -> None:

@@ -305,6 +305,7 @@ class _Handler(BaseHTTPRequestHandler):
                     continue
                 if last:
                     skipped += max(0, frame.seq - last - 1)
+                    live.client_update(cid, sent, skipped)
                 last = frame.seq
                 head = [f"--{BOUNDARY}", "Content-Type: image/jpeg", f"Content-Length: {len(frame.jpeg)}"]
                 head += [f"{k}: {v}" for k, v in _frame_headers(frame).items()]
