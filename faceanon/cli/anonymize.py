@@ -54,10 +54,11 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
     if many and output is not None and Path(output).suffix and not Path(output).is_dir():
         raise ConfigError(f"-o {output}: with several inputs or a folder, -o must be a folder")
     jobs: list[Job] = []
+    made: list[bool] = []  # per job: may check_output create the target's folder?
     for spec, kind in zip(inputs, kinds):
         if kind == "dir":
             root = Path(spec)
-            out_root = Path(output) if output else root.with_name(root.name.rstrip("/") + "_anonymized")
+            out_root = Path(output) if output else media.default_output(root)
             files = media.list_media(root)
             if not files:
                 raise InputError(f"{spec}: folder holds no images or videos")
@@ -65,13 +66,14 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
                 # Don't re-anonymize our own outputs when -o lies inside the input folder.
                 if out_root.resolve() in f.resolve().parents:
                     continue
-                rel = f.relative_to(root)
-                target = media.default_output(out_root / rel, suffix="")
-                jobs.append(Job(str(f), str(target), media.classify(str(f)), str(rel)))
+                target = media.mirrored_output(f, root, out_root)
+                jobs.append(Job(str(f), str(target), media.classify(str(f)), str(f.relative_to(root))))
+                made.append(True)
         elif kind in STREAM_KINDS:
             if output is None:
                 raise ConfigError(f"{spec}: a camera, stream or stdin input needs -o OUT (a file, or - for stdout)")
             jobs.append(Job(spec, output, kind, spec))
+            made.append(False)
         else:
             if not Path(spec).exists():
                 raise InputError(f"{spec}: no such file")
@@ -82,11 +84,12 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
             else:
                 target = output
             jobs.append(Job(spec, target, kind, spec))
+            made.append(many)
     real_inputs = [j.source for j in jobs if j.kind not in STREAM_KINDS]
-    for j in jobs:
+    for j, make_dirs in zip(jobs, made):
         if j.target == "-":
             continue
-        media.check_output(j.target, real_inputs)
+        media.check_output(j.target, real_inputs, make_dirs=make_dirs)
         if Path(j.target).exists() and not overwrite:
             raise OutputError(f"{j.target} already exists (use --overwrite to replace it)")
     return jobs

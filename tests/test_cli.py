@@ -1,0 +1,232 @@
+"""The `faceanon` command end to end on small real clips: outputs, and one clear line (never a
+traceback) plus a non-zero exit for every bad input."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+from skimage import data as skdata
+
+from faceanon import media
+from faceanon.types import StreamInfo
+
+FACEANON = [sys.executable, "-m", "faceanon.cli"]
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def face_frames(n: int, w: int = 320, h: int = 240) -> list[np.ndarray]:
+    """A real face (skimage astronaut, public domain) panning over a textured background."""
+    astro = cv2.resize(skdata.astronaut(), (200, 200), interpolation=cv2.INTER_AREA)
+    bg = cv2.resize(skdata.coffee(), (w + 64, h), interpolation=cv2.INTER_AREA)
+    frames = []
+    for i in range(n):
+        f = bg[:, i * 2 : i * 2 + w].copy()
+        x = 40 + i * 3
+        f[20:220, x : x + 200] = astro[:, : w - x]
+        frames.append(np.ascontiguousarray(f))
+    return frames
+
+
+def face_box(i: int) -> tuple[slice, slice]:
+    """Rows, columns of the astronaut's face (eyes to chin) in frame ``i`` of :func:`face_frames`."""
+    x = 40 + i * 3
+    return slice(50, 85), slice(x + 74, x + 102)
+
+
+def write_clip(path: Path, frames, fps="25/1", audio=False) -> Path:
+    h, w = frames[0].shape[:2]
+    info = StreamInfo(width=w, height=h, fps=25.0, fps_fraction=fps)
+    if audio:
+        # Make a clip with a tone track, then write frames into a copy that keeps its audio.
+        tone = path.with_name("tone.m4a")
+        subprocess.run([media.ffmpeg_exe(), "-v", "error", "-y", "-f", "lavfi", "-i", "sine=frequency=440:duration=2",
+                        "-c:a", "aac", str(tone)], check=True)
+        with media.open_sink(path, info, audio_from=tone) as sink:
+            for f in frames:
+                sink.write(f)
+        tone.unlink()
+    else:
+        with media.open_sink(path, info) as sink:
+            for f in frames:
+                sink.write(f)
+    return path
+
+
+@pytest.fixture(scope="module")
+def clip(tmp_path_factory) -> Path:
+    return write_clip(tmp_path_factory.mktemp("clip") / "walk.mp4", face_frames(12), audio=True)
+
+
+def run_cli(*args, env=None, input=None, timeout=240):
+    e = dict(os.environ)
+    e.update(env or {})
+    return subprocess.run([*FACEANON, *map(str, args)], capture_output=True, env=e, input=input, timeout=timeout)
+
+
+def one_error_line(proc) -> str:
+    err = proc.stderr.decode()
+    assert proc.returncode != 0, err
+    assert "Traceback" not in err, err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1, err
+    assert lines[0].startswith("faceanon: error: "), err
+    return lines[0]
+
+
+def test_video_round_trip_keeps_frames_fps_audio_and_anonymizes(clip, tmp_path):
+    out = tmp_path / "out.mp4"
+    proc = run_cli(clip, "-o", out, "--mode", "blur")
+    assert proc.returncode == 0, proc.stderr.decode()
+    pin, pout = media.probe(clip), media.probe(out)
+    assert pout.n_frames == pin.n_frames == 12
+    assert pout.fps == pin.fps == 25
+    assert abs(pout.duration - pin.duration) < 0.05
+    assert pout.header.audio_codecs
+    with media.open_source(out) as src:
+        frames = list(src)
+    original = face_frames(12)
+    # The face (eyes/nose area of the astronaut) changed a lot; the far corner did not.
+    face_diff = np.abs(frames[5][face_box(5)].astype(int) - original[5][face_box(5)].astype(int)).mean()
+    corner_diff = np.abs(frames[5][:15, -40:].astype(int) - original[5][:15, -40:].astype(int)).mean()
+    assert face_diff > 20 and corner_diff < 6
+    assert not list(tmp_path.glob(".*partial*")), "temporary file left behind"
+
+
+def test_no_audio_flag_drops_audio(clip, tmp_path):
+    out = tmp_path / "mute.mp4"
+    assert run_cli(clip, "-o", out, "--no-audio", "-q").returncode == 0
+    assert not media.probe(out).header.audio_codecs
+
+
+def test_default_output_beside_input(clip, tmp_path):
+    src = tmp_path / "c.mp4"
+    shutil.copy(clip, src)
+    assert run_cli(src, "-q").returncode == 0
+    assert (tmp_path / "c_anonymized.mp4").exists()
+
+
+def test_image_and_folder_tree_mirrored(tmp_path):
+    tree = tmp_path / "in"
+    (tree / "sub").mkdir(parents=True)
+    frame = face_frames(1)[0]
+    cv2.imwrite(str(tree / "a.png"), frame[..., ::-1])
+    cv2.imwrite(str(tree / "sub" / "b.jpg"), frame[..., ::-1])
+    out = tmp_path / "out"
+    proc = run_cli(tree, "-o", out, "-q")
+    assert proc.returncode == 0, proc.stderr.decode()
+    assert (out / "a.png").exists() and (out / "sub" / "b.jpg").exists()
+    anon = cv2.imread(str(out / "a.png"))[..., ::-1]
+    assert np.abs(anon[face_box(0)].astype(int) - frame[face_box(0)].astype(int)).mean() > 20
+
+
+def test_stdin_y4m_to_stdout_y4m(clip):
+    y4m = subprocess.run([media.ffmpeg_exe(), "-v", "error", "-i", str(clip), "-f", "yuv4mpegpipe", "-"],
+                         capture_output=True, check=True).stdout
+    proc = run_cli("-", "-o", "-", "-q", input=y4m)
+    assert proc.returncode == 0, proc.stderr.decode()
+    assert proc.stdout.startswith(b"YUV4MPEG2")
+    assert proc.stdout.count(b"FRAME") == 12
+
+
+def test_missing_input(tmp_path):
+    line = one_error_line(run_cli(tmp_path / "nope.mp4"))
+    assert "nope.mp4" in line
+
+
+def test_corrupt_and_empty_inputs(tmp_path):
+    bad = tmp_path / "bad.mp4"
+    bad.write_bytes(os.urandom(4000))
+    empty = tmp_path / "empty.mp4"
+    empty.write_bytes(b"")
+    for f in (bad, empty):
+        proc = run_cli(f, "-o", tmp_path / "o.mp4")
+        assert f.name in one_error_line(proc)
+        assert proc.returncode == 2
+    assert not (tmp_path / "o.mp4").exists()
+
+
+def test_output_same_as_input_refused(clip, tmp_path):
+    src = tmp_path / "same.mp4"
+    shutil.copy(clip, src)
+    before = src.read_bytes()
+    proc = run_cli(src, "-o", src, "--overwrite")
+    assert "input" in one_error_line(proc)
+    assert src.read_bytes() == before
+
+
+def test_unwritable_output(clip, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    one_error_line(run_cli(clip, "-o", blocker / "out.mp4"))
+    one_error_line(run_cli(clip, "-o", tmp_path / "missing_dir" / "out.mp4"))
+
+
+def test_existing_output_needs_overwrite(clip, tmp_path):
+    out = tmp_path / "exists.mp4"
+    out.write_bytes(b"keep")
+    assert "--overwrite" in one_error_line(run_cli(clip, "-o", out))
+    assert out.read_bytes() == b"keep"
+
+
+def test_unreadable_camera():
+    one_error_line(run_cli("/dev/video9", "-o", "-"))
+
+
+def test_raw_stdin_needs_size(tmp_path):
+    one_error_line(run_cli("-", "-o", "-", "--input-format", "raw", input=b"\0" * 300))
+
+
+def test_synth_without_generator_weights(clip, tmp_path):
+    wdir = tmp_path / "w"
+    wdir.mkdir()
+    shutil.copy(ROOT / "weights" / "centerface.onnx", wdir)
+    manifest = json.loads((ROOT / "weights" / "manifest.json").read_text())
+    manifest["files"] = {"centerface.onnx": manifest["files"]["centerface.onnx"]}
+    (wdir / "manifest.json").write_text(json.dumps(manifest))
+    proc = run_cli(clip, "-o", tmp_path / "s.mp4", "--mode", "synth", env={"FACEANON_WEIGHTS": str(wdir)})
+    line = one_error_line(proc)
+    assert "no generator weights" in line
+
+
+def test_weights_sha256_mismatch(clip, tmp_path):
+    wdir = tmp_path / "w"
+    shutil.copytree(ROOT / "weights", wdir)
+    data = bytearray((wdir / "centerface.onnx").read_bytes())
+    data[5000] ^= 0xFF
+    (wdir / "centerface.onnx").write_bytes(bytes(data))
+    proc = run_cli(clip, "-o", tmp_path / "w.mp4", "--mode", "blur", env={"FACEANON_WEIGHTS": str(wdir)})
+    assert "sha256" in one_error_line(proc)
+    assert proc.returncode == 4
+    assert not (tmp_path / "w.mp4").exists()
+
+
+def test_bad_option_values(clip, tmp_path):
+    one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--threshold", "1.5"))
+    one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mask-scale", "0.5"))
+
+
+def test_ctrl_c_leaves_no_output(tmp_path):
+    long_clip = write_clip(tmp_path / "long.mp4", face_frames(30) * 6)
+    out = tmp_path / "interrupted.mp4"
+    proc = subprocess.Popen([*FACEANON, str(long_clip), "-o", str(out), "--mode", "blur"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 120
+    # Wait until frames are flowing (the temporary output exists), then interrupt.
+    while time.time() < deadline and not list(tmp_path.glob(".*partial*")):
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err.decode()
+    assert "Traceback" not in err.decode()
+    assert not out.exists()
+    assert not list(tmp_path.glob(".*partial*"))
