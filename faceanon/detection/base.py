@@ -1,0 +1,58 @@
+"""The :class:`Detector` protocol and the crop helper every detector wrapper shares."""
+
+from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
+
+import cv2
+import numpy as np
+
+from faceanon.types import Detections, Frame
+
+
+@runtime_checkable
+class Detector(Protocol):
+    """Anything that finds faces in one frame.
+
+    ``detect(frame)``: ``frame`` is an (H, W, 3) uint8 RGB array (never modified); returns
+    :class:`~faceanon.types.Detections` with boxes x1, y1, x2, y2 (exclusive) in that frame's
+    pixels, clipped to the frame, scores in [0, 1], highest-scoring faces not duplicated (NMS done).
+    A detector may also offer ``detect_batch(frames) -> list[Detections]`` for same-size frames.
+    """
+
+    def detect(self, frame: Frame) -> Detections: ...
+
+
+def detect_many(detector: Detector, frames: list[Frame]) -> list[Detections]:
+    """``detector.detect`` on each frame, batched when the detector can and the sizes agree."""
+    batch = getattr(detector, "detect_batch", None)
+    if batch is not None and frames and all(f.shape == frames[0].shape for f in frames):
+        return batch(frames)
+    return [detector.detect(f) for f in frames]
+
+
+def cut(frame: Frame, box, size: tuple[int, int]) -> tuple[Frame, np.ndarray]:
+    """Cut ``box`` out of ``frame`` and resize it to ``size = (width, height)``.
+
+    The box is first rounded outward to whole pixels; parts outside the frame are filled black
+    (as the detector's own input padding). Returns (patch (height, width, 3) uint8, the integer box
+    actually cut, float32 (4,)) so that ``geometry.crop_to_frame(b, cut_box, size)`` maps a box
+    ``b`` found in the patch back to frame pixels exactly.
+    """
+    h, w = frame.shape[:2]
+    b = np.asarray(box, np.float64).reshape(4)
+    x1, y1 = int(np.floor(b[0])), int(np.floor(b[1]))
+    x2, y2 = max(int(np.ceil(b[2])), x1 + 1), max(int(np.ceil(b[3])), y1 + 1)
+    ix1, iy1, ix2, iy2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
+    if ix2 <= ix1 or iy2 <= iy1:
+        region = np.zeros((y2 - y1, x2 - x1, 3), np.uint8)
+    else:
+        region = frame[iy1:iy2, ix1:ix2]
+        if (ix1, iy1, ix2, iy2) != (x1, y1, x2, y2):
+            region = cv2.copyMakeBorder(region, iy1 - y1, y2 - iy2, ix1 - x1, x2 - ix2,
+                                        cv2.BORDER_CONSTANT, value=(0, 0, 0))
+    rw, rh = x2 - x1, y2 - y1
+    if (rw, rh) != tuple(size):
+        interp = cv2.INTER_AREA if rw * rh > size[0] * size[1] else cv2.INTER_LINEAR
+        region = cv2.resize(region, tuple(size), interpolation=interp)
+    return np.ascontiguousarray(region), np.array([x1, y1, x2, y2], np.float32)

@@ -1,0 +1,224 @@
+"""CenterFace (the ONNX export shipped by deface, MIT) behind the :class:`Detector` protocol.
+
+Model I/O (facts of the export): input ``input.1`` float32 NCHW **RGB** in 0..255 (no mean/std),
+height and width multiples of 32. Four outputs at stride 4, each (1, C, H/4, W/4):
+
+- ``537`` heatmap (C=1): face-centre score in [0, 1];
+- ``538`` scale (C=2): log(box height / 4), log(box width / 4);
+- ``539`` offset (C=2): sub-cell centre offset (y, x) in cells;
+- ``540`` landmarks (C=10): for point j, channel 2j is y and 2j+1 is x, as a fraction of the box
+  height / width from the box's top-left corner.
+
+Two backends run the same file: ``cv2.dnn`` (no extra dependency) and onnxruntime (faster, see
+``benchmarks/bench_detector.py``). Both are built from a file path that the caller has verified
+(``faceanon.weights.resolve``); constructing a backend reads the file but never picks a device on its
+own (the factory passes one).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Protocol
+
+import cv2
+import numpy as np
+
+from faceanon import geometry
+from faceanon.errors import DeviceError, WeightsError
+from faceanon.types import Detections, Frame, check_frame
+
+INPUT_NAME = "input.1"
+OUTPUT_NAMES = ("537", "538", "539", "540")
+STRIDE = 4
+ALIGN = 32
+
+
+class CenterFaceNet(Protocol):
+    """A runnable CenterFace network: ``run(blob) -> (heatmap, scale, offset, landmarks)``.
+
+    ``blob`` is (1, 3, H, W) float32 RGB 0..255 with H, W multiples of 32; outputs as described in
+    the module docstring. ``name`` says which backend/provider runs it (for logs and benchmarks).
+    """
+
+    name: str
+
+    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]: ...
+
+
+class OpenCVNet:
+    """CenterFace through ``cv2.dnn.readNetFromONNX`` (CPU; accepts any input size as exported)."""
+
+    def __init__(self, path: Path, *, threads: int | None = None) -> None:
+        try:
+            self._net = cv2.dnn.readNetFromONNX(str(path))
+        except cv2.error as e:
+            raise WeightsError(f"OpenCV cannot read the detector {path}: {str(e).strip().splitlines()[-1]}") from None
+        if threads is not None:
+            cv2.setNumThreads(threads)
+        self.name = "opencv"
+
+    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        self._net.setInput(blob, INPUT_NAME)
+        outs = self._net.forward(list(OUTPUT_NAMES))
+        return tuple(np.asarray(o) for o in outs)  # type: ignore[return-value]
+
+
+def dynamic_model_bytes(path: Path) -> bytes:
+    """The ONNX file's bytes with input/output height and width made symbolic (any size runs).
+
+    The export declares ``[10, 3, 32, 32]``; onnxruntime would reject every other size. See
+    :mod:`faceanon.detection.onnx_shapes` for how the protobuf is rewritten.
+    """
+    from faceanon.detection.onnx_shapes import OnnxFormatError, set_dims
+
+    dims = {INPUT_NAME: ["N", 3, "H", "W"]}
+    for name, c in zip(OUTPUT_NAMES, (1, 2, 2, 10), strict=True):
+        dims[name] = ["N", c, "h", "w"]
+    try:
+        return set_dims(Path(path).read_bytes(), dims)
+    except OnnxFormatError as e:
+        raise WeightsError(f"detector {path} is not the expected CenterFace ONNX export: {e}") from None
+
+
+class OrtNet:
+    """CenterFace through onnxruntime with dynamic input size.
+
+    ``device``: "cpu" asks for CPUExecutionProvider only (onnxruntime >= 1.32 would otherwise try
+    the Azure provider first); "cuda" puts CUDAExecutionProvider first and raises
+    :class:`DeviceError` when the installed onnxruntime has no CUDA provider.
+    """
+
+    def __init__(self, path: Path, *, device: str = "cpu", threads: int | None = None) -> None:
+        import onnxruntime as ort
+
+        available = ort.get_available_providers()
+        if device == "cuda":
+            if "CUDAExecutionProvider" not in available:
+                raise DeviceError("the installed onnxruntime has no CUDA provider (install onnxruntime-gpu)")
+            providers = ["CUDAExecutionProvider", "CPUExecutionProvider"]
+        elif device == "cpu":
+            providers = ["CPUExecutionProvider"]
+        else:
+            raise DeviceError(f"unknown detector device {device!r} (cpu or cuda)")
+        opts = ort.SessionOptions()
+        opts.log_severity_level = 3  # the export's benign warnings are not the user's business
+        if threads is not None:
+            opts.intra_op_num_threads = threads
+        try:
+            self._sess = ort.InferenceSession(dynamic_model_bytes(path), opts, providers=providers)
+        except WeightsError:
+            raise
+        except Exception as e:  # onnxruntime raises its own Fail/InvalidGraph types
+            raise WeightsError(f"onnxruntime cannot load the detector {path}: {type(e).__name__}: {e}") from None
+        self.providers = self._sess.get_providers()
+        self.name = "onnxruntime:" + self.providers[0].replace("ExecutionProvider", "").lower()
+
+    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        return tuple(self._sess.run(list(OUTPUT_NAMES), {INPUT_NAME: blob}))  # type: ignore[return-value]
+
+
+def decode(
+    heatmap: np.ndarray, scale: np.ndarray, offset: np.ndarray, landmarks: np.ndarray, threshold: float,
+    index: int = 0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Network outputs of batch item ``index`` -> (boxes (N,4), scores (N,), landmarks (N,5,2)), input px.
+
+    Every heatmap cell above ``threshold`` gives one candidate box (no NMS here); boxes are not
+    clipped. Vectorized over cells.
+    """
+    i = index
+    hm = heatmap[i, 0]
+    ys, xs = np.nonzero(hm > threshold)
+    scores = hm[ys, xs].astype(np.float32)
+    h = np.exp(scale[i, 0, ys, xs]) * STRIDE
+    w = np.exp(scale[i, 1, ys, xs]) * STRIDE
+    cy = (ys + offset[i, 0, ys, xs] + 0.5) * STRIDE
+    cx = (xs + offset[i, 1, ys, xs] + 0.5) * STRIDE
+    x1, y1 = cx - w / 2, cy - h / 2
+    boxes = np.stack([x1, y1, x1 + w, y1 + h], axis=1).astype(np.float32)
+    lm = landmarks[i][:, ys, xs].reshape(5, 2, -1)  # (point, (y, x), N)
+    lms = np.stack([lm[:, 1] * w + x1, lm[:, 0] * h + y1], axis=-1)  # (point, N, 2)
+    return boxes, scores, np.ascontiguousarray(lms.transpose(1, 0, 2), dtype=np.float32)
+
+
+def to_blob(images: list[np.ndarray]) -> np.ndarray:
+    """Same-size (H, W, 3) uint8 RGB images -> (N, 3, H', W') float32, H', W' the next multiples of 32.
+
+    The padding (bottom and right) is black; it shifts no coordinate, unlike a resize to the
+    aligned size, which would stretch the face.
+    """
+    h, w = images[0].shape[:2]
+    hp, wp = -(-h // ALIGN) * ALIGN, -(-w // ALIGN) * ALIGN
+    blob = np.zeros((len(images), 3, hp, wp), np.float32)
+    for i, image in enumerate(images):
+        blob[i, :, :h, :w] = image.transpose(2, 0, 1)
+    return blob
+
+
+def resize(image: np.ndarray, width: int, height: int) -> np.ndarray:
+    """Resize with area averaging when shrinking (no aliasing of small faces), bilinear otherwise."""
+    if (width, height) == (image.shape[1], image.shape[0]):
+        return image
+    shrink = width * height < image.shape[0] * image.shape[1]
+    return cv2.resize(image, (width, height), interpolation=cv2.INTER_AREA if shrink else cv2.INTER_LINEAR)
+
+
+def empty() -> Detections:
+    """No faces, with an empty landmark array (so concatenation keeps landmarks)."""
+    return Detections(np.zeros((0, 4), np.float32), np.zeros((0,), np.float32), np.zeros((0, 5, 2), np.float32))
+
+
+class CenterFaceDetector:
+    """CenterFace on one frame: ``detect(frame) -> Detections`` in frame pixels.
+
+    ``net``: a ready :class:`CenterFaceNet` (``OpenCVNet`` or ``OrtNet``). ``threshold``: minimum
+    heatmap score in [0, 1]. ``nms_iou``: IoU above which candidate boxes of one face are merged.
+    ``input_max``: when set, frames whose longer side exceeds it are downscaled to it before the
+    network runs (boxes are mapped back); None runs at native resolution. Boxes are clipped to the
+    frame.
+    """
+
+    def __init__(self, net: CenterFaceNet, *, threshold: float = 0.5, nms_iou: float = 0.4,
+                 input_max: int | None = None) -> None:
+        if not 0.0 <= threshold <= 1.0:
+            raise ValueError(f"threshold must be in [0, 1], got {threshold}")
+        if input_max is not None and input_max < ALIGN:
+            raise ValueError(f"input_max must be >= {ALIGN}, got {input_max}")
+        self.net = net
+        self.threshold = float(threshold)
+        self.nms_iou = float(nms_iou)
+        self.input_max = input_max
+
+    @property
+    def name(self) -> str:
+        return f"centerface[{self.net.name}]"
+
+    def detect(self, frame: Frame) -> Detections:
+        return self.detect_batch([frame])[0]
+
+    def detect_batch(self, frames: list[Frame]) -> list[Detections]:
+        """:meth:`detect` for several frames of one size in one network run (crops, tiles)."""
+        if not frames:
+            return []
+        for f in frames:
+            check_frame(f)
+        fh, fw = frames[0].shape[:2]
+        if any(f.shape[:2] != (fh, fw) for f in frames):
+            raise ValueError("detect_batch needs frames of one size")
+        s = 1.0
+        if self.input_max is not None and max(fh, fw) > self.input_max:
+            s = self.input_max / max(fh, fw)
+        iw, ih = max(1, round(fw * s)), max(1, round(fh * s))
+        outs = self.net.run(to_blob([resize(f, iw, ih) for f in frames]))
+        return [self._finish(outs, i, fw / iw, fh / ih, fw, fh) for i in range(len(frames))]
+
+    def _finish(self, outs, index: int, sx: float, sy: float, fw: int, fh: int) -> Detections:
+        boxes, scores, lms = decode(*outs, threshold=self.threshold, index=index)
+        if len(boxes) == 0:
+            return empty()
+        keep = geometry.nms(boxes, scores, self.nms_iou)
+        boxes, scores, lms = boxes[keep], scores[keep], lms[keep]
+        boxes = geometry.clip(boxes * np.array([sx, sy, sx, sy], np.float32), fw, fh)
+        lms = lms * np.array([sx, sy], np.float32)
+        ok = (boxes[:, 2] > boxes[:, 0]) & (boxes[:, 3] > boxes[:, 1])
+        return Detections(boxes[ok], scores[ok], lms[ok])

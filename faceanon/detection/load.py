@@ -1,0 +1,84 @@
+"""The one factory that turns a :class:`~faceanon.config.DetectionConfig` into a ready detector."""
+
+from __future__ import annotations
+
+import importlib.util
+
+from faceanon import weights
+from faceanon.config import DetectionConfig
+from faceanon.detection.base import Detector
+from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OrtNet
+from faceanon.detection.tiled import TiledDetector
+from faceanon.errors import ConfigError, DeviceError
+
+WEIGHTS = "centerface.onnx"
+BACKENDS = ("auto", "opencv", "onnxruntime")
+CANDIDATE_THRESHOLD = 0.02
+"""Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
+1080p most 16-20 px faces score 0.05-0.5, and the background gives almost no candidates that low."""
+
+# What "auto" picks on the CPU, from benchmarks/bench_detector.py (2 cores, 640x360 .. 1920x1080).
+AUTO_CPU_BACKEND = "onnxruntime"
+
+
+def onnxruntime_available() -> bool:
+    return importlib.util.find_spec("onnxruntime") is not None
+
+
+def _cuda_provider() -> bool:
+    if not onnxruntime_available():
+        return False
+    import onnxruntime as ort
+
+    return "CUDAExecutionProvider" in ort.get_available_providers()
+
+
+def load_detector(config: DetectionConfig, backend: str = "auto", device: str = "cpu",
+                  threads: int | None = None) -> Detector:
+    """Build the configured face detector (CenterFace from ``weights/centerface.onnx``, sha256-checked).
+
+    ``backend``: "opencv" (cv2.dnn, CPU, no extra dependency), "onnxruntime" (needs the ``fast``
+    extra) or "auto" (onnxruntime when installed and measured faster, else opencv).
+    ``device``: "cpu", "cuda" or "auto". With "cuda"/"auto" the onnxruntime CUDA provider is used
+    when the installed onnxruntime has it; "auto" otherwise runs on the CPU, "cuda" with an explicit
+    ``backend="onnxruntime"`` raises :class:`DeviceError`, and "cuda" with backend "auto" falls back
+    to the CPU (the detector is small; ``detector.name`` says where it runs). ``threads``: CPU
+    threads for the backend (None = its default).
+
+    Returns a :class:`TiledDetector` (detect-size, small-face recheck and tiles per ``config``) or,
+    with ``config.tile == "off"``, a plain :class:`CenterFaceDetector`.
+    Raises :class:`~faceanon.errors.WeightsError` for a missing or corrupt weight file,
+    :class:`~faceanon.errors.ConfigError` for an unknown or unavailable backend.
+    """
+    if backend not in BACKENDS:
+        raise ConfigError(f"unknown detector backend {backend!r} (choose from {', '.join(BACKENDS)})")
+    if device not in ("cpu", "cuda", "auto"):
+        raise DeviceError(f"unknown device {device!r} (cpu, cuda or auto)")
+    if not 0.0 <= config.threshold <= 1.0:
+        raise ConfigError(f"detection threshold must be in [0, 1], got {config.threshold}")
+    if config.detect_size is not None and config.detect_size < 32:
+        raise ConfigError(f"detect size must be at least 32 pixels, got {config.detect_size}")
+    if config.tile not in ("auto", "on", "off"):
+        raise ConfigError(f"tile must be auto, on or off, got {config.tile!r}")
+    path = weights.resolve(WEIGHTS)
+
+    if backend == "onnxruntime" and not onnxruntime_available():
+        raise ConfigError("detector backend onnxruntime is not installed (pip install 'faceanon[fast]')")
+    want_cuda = device in ("cuda", "auto") and _cuda_provider()
+    if backend == "onnxruntime" and device == "cuda" and not want_cuda:
+        raise DeviceError("--device cuda: the installed onnxruntime has no CUDA provider (install onnxruntime-gpu)")
+    if backend == "auto":
+        backend = "onnxruntime" if want_cuda or (onnxruntime_available() and AUTO_CPU_BACKEND == "onnxruntime") \
+            else "opencv"
+    if backend == "onnxruntime":
+        net = OrtNet(path, device="cuda" if want_cuda else "cpu", threads=threads)
+    else:
+        net = OpenCVNet(path, threads=threads)
+
+    if config.tile == "off":
+        return CenterFaceDetector(net, threshold=config.threshold, nms_iou=config.nms_iou,
+                                  input_max=config.detect_size)
+    inner = CenterFaceDetector(net, threshold=min(config.threshold, CANDIDATE_THRESHOLD), nms_iou=config.nms_iou)
+    return TiledDetector(inner, threshold=config.threshold, nms_iou=config.nms_iou,
+                         detect_size=config.detect_size, tile=config.tile, tile_size=config.tile_size,
+                         tile_overlap=config.tile_overlap)
