@@ -181,24 +181,28 @@ _NOISE_PREFIXES = ("frame=", "size=", "video:", "Press [q]", "Stream mapping", "
 _ERROR_WORDS = ("error", "invalid", "no such", "permission", "denied", "no space", "not found", "unable",
                 "could not", "cannot", "failed", "unknown", "not supported", "incorrect", "does not",
                 "timed out", "refused", "broken pipe", "matches no streams", "unrecognized")
-_ADDR_RE = re.compile(r"^\[[^\]]*@ 0x[0-9a-f]+\]\s*")
+_ADDR_RE = re.compile(r"^(\[[^\]]*@ 0x[0-9a-f]+\]\s*)+")
+# ffmpeg's follow-up lines that repeat that something failed without saying what.
+_GENERIC = ("error opening input", "error opening output", "conversion failed", "error while opening encoder",
+            "nothing was written", "error closing", "error parsing options", "task finished with error",
+            "terminating thread with return code", "error sending frames to consumers", "could not open encoder",
+            "error selecting an encoder", "error while filtering", "error while decoding", "exiting normally",
+            "to ignore this, add a trailing", "failed to set value")
 
 
 def meaningful_error(lines: list[str] | collections.deque) -> str:
     """The line of ffmpeg's stderr most worth showing a user, without ``[mov @ 0x..]`` prefixes.
 
-    Prefers the *first* of the trailing error lines that says what failed (ffmpeg ends with
-    generic lines such as "Error opening input files: ..." after the specific one), else the last
-    non-progress line.
+    Among the last dozen error lines, the first that is not one of ffmpeg's generic follow-ups
+    ("Error opening input files: ...", "Task finished with error code ...") - that is the line that
+    says what failed; else the last error line; else the last non-progress line.
     """
     cleaned = [_ADDR_RE.sub("", ln).strip() for ln in lines]
     cleaned = [ln for ln in cleaned if ln and not ln.startswith(_NOISE_PREFIXES)]
     errs = [ln for ln in cleaned if any(w in ln.lower() for w in _ERROR_WORDS)]
     if errs:
-        generic = ("error opening input", "error opening output", "conversion failed", "error while",
-                   "nothing was written", "error closing", "error parsing options")
-        specific = [ln for ln in errs[-6:] if not ln.lower().startswith(generic)]
-        return specific[-1] if specific else errs[-1]
+        specific = [ln for ln in errs[-12:] if not ln.lower().startswith(_GENERIC)]
+        return specific[0] if specific else errs[-1]
     return cleaned[-1] if cleaned else "ffmpeg failed without a message"
 
 
@@ -404,7 +408,9 @@ def _probe_error(proc: FfmpegProcess) -> str:
     everything = "\n".join(proc.tail).lower()
     if "matches no streams" in everything or "does not contain any stream" in everything:
         return "no video stream"
-    if "invalid data found" in low or "moov atom not found" in low:
+    if "permission denied" in low or "no such file" in low:
+        return msg
+    if "invalid data found" in low or "moov atom not found" in low or "error opening input" in everything:
         return f"not a video ffmpeg can read ({msg})"
     return msg
 
