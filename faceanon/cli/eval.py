@@ -72,8 +72,8 @@ def _summary_lines(rep: dict, json_path: Path, md_path: Path) -> list[str]:
         sp, dp = crit["same_person"]["mean"], crit["different_people"]["mean"]
         lines.append("criterion: same person " + ("n/a" if sp is None else f"{sp:.3f}")
                      + ", different people " + ("n/a" if dp is None else f"{dp:.3f}"))
-    lines.append(f"ORB keypoints matched: outside faces {pct(s['orb_outside_matched'])}, "
-                 f"inside {pct(s['orb_inside_matched'])}")
+    lines.append(f"ORB keypoints matched: outside faces {pct(s['orb_outside_matched'])} "
+                 f"(beyond patch reach {pct(s.get('orb_outside_far_matched'))}), inside {pct(s['orb_inside_matched'])}")
     if s["background"]:
         lines.append(f"pixels outside face regions: {s['background']}")
     if rep.get("vo"):

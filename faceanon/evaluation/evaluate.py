@@ -52,7 +52,8 @@ DEFINITIONS = {
                     "square of each original face box grown by region_scale",
     "orb_matched": "an original ORB keypoint (ORB-SLAM2 settings: 2000 features, scale 1.2, 8 levels, "
                    "whole frame) with an anonymized-frame keypoint within 3 px whose descriptor is "
-                   "within 50 bits (ORB-SLAM2 TH_LOW)",
+                   "within 50 bits (ORB-SLAM2 TH_LOW); outside_far = outside keypoints whose 31x31 "
+                   "descriptor patch (scaled to their pyramid level) cannot reach a face region",
     "background_exact": "share of pixels outside the face regions where any channel differs at all, "
                         "and the largest absolute difference (0..255)",
     "background_beyond_noise": "share of pixels outside the face regions differing by more than the "
@@ -381,7 +382,7 @@ class ItemEvaluator:
 
         # ORB inside / outside.
         orb = perception.orb_compare(original, anonymized, mask, features=(fo, fa))
-        for region in ("inside", "outside"):
+        for region in ("inside", "outside", "outside_far"):
             acc = self.stats.orb.setdefault(region, {"keypoints_original": 0, "keypoints_anonymized": 0,
                                                      "matched": 0, "hamming_sum": 0.0})
             r = orb[region]
@@ -389,7 +390,7 @@ class ItemEvaluator:
             acc["keypoints_anonymized"] += r["keypoints_anonymized"]
             acc["matched"] += r["matched"]
             acc["hamming_sum"] += (r["mean_hamming"] or 0.0) * r["matched"]
-        rec["orb"] = {r: orb[r]["matched_fraction"] for r in ("inside", "outside")}
+        rec["orb"] = {r: orb[r]["matched_fraction"] for r in ("inside", "outside", "outside_far")}
 
         # Pixels outside the face regions.
         px = perception.pixel_change(original, anonymized, ~mask, tolerance=opt.noise_tolerance,
@@ -769,6 +770,7 @@ def build_report(evaluators: list[ItemEvaluator], options: EvalOptions, *, meta:
             "mean_distance": ident["original_vs_anonymized"]["mean"],
             "orb_outside_matched": (orb.get("outside") or {}).get("matched_fraction"),
             "orb_inside_matched": (orb.get("inside") or {}).get("matched_fraction"),
+            "orb_outside_far_matched": (orb.get("outside_far") or {}).get("matched_fraction"),
             "background": None if background is None else background["verdict"],
         },
         "identity": ident,

@@ -148,7 +148,9 @@ def orb_compare(original: np.ndarray, anonymized: np.ndarray, mask: np.ndarray, 
     """ORB keypoints of ``original`` and ``anonymized`` inside / outside ``mask`` and how many of
     the original's keypoints are still matched (see :func:`local_matches`).
 
-    Returns ``{"inside": {...}, "outside": {...}, "global": {...}}`` where each region has
+    Returns ``{"inside": {...}, "outside": {...}, "outside_far": {...}, "global": {...}}`` where
+    ``outside_far`` are the outside keypoints whose descriptor patch cannot reach into the mask
+    (at their pyramid level): with the background kept, all of those must match. Each region has
     ``keypoints_original``, ``keypoints_anonymized``, ``matched``, ``matched_fraction`` (None when
     the original has no keypoint there) and ``mean_hamming`` of the matched ones.
     """
@@ -163,8 +165,9 @@ def orb_compare(original: np.ndarray, anonymized: np.ndarray, mask: np.ndarray, 
         return mask[y, x]
 
     in_o, in_a = inside(fo), inside(fa)
+    far_o, far_a = _beyond_reach(fo, mask), _beyond_reach(fa, mask)
     out = {}
-    for name, sel_o, sel_a in (("inside", in_o, in_a), ("outside", ~in_o, ~in_a)):
+    for name, sel_o, sel_a in (("inside", in_o, in_a), ("outside", ~in_o, ~in_a), ("outside_far", far_o, far_a)):
         n = int(sel_o.sum())
         k = int((matched & sel_o).sum())
         d = best[matched & sel_o]
@@ -179,6 +182,22 @@ def orb_compare(original: np.ndarray, anonymized: np.ndarray, mask: np.ndarray, 
     out["global"] = {"bf_crosscheck_matches": n_m, "consistent": n_ok,
                      "consistent_fraction": (n_ok / len(fo)) if len(fo) else None}
     return out
+
+
+# Half-diagonal of ORB's 31x31 descriptor patch at pyramid level 0 (the patch is rotated).
+PATCH_REACH = 31 / 2 * np.sqrt(2)
+
+
+def _beyond_reach(f: OrbFeatures, mask: np.ndarray) -> np.ndarray:
+    """Keypoints whose descriptor patch (at their pyramid level) lies wholly outside ``mask``."""
+    if len(f) == 0:
+        return np.zeros(0, bool)
+    if not mask.any():
+        return np.ones(len(f), bool)
+    dist = cv2.distanceTransform((~mask).astype(np.uint8), cv2.DIST_L2, 3)
+    x = np.clip(f.xy[:, 0].astype(int), 0, mask.shape[1] - 1)
+    y = np.clip(f.xy[:, 1].astype(int), 0, mask.shape[0] - 1)
+    return dist[y, x] > PATCH_REACH * ORB_SCALE ** f.octave.astype(np.float64) + 2
 
 
 def _max_channel_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -286,14 +305,16 @@ def relative_pose(a: OrbFeatures, b: OrbFeatures, K: np.ndarray, *, min_matches:
 
 
 def rotation_angle_deg(R: np.ndarray) -> float:
-    """Angle of a rotation matrix in degrees."""
+    """Angle of a rotation matrix in degrees (atan2 form: exact near 0, unlike arccos)."""
     c = (np.trace(R) - 1.0) / 2.0
-    return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2.0
+    return float(np.degrees(np.arctan2(np.linalg.norm(w), c)))
 
 
 def angle_between_deg(u: np.ndarray, v: np.ndarray) -> float:
-    cu = np.dot(u, v) / max(np.linalg.norm(u) * np.linalg.norm(v), 1e-12)
-    return float(np.degrees(np.arccos(np.clip(cu, -1.0, 1.0))))
+    """Angle between two vectors in degrees (atan2 form)."""
+    u, v = np.asarray(u, np.float64), np.asarray(v, np.float64)
+    return float(np.degrees(np.arctan2(np.linalg.norm(np.cross(u, v)), np.dot(u, v))))
 
 
 @dataclass

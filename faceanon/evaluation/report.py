@@ -92,7 +92,8 @@ def markdown(report: dict, plot_paths: dict[str, dict[str, str]]) -> str:
         L.append(f"- **leaks: {s['leaks']}**" + (" (goal: 0)" if s["leaks"] else " ✓"))
     L.append(f"- re-identified at d < {ident['reid_threshold']}: {_f(s['reid_rate'], 3, pct=True)}; "
              f"mean distance original ↔ anonymized {_f(s['mean_distance'])}")
-    L.append(f"- ORB keypoints still matched: outside faces {_f(s['orb_outside_matched'], 3, pct=True)}, "
+    L.append(f"- ORB keypoints still matched: outside faces {_f(s['orb_outside_matched'], 3, pct=True)} "
+             f"(beyond the descriptor patch's reach {_f(s.get('orb_outside_far_matched'), 3, pct=True)}), "
              f"inside {_f(s['orb_inside_matched'], 3, pct=True)}")
     if s["background"]:
         L.append(f"- pixels outside the face regions: **{s['background']}**")
@@ -134,10 +135,12 @@ def markdown(report: dict, plot_paths: dict[str, dict[str, str]]) -> str:
     if orb:
         L += ["| region | keypoints original | keypoints anonymized | matched | share matched |",
               "|---|---|---|---|---|"]
-        for region in ("outside", "inside"):
+        for region in ("outside", "outside_far", "inside"):
             r = orb.get(region)
+            label = {"outside": "outside faces", "outside_far": "outside, beyond patch reach",
+                     "inside": "inside faces"}[region]
             if r:
-                L.append(f"| {region} faces | {r['keypoints_original']} | {r['keypoints_anonymized']} | "
+                L.append(f"| {label} | {r['keypoints_original']} | {r['keypoints_anonymized']} | "
                          f"{r['matched']} | {_f(r['matched_fraction'], 3, pct=True)} |")
         L += ["", f"Matched: {report['definitions']['orb_matched']}.", ""]
     bg = report["background"]

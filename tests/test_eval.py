@@ -1,0 +1,361 @@
+"""faceanon.evaluation and ``faceanon eval``: each metric gives the known answer where the truth is
+known, on real faces (scikit-image's astronaut; Obama x3 / Biden crops from the face_recognition
+sdist's test images in tests/data/eval/, one folder per person) and small generated clips.
+
+Tests that need dlib (the ``eval`` extra) skip, saying so, when it is not installed.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+import skimage.data
+from click.testing import CliRunner
+
+from faceanon.cli import main
+from faceanon.errors import InputError
+from faceanon.evaluation import evaluate as E
+from faceanon.evaluation import identity, perception, plots, synthetic
+from faceanon.types import Detections
+
+DATA = Path(__file__).parent / "data" / "eval"
+ASTRO_FACE = np.array([182.0, 58.0, 270.0, 178.0], np.float32)  # CenterFace's box on skimage astronaut
+
+needs_dlib = pytest.mark.skipif(
+    not identity.dlib_available(),
+    reason="dlib / face-recognition-models not installed (pip install 'faceanon[eval]')",
+)
+
+
+class FixedDetector:
+    """A detector that 'finds' the given boxes in every frame (the truth, for metric tests)."""
+
+    def __init__(self, boxes):
+        self.boxes = np.asarray(boxes, np.float32).reshape(-1, 4)
+
+    def detect(self, frame):
+        return Detections(self.boxes.copy(), np.ones(len(self.boxes), np.float32))
+
+
+@pytest.fixture(scope="module")
+def astro() -> np.ndarray:
+    return np.ascontiguousarray(skimage.data.astronaut()[:256, 64:320])  # 256x256, face inside
+
+
+def astro_box() -> np.ndarray:
+    return ASTRO_FACE - np.array([64, 0, 64, 0], np.float32)
+
+
+def blur_face(img: np.ndarray, box, scale: float = 1.3) -> np.ndarray:
+    out = img.copy()
+    mask = perception.face_mask(img.shape[:2], [box], scale)
+    heavy = cv2.GaussianBlur(cv2.resize(cv2.resize(img, (16, 16), interpolation=cv2.INTER_AREA),
+                                        img.shape[1::-1]), (0, 0), 6)
+    out[mask] = heavy[mask]
+    return out
+
+
+def paint_background(img: np.ndarray) -> np.ndarray:
+    out = img.copy()
+    out[220:250, 5:45] = (255, 0, 255)
+    return out
+
+
+@pytest.fixture(scope="module")
+def recognizer():
+    if not identity.dlib_available():
+        pytest.skip("dlib / face-recognition-models not installed (pip install 'faceanon[eval]')")
+    return identity.load_recognizer()
+
+
+def run_item(original, anonymized, tmp_path, *, detector=None, recognizer=None, **opts):
+    ev = E.ItemEvaluator(E.Pair(Path("o.png"), Path("a.png"), "x.png"), detector=detector, recognizer=recognizer,
+                         options=E.EvalOptions(vo=False, **opts), out_dir=tmp_path)
+    frames_o = original if isinstance(original, list) else [original]
+    frames_a = anonymized if isinstance(anonymized, list) else [anonymized]
+    for o, a in zip(frames_o, frames_a, strict=True):
+        ev.add(o, a)
+    return ev
+
+
+# ------------------------------------------------------------------------- perception (no dlib)
+
+
+def test_identical_frames_every_keypoint_matched_and_background_identical(astro):
+    mask = perception.face_mask(astro.shape[:2], [astro_box()], 1.3)
+    r = perception.orb_compare(astro, astro.copy(), mask)
+    for region in ("inside", "outside", "outside_far"):
+        assert r[region]["keypoints_original"] > 20
+        assert r[region]["matched_fraction"] == 1.0
+        assert r[region]["mean_hamming"] == 0.0
+    px = perception.pixel_change(astro, astro.copy(), ~mask)
+    assert px["changed_fraction"] == 0.0 and px["max_abs_diff"] == 0 and px["psnr"] is None
+
+
+def test_blurred_face_loses_face_keypoints_only(astro):
+    anon = blur_face(astro, astro_box())
+    mask = perception.face_mask(astro.shape[:2], [astro_box()], 1.3)
+    r = perception.orb_compare(astro, anon, mask)
+    assert r["inside"]["matched_fraction"] < 0.5
+    # Keypoints whose descriptor patch cannot reach the blurred region are all kept; those near
+    # its border see part of the blur (ORB-SLAM2 would lose them too).
+    assert r["outside_far"]["matched_fraction"] >= 0.98
+    assert r["outside"]["matched_fraction"] > r["inside"]["matched_fraction"] + 0.3
+    assert perception.pixel_change(astro, anon, ~mask)["changed_fraction"] == 0.0
+
+
+def test_changed_background_is_reported(astro, tmp_path):
+    anon = paint_background(blur_face(astro, astro_box()))
+    mask = perception.face_mask(astro.shape[:2], [astro_box()], 1.3)
+    px = perception.pixel_change(astro, anon, ~mask)
+    assert px["changed_fraction"] == pytest.approx(30 * 40 / (~mask).sum(), rel=0.05)
+    assert px["max_abs_diff"] > 100 and px["beyond_noise_fraction"] > 0
+    ev = run_item(astro, anon, tmp_path, detector=FixedDetector([astro_box()]))
+    s = ev.summary()
+    assert s["background"]["verdict"] == "changed"
+    assert s["frames"] == 1 and s["faces"] == 1 and s["per_frame"][0]["changed"] == 1
+    rep = E.build_report([ev], ev.opt)
+    assert rep["background"]["items_changed"] == ["x.png"]
+    # Without a change outside the faces the same run says "identical".
+    s2 = run_item(astro, blur_face(astro, astro_box()), tmp_path, detector=FixedDetector([astro_box()])).summary()
+    assert s2["background"]["verdict"] == "identical"
+
+
+def test_codec_noise_is_told_apart_from_edits(astro):
+    mask = perception.face_mask(astro.shape[:2], [astro_box()], 1.3)
+    ok, buf = cv2.imencode(".jpg", astro, [cv2.IMWRITE_JPEG_QUALITY, 90])
+    lossy = cv2.imdecode(buf, cv2.IMREAD_UNCHANGED)
+    # The "anonymized" file went through the same codec as the reference: noise, not an edit.
+    ok, buf2 = cv2.imencode(".jpg", blur_face(astro, astro_box()), [cv2.IMWRITE_JPEG_QUALITY, 90])
+    anon = cv2.imdecode(buf2, cv2.IMREAD_UNCHANGED)
+    px = perception.pixel_change(astro, anon, ~mask, reference=lossy)
+    assert px["changed_fraction"] > 0.1  # exact comparison: lossy coding changed most pixels
+    assert px["tolerance"] > 0
+    assert px["beyond_noise_fraction"] <= 2 * px["reference_beyond_noise_fraction"] + 1e-3
+    edited = paint_background(anon)
+    px2 = perception.pixel_change(astro, edited, ~mask, reference=lossy)
+    assert px2["beyond_noise_fraction"] > 10 * max(px["beyond_noise_fraction"], 1e-4)
+
+
+def test_vo_identical_videos_agree_and_follow_the_true_motion():
+    frames, truth, K, boxes = synthetic.parallax_clip(
+        skimage.data.coffee(), np.dstack([skimage.data.gravel()] * 3), skimage.data.astronaut()[0:300, 100:400],
+        n_frames=7, size=(480, 360), step=0.12, yaw_deg=1.2)
+    vo_a, vo_b = perception.VisualOdometry(K, stride=1), perception.VisualOdometry(K, stride=1)
+    for f in frames:
+        vo_a.add(f)
+        vo_b.add(f.copy())
+    same = perception.compare_trajectories(vo_a.trajectory, vo_b.trajectory)
+    assert same["compared"] == 6 and same["lost_original"] == 0
+    assert same["rotation_error_deg"]["max"] == pytest.approx(0.0, abs=1e-6)
+    assert same["translation_error_deg"]["max"] == pytest.approx(0.0, abs=1e-4)
+    vs_truth = perception.compare_trajectories(truth, vo_a.trajectory)
+    assert vs_truth["rotation_error_deg"]["median"] < 1.0
+    assert vs_truth["translation_error_deg"]["median"] < 10.0
+
+
+def test_rotation_and_angle_helpers():
+    a = np.radians(30)
+    R = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+    assert perception.rotation_angle_deg(R) == pytest.approx(30.0)
+    assert perception.angle_between_deg(np.array([1, 0, 0]), np.array([0, 2, 0])) == pytest.approx(90.0)
+
+
+def test_mask_from_mattes_marks_only_touched_pixels():
+    alpha = np.zeros((10, 10), np.float32)
+    alpha[2:5, 3:6] = 0.5
+    m = perception.mask_from_mattes((20, 20), [((-2, -2, 8, 8), alpha)])
+    assert m.sum() == 3 * 3 and m[0:3, 1:4].all()
+
+
+def test_plots_draw_images():
+    img = plots.line_plot([("a", np.array([0, 1, 2.0])), ("b", np.array([1, np.nan, 0.0]))], title="t")
+    assert img.shape == (300, 900, 3) and img.dtype == np.uint8 and (img != 255).any()
+    t = plots.trajectory_plot([("o", np.zeros((3, 3))), ("a", np.ones((3, 3)))])
+    assert t.shape == (420, 420, 3)
+
+
+# ---------------------------------------------------------------------------- input matching
+
+
+def _touch(p: Path) -> Path:
+    p.parent.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(p), np.zeros((8, 8, 3), np.uint8))
+    return p
+
+
+def test_match_inputs_by_relative_path_and_name(tmp_path):
+    _touch(tmp_path / "o" / "alice" / "a.png")
+    _touch(tmp_path / "o" / "bob" / "b.jpg")
+    _touch(tmp_path / "o" / "c.png")
+    _touch(tmp_path / "a" / "alice" / "a.png")
+    _touch(tmp_path / "a" / "bob" / "b.png")  # other extension
+    _touch(tmp_path / "a" / "c_anonymized.png")  # faceanon's default suffix
+    _touch(tmp_path / "a" / "extra.png")  # ignored
+    pairs = E.match_inputs(tmp_path / "o", tmp_path / "a")
+    assert [(p.name, p.anonymized.relative_to(tmp_path / "a").as_posix(), p.label) for p in pairs] == [
+        ("alice/a.png", "alice/a.png", "alice"), ("bob/b.jpg", "bob/b.png", "bob"), ("c.png", "c_anonymized.png", None)]
+
+
+def test_match_inputs_errors(tmp_path):
+    _touch(tmp_path / "o" / "x.png")
+    _touch(tmp_path / "a" / "y.png")
+    with pytest.raises(InputError, match="no anonymized file for x.png"):
+        E.match_inputs(tmp_path / "o", tmp_path / "a")
+    with pytest.raises(InputError, match="no such file"):
+        E.match_inputs(tmp_path / "missing.mp4", tmp_path / "a")
+    with pytest.raises(InputError, match="is a folder but"):
+        E.match_inputs(tmp_path / "o", tmp_path / "a" / "y.png")
+
+
+# --------------------------------------------------------------------------------------- CLI
+
+
+def _cli(args):
+    return CliRunner().invoke(main, ["eval", *args])
+
+
+def _one_error_line(res, code=None):
+    assert res.exit_code != 0
+    if code is not None:
+        assert res.exit_code == code
+    lines = [ln for ln in res.stderr.splitlines() if ln.strip() and not ln.startswith("faceanon: warning")]
+    assert len(lines) == 1 and lines[0].startswith("faceanon: error: "), res.stderr
+    assert "Traceback" not in res.output
+    return lines[0]
+
+
+def test_cli_errors_are_one_line(tmp_path, astro):
+    a = tmp_path / "a.png"
+    cv2.imwrite(str(a), astro[..., ::-1])
+    assert "no such file" in _one_error_line(_cli([str(tmp_path / "nope.png"), str(a)]), 2)
+    assert "expected ORIGINAL ANONYMIZED" in _one_error_line(_cli([str(a)]), 2)
+    assert "--run takes one INPUT" in _one_error_line(_cli(["--run", str(a), str(a)]), 2)
+    assert "only applies with --run" in _one_error_line(_cli([str(a), str(a), "-o", "x.png"]), 2)
+    # mismatched names between two folders
+    _touch(tmp_path / "o" / "x.png")
+    _touch(tmp_path / "n" / "y.png")
+    assert "no anonymized file for x.png" in _one_error_line(_cli([str(tmp_path / "o"), str(tmp_path / "n")]), 2)
+    # report folder inside the input
+    assert "report folder" in _one_error_line(
+        _cli([str(tmp_path / "o"), str(tmp_path / "o"), "-r", str(tmp_path / "o" / "rep")]), 3)
+    # different sizes
+    small = tmp_path / "small.png"
+    cv2.imwrite(str(small), astro[:100, :100, ::-1])
+    assert "is 256x256 but the anonymized is 100x100" in _one_error_line(
+        _cli([str(a), str(small), "-r", str(tmp_path / "r1"), "-q"]), 2)
+
+
+def _write_clip(path: Path, frames: list[np.ndarray]) -> Path:
+    from faceanon.media import open_sink
+    from faceanon.types import StreamInfo
+
+    h, w = frames[0].shape[:2]
+    with open_sink(path, StreamInfo(width=w, height=h, fps=10.0, fps_fraction="10"), crf=18) as sink:
+        for f in frames:
+            sink.write(f)
+    return path
+
+
+def test_cli_different_frame_counts(tmp_path, astro):
+    small = cv2.resize(astro, (64, 64), interpolation=cv2.INTER_AREA)
+    a = _write_clip(tmp_path / "a.mp4", [small] * 4)
+    b = _write_clip(tmp_path / "b.mp4", [small] * 3)
+    line = _one_error_line(_cli([str(a), str(b), "-r", str(tmp_path / "rep"), "-q", "--no-vo"]), 2)
+    assert "4 frames" in line and "3" in line
+
+
+def test_cli_report_for_a_changed_background(tmp_path, astro):
+    o, a = tmp_path / "o.png", tmp_path / "a.png"
+    cv2.imwrite(str(o), astro[..., ::-1])
+    cv2.imwrite(str(a), paint_background(blur_face(astro, astro_box(), 1.6))[..., ::-1])
+    rep_dir = tmp_path / "rep"
+    res = _cli([str(o), str(a), "-r", str(rep_dir)])
+    assert res.exit_code == 0, res.output
+    assert "pixels outside face regions: changed" in res.stdout
+    rep = json.loads((rep_dir / "report.json").read_text())
+    assert rep["format"] == "faceanon.eval/1"
+    assert rep["summary"]["faces"] == 1 and rep["background"]["verdict"] == "changed"
+    assert rep["definitions"]["distance"].startswith("Euclidean (L2) distance between the 128-d dlib ResNet")
+    md = (rep_dir / "report.md").read_text()
+    assert "## Identity (paper Table 1 in form)" in md and "**changed**" in md
+    crops = rep["items"][0]["crops"]
+    assert crops and all((rep_dir / c["png"]).is_file() for c in crops)
+
+
+# ---------------------------------------------------------------------------- identity (dlib)
+
+
+@needs_dlib
+def test_identity_distance_zero_for_identical_and_separates_people(recognizer):
+    faces = {}
+    for p in sorted(DATA.glob("*/*.jpg")):
+        img = cv2.imread(str(p))[..., ::-1].copy()
+        d = recognizer.detect(img)
+        assert len(d) == 1, p
+        faces[p.stem] = recognizer.embed(img, d.boxes)[0]
+        again = recognizer.embed(img.copy(), d.boxes)[0]
+        assert np.linalg.norm(again - faces[p.stem]) == 0.0
+    dist = identity.distances(np.stack(list(faces.values())), np.stack(list(faces.values())))
+    names = list(faces)
+    same = [dist[i, j] for i in range(4) for j in range(i + 1, 4) if names[i][:5] == names[j][:5]]
+    diff = [dist[i, j] for i in range(4) for j in range(i + 1, 4) if names[i][:5] != names[j][:5]]
+    assert max(same) < identity.REID_THRESHOLD < min(diff)
+    crit = identity.criterion(np.stack(list(faces.values())), [n[:5] for n in names])
+    assert crit["same_person"]["n"] == 3 and crit["different_people"]["n"] == 3
+    assert crit["same_person"]["mean"] < crit["different_people"]["mean"]
+
+
+@needs_dlib
+def test_untouched_face_is_a_leak(astro, recognizer, tmp_path):
+    anon = paint_background(astro)  # "anonymized" by changing only the background
+    ev = run_item(astro, anon, tmp_path, detector=FixedDetector([astro_box()]), recognizer=recognizer)
+    s = ev.summary()
+    assert s["leaks"] == 1 and ev.leaks[0].frame == 0
+    assert set(ev.leaks[0].detectors) == {"pipeline", "dlib_hog"}
+    assert ev.leaks[0].distance == 0.0
+    assert (tmp_path / ev.leaks[0].crop).is_file()
+    assert s["identity"]["reid_rate"] == 1.0
+    assert s["background"]["verdict"] == "changed"
+
+
+@needs_dlib
+def test_blurred_face_is_not_a_leak(astro, recognizer, tmp_path):
+    ev = run_item(astro, blur_face(astro, astro_box()), tmp_path, detector=FixedDetector([astro_box()]),
+                  recognizer=recognizer)
+    s = ev.summary()
+    assert s["faces"] == 1 and s["leaks"] == 0
+    assert s["identity"]["reid_rate"] == 0.0
+    assert s["identity"]["original_vs_anonymized"]["mean"] > identity.REID_THRESHOLD
+
+
+@needs_dlib
+@pytest.mark.slow
+def test_cli_identical_folders_and_run_blur_table1(tmp_path):
+    data = tmp_path / "people"
+    shutil.copytree(DATA, data)
+    rep_dir = tmp_path / "same"
+    res = _cli([str(data), str(data), "-r", str(rep_dir), "-q"])
+    assert res.exit_code == 0, res.output
+    rep = json.loads((rep_dir / "report.json").read_text())
+    assert rep["summary"]["faces"] == 4
+    ident = rep["identity"]
+    assert ident["original_vs_anonymized"]["max"] == 0.0 and ident["reid_rate"] == 1.0
+    assert rep["summary"]["leaks"] == 4  # nothing was anonymized: every face leaks
+    assert rep["orb"]["inside"]["matched_fraction"] == 1.0 and rep["orb"]["outside"]["matched_fraction"] == 1.0
+    assert ident["criterion"]["identities"] == ["biden", "obama"]
+    assert ident["criterion"]["same_person"]["mean"] < 0.6 < ident["criterion"]["different_people"]["mean"]
+
+    rep_dir = tmp_path / "blur"
+    res = _cli(["--run", str(data), "--mode", "blur", "-r", str(rep_dir), "--fail-on-leak"])
+    assert res.exit_code == 0, res.output
+    rep = json.loads((rep_dir / "report.json").read_text())
+    assert rep["summary"]["leaks"] == 0 and rep["identity"]["reid_rate"] == 0.0
+    assert rep["background"]["verdict"] == "identical"
+    assert rep["speed"]["frames"] == 4 and rep["speed"]["replace_ms_per_face"] > 0
+    assert "| mean distance |" in (rep_dir / "report.md").read_text()
