@@ -578,3 +578,50 @@ def test_check_output(tmp_path):
     assert check_output(tmp_path / "o.mp4", ["-", "cam:0", src]) == tmp_path / "o.mp4"
     with pytest.raises(OutputError, match="is the input"):  # open_sink refuses writing onto audio_from
         open_sink(src, _info(), audio_from=src)
+
+
+def test_http_url_source(tiny_clip):
+    """A clip served over HTTP by a local server decodes like the file (the URL code path)."""
+    import functools
+    import http.server
+    import threading
+
+    clip = tiny_clip(frames=5)
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    handler = functools.partial(Quiet, directory=str(clip.parent))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        url = f"http://127.0.0.1:{server.server_address[1]}/{clip.name}"
+        assert classify(url) == "url"
+        info, frames = _read(url)
+    finally:
+        server.shutdown()
+        server.server_close()
+    assert (info.kind, info.width, info.height, info.fps_fraction, len(frames)) == ("stream", 64, 48, "30", 5)
+
+
+def test_encoder_killed_mid_stream_is_output_error(tmp_path, pattern_frames):
+    out = tmp_path / "v.mp4"
+    sink = open_sink(out, _info())
+    frame = pattern_frames(1)[0]
+    sink.write(frame)
+    sink._proc.proc.kill()
+    with pytest.raises(OutputError, match="ffmpeg") as e:
+        for _ in range(200):  # the pipe buffer may take a few frames before the write fails
+            sink.write(frame)
+        sink.close()
+    assert "\n" not in str(e.value) and str(out) in str(e.value)
+    assert not any(tmp_path.iterdir())
+
+
+def test_forced_input_format_for_a_file(tiny_clip, tmp_path):
+    y4m = tmp_path / "clip.bin"
+    y4m.write_bytes(_y4m_bytes(tiny_clip(frames=4)))
+    info, frames = _read(y4m, input_format="y4m")
+    assert (info.width, info.height, info.fps_fraction, len(frames)) == (64, 48, "30", 4)
+    with pytest.raises(ConfigError):
+        open_source(y4m, input_format="raw")

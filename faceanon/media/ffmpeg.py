@@ -28,6 +28,11 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import lru_cache
 
+try:
+    import fcntl
+except ImportError:  # Windows
+    fcntl = None
+
 from faceanon.errors import FaceanonError
 
 
@@ -217,6 +222,17 @@ def _session_kwargs() -> dict:
     return {"start_new_session": True}
 
 
+def _grow_pipe(pipe, size: int = 1 << 20) -> None:
+    # A frame is megabytes; a 1 MiB pipe (Linux's unprivileged maximum) instead of 64 KiB means
+    # far fewer wake-ups per frame. Best effort: other platforms keep their default.
+    if pipe is None or fcntl is None or not hasattr(fcntl, "F_SETPIPE_SZ"):
+        return
+    try:
+        fcntl.fcntl(pipe.fileno(), fcntl.F_SETPIPE_SZ, size)
+    except OSError:
+        pass
+
+
 class FfmpegProcess:
     """One ffmpeg child with its stderr drained by a thread (a full stderr pipe would block it).
 
@@ -232,6 +248,8 @@ class FfmpegProcess:
         self.killed = False
         self.proc = subprocess.Popen(self.args, stdin=stdin, stdout=stdout, stderr=subprocess.PIPE,
                                      **_session_kwargs())
+        for pipe in (self.proc.stdin, self.proc.stdout):
+            _grow_pipe(pipe)
         self._thread = threading.Thread(target=self._drain, name="ffmpeg-stderr", daemon=True)
         self._thread.start()
 

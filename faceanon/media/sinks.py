@@ -180,7 +180,10 @@ class VideoSink(FrameSink):
             self._proc.wait(timeout=10)
         except subprocess.TimeoutExpired:
             pass
+        rc = self._proc.proc.returncode
         err = self._proc.error()
+        if rc is not None and rc < 0 and err == "ffmpeg failed without a message":
+            err = f"ffmpeg was killed by signal {-rc}"
         self.abort()
         raise OutputError(f"output {self.path}: {context}: {err}")
 

@@ -333,7 +333,10 @@ def _read_header_line(stream: BinaryIO, limit: int = 1024) -> bytes:
 
 
 def _open_stdin(stream: BinaryIO | None, size, fps, input_format) -> FrameSource:
-    stream = stream if stream is not None else sys.stdin.buffer
+    if stream is None:
+        if sys.stdin is None or sys.stdin.isatty():
+            raise InputError("input stdin: is a terminal; pipe frames in (y4m, or raw rgb24 with --size/--fps)")
+        stream = sys.stdin.buffer
     fmt = (input_format or "").lower()
     if fmt not in ("", "y4m", "yuv4mpegpipe", "raw", "rawvideo", "rgb24"):
         raise ConfigError(f"stdin format {input_format!r}: use y4m or raw")
@@ -503,6 +506,10 @@ def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: s
 def _open_forced(path: str, input_format: str) -> FrameSource:
     if not Path(path).exists():
         raise InputError(f"input {path}: no such file")
+    fmt = input_format.lower()
+    if fmt in ("raw", "rawvideo", "rgb24"):
+        raise ConfigError(f"input format {input_format!r} applies to stdin ('-'), not to the file {path}")
+    input_format = {"y4m": "yuv4mpegpipe"}.get(fmt, input_format)
     info = _info(source=path, kind="video")
     return FfmpegSource(["-f", input_format, "-i", path], info, name=path, timeout=OPEN_TIMEOUT["video"],
                         from_header=True)
