@@ -23,12 +23,21 @@ class Detector(Protocol):
     def detect(self, frame: Frame) -> Detections: ...
 
 
+BATCH_PIXELS = 1_000_000
+"""At most this many input pixels per batched network run: the network's activations are ~100x the
+input, so a batch of 1080p tiles at once would need gigabytes."""
+
+
 def detect_many(detector: Detector, frames: list[Frame]) -> list[Detections]:
     """``detector.detect`` on each frame, batched when the detector can and the sizes agree."""
     batch = getattr(detector, "detect_batch", None)
-    if batch is not None and frames and all(f.shape == frames[0].shape for f in frames):
-        return batch(frames)
-    return [detector.detect(f) for f in frames]
+    if batch is None or not frames or any(f.shape != frames[0].shape for f in frames):
+        return [detector.detect(f) for f in frames]
+    per_run = max(1, BATCH_PIXELS // (frames[0].shape[0] * frames[0].shape[1]))
+    out: list[Detections] = []
+    for i in range(0, len(frames), per_run):
+        out.extend(batch(frames[i : i + per_run]))
+    return out
 
 
 def cut(frame: Frame, box, size: tuple[int, int]) -> tuple[Frame, np.ndarray]:

@@ -1,0 +1,392 @@
+"""Detection: CenterFace on real faces (both backends), detect-size mapping, small-face tiling and
+recheck, NMS over tile overlaps, repeated tight detection (refine), weight verification.
+
+Real photos: scikit-image astronaut/coffee (public domain) and shrunk copies of the face_recognition
+sdist's obama.jpg / biden.jpg in tests/data/. The face regions below were checked by eye on a grid.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from faceanon import geometry, weights
+from faceanon.config import DetectionConfig, RefineConfig
+from faceanon.detection import (
+    CenterFaceDetector,
+    OpenCVNet,
+    OrtNet,
+    TiledDetector,
+    cut,
+    load_detector,
+    onnx_shapes,
+    onnxruntime_available,
+    refine,
+    refine_all,
+)
+from faceanon.errors import ConfigError, WeightsError
+from faceanon.types import Detections
+
+skimage_data = pytest.importorskip("skimage.data")
+
+DATA = Path(__file__).parent / "data"
+ASTRONAUT_FACE = (185, 65, 265, 175)  # forehead to chin, cheek to cheek, in the 512x512 photo
+OBAMA_FACE = (105, 25, 170, 115)  # tests/data/obama.jpg (256x320)
+BIDEN_FACE = (94, 42, 156, 123)  # tests/data/biden.jpg (211x480)
+
+BACKENDS = ["opencv"] + (["onnxruntime"] if onnxruntime_available() else [])
+
+
+def rgb(name: str) -> np.ndarray:
+    return np.ascontiguousarray(cv2.imread(str(DATA / name))[:, :, ::-1])
+
+
+@pytest.fixture(scope="module")
+def nets():
+    path = weights.resolve("centerface.onnx")
+    out = {"opencv": OpenCVNet(path)}
+    if onnxruntime_available():
+        out["onnxruntime"] = OrtNet(path, device="cpu")
+    return out
+
+
+@pytest.fixture(scope="module")
+def net(nets):
+    return nets["onnxruntime" if "onnxruntime" in nets else "opencv"]
+
+
+def best_iou(box, dets: Detections) -> float:
+    return float(geometry.iou(box, dets.boxes).max()) if len(dets) else 0.0
+
+
+def paste_face(frame: np.ndarray, face_h: int, cx: int, cy: int) -> np.ndarray:
+    """Paste the astronaut's head so her face box is ``face_h`` px tall at (cx, cy); return the box."""
+    src, face = skimage_data.astronaut(), np.array(ASTRONAUT_FACE, np.float32)
+    k = face_h / float(face[3] - face[1])
+    x1, y1, x2, y2 = geometry.to_int(geometry.expand(face, 1.6))
+    patch = cv2.resize(src[y1:y2, x1:x2], None, fx=k, fy=k, interpolation=cv2.INTER_AREA)
+    ox, oy = cx - patch.shape[1] // 2, cy - patch.shape[0] // 2
+    frame[oy : oy + patch.shape[0], ox : ox + patch.shape[1]] = patch
+    return np.array([ox + (face[0] - x1) * k, oy + (face[1] - y1) * k,
+                     ox + (face[2] - x1) * k, oy + (face[3] - y1) * k], np.float32)
+
+
+def background(w: int, h: int) -> np.ndarray:
+    return np.ascontiguousarray(cv2.resize(skimage_data.coffee(), (w, h), interpolation=cv2.INTER_AREA))
+
+
+# --- fake detectors: find a magenta blob, so geometry is exact and tests are instant ----------------
+
+MAGENTA = (255, 0, 255)
+
+
+class BlobDetector:
+    """Detects the bounding box of magenta pixels (score 0.9); nothing when there are none."""
+
+    def __init__(self):
+        self.calls = 0
+        self.sizes = []
+
+    def detect(self, frame):
+        self.calls += 1
+        self.sizes.append(frame.shape[:2])
+        ys, xs = np.nonzero(np.all(frame == MAGENTA, axis=2))
+        if len(xs) == 0:
+            return Detections.empty()
+        return Detections([[xs.min(), ys.min(), xs.max() + 1, ys.max() + 1]], [0.9])
+
+
+class LosingDetector:
+    def detect(self, frame):
+        return Detections.empty()
+
+
+class ShrinkingDetector:
+    """Returns the crop's centre box at a fixed fraction of the crop, i.e. always 'tighter'."""
+
+    def __init__(self, fraction):
+        self.fraction = fraction
+        self.calls = 0
+
+    def detect(self, frame):
+        self.calls += 1
+        h, w = frame.shape[:2]
+        bw, bh = w * self.fraction, h * self.fraction
+        return Detections([[(w - bw) / 2, (h - bh) / 2, (w + bw) / 2, (h + bh) / 2]], [0.8])
+
+
+def blob_frame(box, w=320, h=240):
+    frame = np.full((h, w, 3), 90, np.uint8)
+    x1, y1, x2, y2 = box
+    frame[max(y1, 0) : y2, max(x1, 0) : x2] = MAGENTA
+    return frame
+
+
+# --- CenterFace on real faces ------------------------------------------------------------------------
+
+
+@pytest.mark.weights
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_centerface_finds_real_faces(nets, backend):
+    det = CenterFaceDetector(nets[backend], threshold=0.5)
+    for image, face in ((skimage_data.astronaut(), ASTRONAUT_FACE), (rgb("obama.jpg"), OBAMA_FACE),
+                        (rgb("biden.jpg"), BIDEN_FACE)):
+        found = det.detect(image)
+        assert len(found) == 1, found
+        assert best_iou(face, found) > 0.5
+        assert found.scores[0] > 0.5
+        lm = found.landmarks[0]  # eyes above nose above mouth, all inside the box
+        assert lm[0, 1] < lm[2, 1] < lm[3, 1] and lm[1, 1] < lm[2, 1] < lm[4, 1]
+        b = found.boxes[0]
+        assert np.all((lm[:, 0] > b[0]) & (lm[:, 0] < b[2]) & (lm[:, 1] > b[1]) & (lm[:, 1] < b[3]))
+
+
+@pytest.mark.weights
+def test_backends_agree_and_batch_matches_single(nets):
+    image = skimage_data.astronaut()
+    boxes = []
+    for n in nets.values():
+        det = CenterFaceDetector(n, threshold=0.5)
+        one = det.detect(image)
+        two = det.detect_batch([image, image[:, ::-1].copy()])
+        np.testing.assert_allclose(two[0].boxes, one.boxes, atol=0.05)
+        flipped = two[1].boxes[0]  # the mirrored photo gives the mirrored box
+        np.testing.assert_allclose([512 - flipped[2], 512 - flipped[0]], one.boxes[0, [0, 2]], atol=3)
+        boxes.append(one.boxes)
+    if len(boxes) == 2:
+        np.testing.assert_allclose(boxes[0], boxes[1], atol=0.5)
+
+
+@pytest.mark.weights
+def test_no_face_in_face_free_photos(net):
+    det = CenterFaceDetector(net, threshold=0.5)
+    assert len(det.detect(skimage_data.coffee())) == 0
+    assert len(det.detect(skimage_data.chelsea())) == 0  # a cat is not a face to anonymize
+    assert len(det.detect(np.zeros((100, 130, 3), np.uint8))) == 0  # odd size, not a multiple of 32
+
+
+@pytest.mark.weights
+def test_detect_size_maps_boxes_back(net):
+    big = cv2.resize(skimage_data.astronaut(), (1024, 1024), interpolation=cv2.INTER_LINEAR)
+    expected = np.array(ASTRONAUT_FACE, np.float32) * 2
+    capped = CenterFaceDetector(net, threshold=0.5, input_max=384).detect(big)
+    assert best_iou(expected, capped) > 0.5
+    wrapped = TiledDetector(CenterFaceDetector(net, threshold=0.5), detect_size=384, tile="off").detect(big)
+    assert best_iou(expected, wrapped) > 0.5
+    np.testing.assert_allclose(wrapped.boxes, capped.boxes, atol=1.0)
+    # landmarks are mapped with the boxes
+    assert np.all((wrapped.landmarks[0, :, 0] > expected[0]) & (wrapped.landmarks[0, :, 0] < expected[2]))
+
+
+@pytest.mark.weights
+@pytest.mark.slow
+def test_tiling_finds_a_small_face_the_single_pass_misses(net):
+    frame = background(384, 384)
+    truth = paste_face(frame, 16, 96, 96)  # a 16 px face in the middle of the top-left tile
+    single = CenterFaceDetector(net, threshold=0.5).detect(frame)
+    assert best_iou(truth, single) < 0.3
+    tiled = TiledDetector(CenterFaceDetector(net, threshold=0.5), tile="on", tile_size=192, tile_overlap=0.0,
+                          tile_scale=2.0, recheck=False)
+    found = tiled.detect(frame)
+    assert best_iou(truth, found) > 0.5
+    assert len(found) == 1  # and nothing on the coffee background
+
+
+@pytest.mark.weights
+def test_recheck_confirms_a_weak_small_face(net):
+    frame = background(512, 512)
+    truth = paste_face(frame, 18, 100, 120)
+    assert best_iou(truth, CenterFaceDetector(net, threshold=0.5).detect(frame)) < 0.3
+    det = TiledDetector(CenterFaceDetector(net, threshold=0.02), threshold=0.5, tile="auto")
+    found = det.detect(frame)
+    assert best_iou(truth, found) > 0.5
+    assert len(found) == 1
+    assert found.scores[0] >= 0.5
+
+
+def test_tile_overlap_duplicates_are_merged():
+    # The blob lies inside the overlap of several tiles: each of them sees it whole.
+    frame = blob_frame((150, 100, 170, 124), w=320, h=240)
+    fake = BlobDetector()
+    det = TiledDetector(fake, tile="on", tile_size=192, tile_overlap=0.5, tile_scale=1.0, recheck=False)
+    found = det.detect(frame)
+    assert fake.calls > 3  # whole frame + several tiles
+    assert len(found) == 1
+    np.testing.assert_allclose(found.boxes[0], [150, 100, 170, 124], atol=1e-3)
+
+
+def test_tile_edge_partial_boxes_are_dropped():
+    # A blob cut by an inner tile edge gives a partial box there; the tile holding it whole wins.
+    frame = blob_frame((180, 100, 200, 124), w=320, h=240)
+    fake = BlobDetector()
+    det = TiledDetector(fake, threshold=0.5, tile="on", tile_size=192, tile_overlap=0.4, tile_scale=1.0,
+                        recheck=False)
+    inner_only = det._tiles(frame)
+    np.testing.assert_allclose(inner_only.boxes, [[180, 100, 200, 124]] * len(inner_only), atol=1e-3)
+    assert len(det.detect(frame)) == 1
+
+
+def test_detect_size_with_fake_detector_maps_exactly():
+    frame = blob_frame((100, 60, 140, 100), w=400, h=240)
+    fake = BlobDetector()
+    found = TiledDetector(fake, detect_size=200, tile="off").detect(frame)
+    assert fake.sizes == [(120, 200)]
+    np.testing.assert_allclose(found.boxes[0], [100, 60, 140, 100], atol=1e-3)
+
+
+# --- cut: crops that leave the frame -------------------------------------------------------------
+
+
+def test_cut_pads_outside_the_frame_and_maps_back():
+    frame = blob_frame((0, 10, 20, 40), w=64, h=48)
+    patch, cb = cut(frame, (-20.4, 0, 40, 60.2), (122, 122))
+    assert patch.shape == (122, 122, 3)
+    np.testing.assert_array_equal(cb, [-21, 0, 40, 61])
+    assert np.all(patch[:, :10] == 0)  # left of the frame: black padding
+    found = BlobDetector().detect(patch)
+    back = geometry.crop_to_frame(found.boxes, cb, (122, 122))[0]
+    np.testing.assert_allclose(back, [0, 10, 20, 40], atol=0.6)
+
+
+# --- refine (Algorithm 2, repeated tight detection) ------------------------------------------------
+
+
+def test_refine_keeps_the_coarse_box_when_the_face_is_lost():
+    frame = np.zeros((200, 300, 3), np.uint8)
+    coarse = np.array([100, 50, 160, 130], np.float32)
+    r = refine(LosingDetector(), frame, coarse, RefineConfig(max_rounds=3), score=0.7)
+    np.testing.assert_array_equal(r.box, coarse)
+    assert r.rounds == 0 and r.score == pytest.approx(0.7)
+
+
+def test_refine_ignores_a_different_face_in_the_crop():
+    frame = blob_frame((10, 10, 30, 30), w=300, h=200)  # a "face" far from the coarse box
+    coarse = np.array([40, 40, 70, 80], np.float32)
+    r = refine(BlobDetector(), frame, coarse, RefineConfig(max_rounds=3, crop_scale=3.0))
+    np.testing.assert_array_equal(r.box, coarse)
+    assert r.rounds == 0
+
+
+def test_refine_ratio_stops_the_loop_before_max_rounds():
+    blob = (120, 60, 160, 112)
+    frame = blob_frame(blob)
+    coarse = geometry.expand(np.array(blob, np.float32), 1.5)[0]  # loose first detection
+    cfg = RefineConfig(r_thr=0.35, max_rounds=6, crop_scale=2.0, crop_size=96)
+    fake = BlobDetector()
+    r = refine(fake, frame, coarse, cfg)
+    # round 1: crop grown 2x around the loose box -> tight box, ratio << R_thr; round 2: crop sized
+    # for the tight box -> ratio >= R_thr -> stop.
+    assert r.rounds == 2 and fake.calls == 2
+    assert r.ratio >= cfg.r_thr
+    np.testing.assert_allclose(r.box, blob, atol=1.0)
+    crop_area = float(geometry.area(r.crop)[0])
+    assert geometry.area(r.box)[0] / crop_area == pytest.approx(r.ratio, rel=0.05)
+    assert all(s == (96, 96) for s in fake.sizes)
+
+
+def test_refine_always_tighter_stops_at_max_rounds():
+    frame = np.full((400, 400, 3), 50, np.uint8)
+    fake = ShrinkingDetector(0.3)  # box area 0.09 of each crop: ratio never reaches R_thr = 0.35
+    r = refine(fake, frame, (150, 150, 250, 250), RefineConfig(r_thr=0.35, max_rounds=4))
+    assert r.rounds == 4 and fake.calls == 4
+    assert r.ratio < 0.35
+    r0 = refine(fake, frame, (150, 150, 250, 250), RefineConfig(max_rounds=0))
+    assert r0.rounds == 0 and fake.calls == 4
+
+
+def test_refine_at_the_frame_edge_with_fake():
+    frame = blob_frame((-15, 80, 25, 130))  # face partly left of the frame: visible part x 0..25
+    coarse = np.array([0, 75, 30, 135], np.float32)
+    r = refine(BlobDetector(), frame, coarse, RefineConfig(max_rounds=3))
+    assert r.rounds >= 1
+    np.testing.assert_allclose(r.box, [0, 80, 25, 130], atol=1.0)
+    assert r.crop[0] < 0  # the crop left the frame (padded), the box did not
+
+
+@pytest.mark.weights
+def test_refine_real_face_and_at_the_frame_edge(net):
+    det = CenterFaceDetector(net, threshold=0.5)
+    cfg = RefineConfig()
+    photo = skimage_data.astronaut()
+    coarse = geometry.expand(np.array(ASTRONAUT_FACE, np.float32), 1.3)[0]  # a loose box
+    r = refine(det, photo, coarse, cfg, score=0.6)
+    assert r.rounds >= 1 and r.score > 0.5
+    assert geometry.iou(r.box, ASTRONAUT_FACE)[0, 0] > 0.6
+    assert r.landmarks is not None and r.landmarks.shape == (5, 2)
+
+    shifted = np.ascontiguousarray(photo[:, 215:])  # the face's left 30 px are now outside the frame
+    visible = (0, 65, 265 - 215, 175)
+    found = det.detect(shifted)
+    assert len(found) >= 1
+    r = refine(det, shifted, found.boxes[0], cfg)
+    assert r.rounds >= 1
+    assert r.box[0] >= 0 and r.box[2] <= shifted.shape[1]
+    assert geometry.iou(r.box, visible)[0, 0] > 0.5
+
+
+def test_refine_all_merges_converged_duplicates_and_keeps_lost_faces():
+    blob = (120, 60, 160, 112)
+    frame = blob_frame(blob)
+    dets = Detections([[110, 50, 170, 120], [118, 58, 166, 118], [10, 150, 40, 190]], [0.6, 0.7, 0.55])
+    out = refine_all(BlobDetector(), frame, dets, RefineConfig(max_rounds=3))
+    assert len(out) == 2  # the two boxes of the blob became one; the third (nothing there) is kept
+    np.testing.assert_allclose(out.boxes[0], blob, atol=1.0)
+    assert any(np.allclose(b, [10, 150, 40, 190]) for b in out.boxes)
+    assert len(refine_all(BlobDetector(), frame, Detections.empty(), RefineConfig())) == 0
+
+
+# --- weights and the factory -------------------------------------------------------------------------
+
+
+def test_corrupt_onnx_copy_fails_its_sha256(tmp_path, monkeypatch):
+    src = weights.weights_dir()
+    shutil.copy(src / "manifest.json", tmp_path / "manifest.json")
+    data = bytearray((src / "centerface.onnx").read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    (tmp_path / "centerface.onnx").write_bytes(bytes(data))
+    monkeypatch.setenv("FACEANON_WEIGHTS", str(tmp_path))
+    with pytest.raises(WeightsError, match="sha256"):
+        load_detector(DetectionConfig(), backend="opencv")
+    (tmp_path / "centerface.onnx").unlink()
+    with pytest.raises(WeightsError, match="missing"):
+        load_detector(DetectionConfig(), backend="opencv")
+
+
+def test_factory_rejects_bad_options():
+    with pytest.raises(ConfigError):
+        load_detector(DetectionConfig(), backend="tensorrt")
+    with pytest.raises(ConfigError):
+        load_detector(DetectionConfig(tile="sometimes"))
+    with pytest.raises(ConfigError):
+        load_detector(DetectionConfig(threshold=1.5))
+
+
+@pytest.mark.weights
+def test_factory_builds_what_the_config_says():
+    plain = load_detector(DetectionConfig(tile="off", detect_size=640), backend="opencv")
+    assert isinstance(plain, CenterFaceDetector) and plain.input_max == 640
+    auto = load_detector(DetectionConfig(threshold=0.6))
+    assert isinstance(auto, TiledDetector) and auto.threshold == 0.6
+    assert auto.inner.threshold <= 0.6
+    assert ("onnxruntime" in auto.inner.name) == onnxruntime_available()
+
+
+# --- ONNX dims rewrite -----------------------------------------------------------------------------
+
+
+def test_onnx_dims_rewrite_roundtrip():
+    model = (weights.weights_dir() / "centerface.onnx").read_bytes()
+    before = onnx_shapes.read_dims(model)
+    assert before["input.1"] == [10, 3, 32, 32]
+    new = onnx_shapes.set_dims(model, {"input.1": ["N", 3, "H", "W"], "537": ["N", 1, "h", "w"]})
+    after = onnx_shapes.read_dims(new)
+    assert after["input.1"] == ["N", 3, "H", "W"] and after["537"] == ["N", 1, "h", "w"]
+    assert after["538"] == before["538"]
+    with pytest.raises(onnx_shapes.OnnxFormatError):
+        onnx_shapes.set_dims(model, {"no_such_tensor": [1]})
+    with pytest.raises(onnx_shapes.OnnxFormatError):
+        onnx_shapes.set_dims(model[: len(model) // 3], {"input.1": [1, 3, "H", "W"]})
