@@ -95,7 +95,8 @@ class StreamClient(threading.Thread):
     def run(self) -> None:
         conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
         conn.request("GET", "/stream.mjpg")
-        fp = conn.getresponse().fp
+        resp = conn.getresponse()  # keep it referenced: it owns the socket ("Connection: close")
+        fp = resp.fp
         try:
             while not self.stop.is_set():
                 line = fp.readline()
@@ -116,6 +117,7 @@ class StreamClient(threading.Thread):
         except OSError:
             return
         finally:
+            resp.close()
             conn.close()
 
 
@@ -138,11 +140,12 @@ def offline_fps(anonymizer, clip: Path, n: int) -> tuple[float, float]:
     return len(frames) / dt, 1000 * dt / len(frames)
 
 
-def bench_mode(mode: str, clip: Path, duration: float, rss_every: float, device: str, baseline_n: int) -> dict:
+def bench_mode(mode: str, clip: Path, duration: float, rss_every: float, device: str, baseline_n: int,
+               **anon_kw) -> dict:
     from faceanon.live import LiveSession
     from faceanon.pipeline import load_anonymizer
 
-    anonymizer = load_anonymizer(mode, device=device)
+    anonymizer = load_anonymizer(mode, device=device, **anon_kw)
     off_fps, off_ms = offline_fps(anonymizer, clip, baseline_n)
     rss = []
     session = LiveSession(str(clip), anonymizer, port=0, loop=True)
@@ -198,6 +201,8 @@ def main() -> None:
     ap.add_argument("--rss-every", type=float, default=10.0)
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--baseline-frames", type=int, default=20)
+    ap.add_argument("--tile", default="auto", choices=("auto", "on", "off"))
+    ap.add_argument("--detect-size", type=int, default=None)
     args = ap.parse_args()
 
     from faceanon import synthesis
@@ -210,10 +215,12 @@ def main() -> None:
             if mode == "synth" and not synthesis.generators_installed():
                 print("synth: skipped (no generator weights installed in weights/)", file=sys.stderr)
                 continue
-            rows.append(bench_mode(mode, clip, args.duration, args.rss_every, args.device, args.baseline_frames))
+            rows.append(bench_mode(mode, clip, args.duration, args.rss_every, args.device, args.baseline_frames,
+                                   tile=args.tile, detect_size=args.detect_size))
 
     print(f"\nfaceanon live, {width}x{height} @ {args.fps} fps source, {os.cpu_count()} CPUs, "
-          f"device={args.device}, {args.duration:.0f} s per mode")
+          f"device={args.device}, tile={args.tile}, detect_size={args.detect_size}, {args.duration:.0f} s per mode, "
+          f"load average at end {os.getloadavg()[0]:.1f}")
     head = ("mode", "served", "fps", "offline fps", "ratio", "lat p50 ms", "p95", "max", "read->anon ms",
             "skipped", "RSS MiB first/last/max")
     print(" | ".join(head))

@@ -455,6 +455,35 @@ def test_source_loss_reconnects_with_backoff_and_shows_status():
         wait_until(lambda: s.store.latest().seq > seq_before, 5, what="frames after reconnect")
 
 
+def test_url_source_lost_and_back_with_real_ffmpeg():
+    """An http:// MJPEG source (another live server, read by the media layer's ffmpeg) goes away and
+    comes back on the same port: the reader reports the loss, backs off, and reconnects."""
+    frame = astronaut(160)
+    up = LiveSession("cam:0", blur_anonymizer(), port=0, open_source=endless([frame], fps=15)).start()
+    port = up.port
+    backoff = Backoff(initial=0.2, factor=2, maximum=0.5)
+    down = LiveSession(f"http://127.0.0.1:{port}/stream.mjpg", blur_anonymizer(), port=0, backoff=backoff)
+    up2 = None
+    try:
+        with running(down) as s:
+            wait_until(lambda: s.store.latest() is not None, 20, what="frames through the URL")
+            assert s.stats()["status"] == "live" and s.stats()["source"]["kind"] == "stream"
+            up.stop()
+            st = wait_until(lambda: (x := get_json(s.url + "stats"))["status"] == "reconnecting" and x, 20,
+                            what="reconnecting")
+            assert st["source"]["losses"] == 1 and st["source"]["message"]
+            wait_until(lambda: s.reader.retries >= 2, 20, what="a failed retry")
+            up2 = LiveSession("cam:0", blur_anonymizer(), port=port, open_source=endless([frame], fps=15)).start()
+            seq = s.store.latest().seq
+            wait_until(lambda: s.stats()["status"] == "live" and s.store.latest().seq > seq, 20,
+                       what="live again")
+            assert s.stats()["source"]["reconnects"] == 1
+    finally:
+        up.stop()
+        if up2 is not None:
+            up2.stop()
+
+
 def test_clean_shutdown_with_clients_connected():
     s = LiveSession("cam:0", blur_anonymizer(), port=0, open_source=endless([astronaut(96)]))
     s.start()

@@ -32,10 +32,14 @@ MODES = ("auto", "synth", "blur", "mosaic", "solid")
 @click.option("--record", type=click.Path(dir_okay=False), default=None, help="Also record the anonymized stream.")
 @click.option("--overwrite", is_flag=True, help="Replace the --record file if it exists.")
 @click.option("--mode", type=click.Choice(MODES), default="auto", show_default=True, help="How faces are replaced.")
-@click.option("--device", default="auto", show_default=True, help="auto, cpu, cuda, cuda:N.")
+@click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--threshold", type=float, default=0.5, show_default=True, help="Face detection threshold.")
 @click.option("--mask-scale", type=float, default=1.3, show_default=True, help="Region size relative to the face box.")
-@click.option("--detect-size", type=int, default=None, help="Detector input width (smaller is faster).")
+@click.option("--detect-size", type=int, default=None,
+              help="Detect on the frame downscaled to this longer side (px): smaller is faster.")
+@click.option("--tile", type=click.Choice(("auto", "on", "off")), default="auto", show_default=True,
+              help="Detect on overlapping tiles too, to find small (distant) faces; 'off' is faster.")
+@click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--loop", is_flag=True, help="Replay a file SOURCE forever.")
 @click.option("--exit-at-end", is_flag=True, help="Quit when a file SOURCE has ended (default: keep serving).")
 @click.option("--jpeg-quality", type=click.IntRange(10, 100), default=80, show_default=True)
@@ -52,6 +56,8 @@ def live(
     threshold: float,
     mask_scale: float,
     detect_size: int | None,
+    tile: str,
+    r_thr: float | None,
     loop: bool,
     exit_at_end: bool,
     jpeg_quality: int,
@@ -88,8 +94,10 @@ def live(
         )
     from faceanon.pipeline import load_anonymizer
 
+    kw = {} if r_thr is None else {"r_thr": r_thr}
     anonymizer = load_anonymizer(
-        mode, device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, seed=seed
+        mode, device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, tile=tile,
+        seed=seed, **kw
     )
     session = LiveSession(
         source, anonymizer, host=host, port=port, token=token, record=record, loop=loop, jpeg_quality=jpeg_quality

@@ -324,4 +324,5 @@ def _frame_headers(frame) -> dict[str, str]:
         "X-Frame-Seq": str(frame.seq),
         "X-Frame-Read-Time": f"{frame.t_read_wall:.6f}",
         "X-Frame-Faces": str(frame.faces),
+        "X-Frame-Pipeline-Ms": f"{1000 * (frame.t_done - frame.t_read):.1f}",  # read -> anonymized + encoded
     }
