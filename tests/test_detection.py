@@ -230,6 +230,33 @@ def test_tile_edge_partial_boxes_are_dropped():
     assert len(det.detect(frame)) == 1
 
 
+class WeakCentreDetector:
+    """A weak (0.1) 20 px candidate at the image centre; strong (0.9) on small images (the recheck crops)."""
+
+    def __init__(self):
+        self.sizes = []
+
+    def detect(self, frame):
+        h, w = frame.shape[:2]
+        self.sizes.append((h, w))
+        score = 0.9 if max(h, w) <= 128 else 0.1
+        s = 20 if max(h, w) > 128 else max(h, w) / 3
+        return Detections([[w / 2 - s / 2, h / 2 - s / 2, w / 2 + s / 2, h / 2 + s / 2]], [score])
+
+
+def test_recheck_runs_on_frames_not_on_small_crops():
+    fake = WeakCentreDetector()
+    found = TiledDetector(fake, threshold=0.5, tile="auto").detect(np.zeros((600, 800, 3), np.uint8))
+    assert fake.sizes == [(600, 800), (128, 128)]  # whole frame, then one upscaled recheck crop
+    assert len(found) == 1 and found.scores[0] == pytest.approx(0.9)
+    np.testing.assert_allclose(found.boxes[0], [390, 290, 410, 310], atol=1.0)
+    fake = WeakCentreDetector()
+    found = TiledDetector(fake, threshold=0.5, tile="auto").detect(np.zeros((192, 192, 3), np.uint8))
+    assert fake.sizes == [(192, 192)] and len(found) == 0  # a refine crop: no recheck, weak box dropped
+    fake = WeakCentreDetector()
+    assert len(TiledDetector(fake, threshold=0.5, tile="off").detect(np.zeros((600, 800, 3), np.uint8))) == 0
+
+
 def test_detect_size_with_fake_detector_maps_exactly():
     frame = blob_frame((100, 60, 140, 100), w=400, h=240)
     fake = BlobDetector()

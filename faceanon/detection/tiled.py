@@ -43,7 +43,8 @@ class TiledDetector:
     ``recheck_max`` best, are each re-detected on a square crop ``recheck_context`` x their size,
     resized to ``recheck_size`` px (so the face is ~recheck_size/recheck_context px there); a
     candidate is kept when the crop gives a box with score >= ``threshold`` overlapping it (IoU >=
-    0.3), and that box replaces it.
+    0.3), and that box replaces it. Images whose longer side is < 2 x ``recheck_size`` (e.g. the
+    crops of :func:`~faceanon.detection.refine`) are not rechecked.
 
     Everything found is merged with NMS at ``nms_iou``.
     """
@@ -97,7 +98,8 @@ class TiledDetector:
         found = self.inner.detect(image)
         strong = found.select(found.scores >= self.threshold)
         parts = [strong]
-        if self.tile != "off" and self.recheck:
+        # Small images (e.g. refine()'s crops) hold no face small enough to need the recheck.
+        if self.tile != "off" and self.recheck and max(iw, ih) >= 2 * self.recheck_size:
             parts.append(self._recheck(image, found.select(found.scores < self.threshold)))
         if self.uses_tiles(iw, ih):
             parts.append(self._tiles(image))
