@@ -1,0 +1,125 @@
+"""G^s∘G through the real code path: checkpoints written as `faceanon export` writes them, loaded
+via the sha256 manifest, run by the Synthesizer and the Anonymizer in synth mode. Tiny random-init
+networks: this tests plumbing and contracts, not face quality."""
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from skimage import data as skdata
+
+from faceanon import models, synthesis, weights
+from faceanon.config import CompositeConfig, RefineConfig
+from faceanon.errors import DeviceError, WeightsError
+from faceanon.pipeline import Anonymizer, load_anonymizer
+from faceanon.types import N_PARTS, PART_LABELS
+
+ROOT = Path(__file__).resolve().parent.parent
+S = 32
+
+
+def tiny_weights(directory: Path, z_dim: int = 4) -> Path:
+    directory.mkdir(parents=True, exist_ok=True)
+    shutil.copy(ROOT / "weights" / "centerface.onnx", directory)
+    (directory / "manifest.json").write_text(json.dumps({"files": {
+        "centerface.onnx": weights.read_manifest(ROOT / "weights")["centerface.onnx"]}}))
+    torch.manual_seed(0)
+    nets = {
+        synthesis.G_FILE: ("resnet_generator", dict(in_channels=3, out_channels=N_PARTS, ngf=4, n_blocks=1)),
+        synthesis.G_S_FILE: ("spade_generator", dict(size=S, label_channels=N_PARTS, nf=4, z_dim=z_dim,
+                                                     spade_hidden=8)),
+    }
+    for name, (arch, args) in nets.items():
+        net = models.build(arch, **args)
+        state = {k: v.half() if v.is_floating_point() else v for k, v in net.state_dict().items()}
+        path = weights.save_checkpoint(directory / name, arch, args, state, input_size=S, labels=list(PART_LABELS))
+        weights.add_to_manifest(path, role="test", licence="test", source="tests/test_synthesis.py random init")
+    return directory
+
+
+@pytest.fixture(scope="module")
+def wdir(tmp_path_factory):
+    return tiny_weights(tmp_path_factory.mktemp("w"))
+
+
+def test_synthesizer_shapes_and_dtypes(wdir):
+    synth = synthesis.load_synthesizer(wdir, device="cpu", seed=1)
+    crops = np.random.default_rng(0).integers(0, 256, (3, S, S, 3), dtype=np.uint8)
+    faces, parts = synth(crops)
+    assert faces.shape == (3, S, S, 3) and faces.dtype == np.uint8
+    assert parts.shape == (3, S, S) and parts.dtype == np.uint8 and parts.max() < N_PARTS
+    empty_faces, empty_parts = synth(crops[:0])
+    assert empty_faces.shape == (0, S, S, 3)
+
+
+def test_seed_makes_synthesis_reproducible(wdir):
+    crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    a = synthesis.load_synthesizer(wdir, seed=7)(crops)[0]
+    b = synthesis.load_synthesizer(wdir, seed=7)(crops)[0]
+    assert np.array_equal(a, b)
+
+
+def test_synth_mode_end_to_end_on_real_face(wdir):
+    anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
+    assert anon.mode == "synth"
+    img = skdata.astronaut()
+    res = anon.process(img)
+    assert len(res.regions) == 1 and res.fallbacks == 0
+    x1, y1, x2, y2 = (int(v) for v in res.regions[0])
+    # the inner face oval is replaced
+    cy, cx = (y1 + y2) // 2, (x1 + x2) // 2
+    centre = (slice(cy - 5, cy + 5), slice(cx - 5, cx + 5))
+    assert np.abs(res.frame[centre].astype(int) - img[centre].astype(int)).mean() > 3
+    # far from the face nothing changed
+    assert np.array_equal(res.frame[400:, :100], img[400:, :100])
+
+
+def test_auto_mode_picks_synth_when_weights_installed(wdir, tmp_path):
+    assert load_anonymizer("auto", weights_dir=wdir, device="cpu").mode == "synth"
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    shutil.copy(wdir / "centerface.onnx", bare)
+    entry = weights.read_manifest(wdir)["centerface.onnx"]
+    (bare / "manifest.json").write_text(json.dumps({"files": {"centerface.onnx": entry}}))
+    assert load_anonymizer("auto", weights_dir=bare, device="cpu").mode == "blur"
+    with pytest.raises(WeightsError, match="no generator weights"):
+        load_anonymizer("synth", weights_dir=bare, device="cpu")
+
+
+def test_tampered_generator_fails_sha256(wdir, tmp_path):
+    bad = tmp_path / "bad"
+    shutil.copytree(wdir, bad)
+    blob = bytearray((bad / synthesis.G_S_FILE).read_bytes())
+    blob[-100] ^= 0x55
+    (bad / synthesis.G_S_FILE).write_bytes(bytes(blob))
+    with pytest.raises(WeightsError, match="sha256"):
+        synthesis.load_synthesizer(bad)
+
+
+def test_cuda_request_without_cuda_is_device_error():
+    if torch.cuda.is_available():
+        pytest.skip("CUDA present")
+    with pytest.raises(DeviceError):
+        synthesis.resolve_device("cuda")
+
+
+class Boom:
+    input_size = S
+
+    def __call__(self, crops):
+        raise RuntimeError("nan in G^s")
+
+
+def test_broken_synthesizer_fails_closed_with_real_detector(wdir):
+    real = load_anonymizer("blur", weights_dir=wdir, device="cpu", tracking=False)
+    anon = Anonymizer(real.detector, composite=CompositeConfig(mode="synth", input_size=S), refine=RefineConfig(),
+                      synthesizer=Boom())
+    img = skdata.astronaut()
+    res = anon.process(img)
+    assert res.fallbacks == 1
+    x1, y1, x2, y2 = (int(v) for v in res.regions[0])
+    face = (slice(y1, y2), slice(x1, x2))
+    assert np.abs(res.frame[face].astype(int) - img[face].astype(int)).mean() > 8
