@@ -387,6 +387,15 @@ def test_token_is_required_when_set():
         assert health[0] == 200 and set(json.loads(health[2])) == {"ok", "status"}
 
 
+def test_loopback_without_token_refuses_foreign_host_headers():
+    with running(LiveSession("cam:0", blur_anonymizer(), port=0, open_source=endless([astronaut(64)]))) as s:
+        assert s.server.host == "127.0.0.1"
+        assert get(s.url + "stats")[0] == 200
+        assert get(s.url + "stats", headers={"Host": f"localhost:{s.port}"})[0] == 200
+        assert get(s.url + "stats", headers={"Host": f"evil.example:{s.port}"})[0] == 403
+        assert get(s.url + "stream.mjpg", headers={"Host": "evil.example"})[0] == 403
+
+
 def test_slow_client_does_not_stall_a_fast_one():
     # Noise frames don't compress: each part is ~200 KB, so a client that stops reading fills the
     # socket buffers within a few frames and its handler blocks (in its own thread only).

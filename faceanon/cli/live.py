@@ -30,6 +30,9 @@ MODES = ("auto", "synth", "blur", "mosaic", "solid")
     help="Access token (also $FACEANON_LIVE_TOKEN); clients pass ?token=T or 'Authorization: Bearer T'.",
 )
 @click.option("--record", type=click.Path(dir_okay=False), default=None, help="Also record the anonymized stream.")
+@click.option("--record-fps", type=float, default=None,
+              help="Frame rate of the recording (default: the source's). The newest anonymized frame is "
+                   "repeated while the anonymizer is slower, so the file plays in real time.")
 @click.option("--overwrite", is_flag=True, help="Replace the --record file if it exists.")
 @click.option("--mode", type=click.Choice(MODES), default="auto", show_default=True, help="How faces are replaced.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
@@ -50,6 +53,7 @@ def live(
     address: str,
     token: str | None,
     record: str | None,
+    record_fps: float | None,
     overwrite: bool,
     mode: str,
     device: str,
@@ -100,7 +104,8 @@ def live(
         seed=seed, **kw
     )
     session = LiveSession(
-        source, anonymizer, host=host, port=port, token=token, record=record, loop=loop, jpeg_quality=jpeg_quality
+        source, anonymizer, host=host, port=port, token=token, record=record, record_fps=record_fps, loop=loop,
+        jpeg_quality=jpeg_quality,
     )
     # SIGTERM (systemd, docker stop) shuts down as cleanly as Ctrl-C.
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)

@@ -7,7 +7,8 @@ newest anonymized frame (JSON); ``/health`` ``{"ok": ...}``.
 The server is given a :class:`~faceanon.live.frames.FrameStore` and nothing else that holds
 pixels: every byte of image it sends is ``AnonymizedFrame.jpeg`` from that store.
 
-Access: with a token, every route but ``/health`` needs it, as ``?token=T``, header
+Access: on loopback without a token only requests whose ``Host`` is a loopback name are answered
+(no DNS rebinding). With a token, every route but ``/health`` needs it, as ``?token=T``, header
 ``Authorization: Bearer T`` or ``X-Faceanon-Token: T`` (compared in constant time); otherwise 401.
 Slow clients: each MJPEG client waits for a frame newer than the last one it was sent, so a slow
 client skips frames and nobody else waits for it; a client that accepts nothing for
@@ -163,6 +164,19 @@ class LiveServer:
         self._httpd.server_close()
 
     # -- used by the handler ----------------------------------------------------------------
+    def host_allowed(self, host_header: str) -> bool:
+        """On loopback without a token, only ``Host: 127.0.0.1|localhost|[::1]`` is served, so a web
+        page elsewhere cannot reach the stream through DNS rebinding. A token, or an explicit
+        non-loopback bind, lifts this (the token is then what protects the stream)."""
+        if self._token is not None or not is_loopback(self.host):
+            return True
+        name = host_header.strip().lower()
+        if name.startswith("["):
+            name = name[1 : name.find("]")] if "]" in name else name
+        elif name.count(":") == 1:
+            name = name.split(":", 1)[0]
+        return name in ("127.0.0.1", "localhost", "::1") or (bool(name) and name == self.host.lower())
+
     def authorized(self, query: dict, headers) -> bool:
         if self._token is None:
             return True
@@ -241,6 +255,8 @@ class _Handler(BaseHTTPRequestHandler):
         url = urlsplit(self.path)
         query = parse_qs(url.query)
         route = url.path
+        if not live.host_allowed(self.headers.get("Host", "")):
+            return self._send(HTTPStatus.FORBIDDEN, b"403 forbidden: unexpected Host header\n", "text/plain")
         if route == "/health":
             return self._json(live.health())
         if not live.authorized(query, self.headers):

@@ -37,7 +37,9 @@ class LiveSession:
     FrameResult``, optional ``reset()`` and ``mode``). ``spec``: the source (file, ``cam:0``,
     ``/dev/video0``, URL, ``-``). Files are paced to their fps unless ``pace=False``; ``loop``
     replays a file. ``open_source(spec)`` / ``open_sink(target, info)`` default to
-    :mod:`faceanon.media`. ``port=0`` picks a free port (see ``.port``/``.url`` after start).
+    :mod:`faceanon.media`. ``record`` writes the anonymized stream at ``record_fps`` (default: the
+    source's fps; the newest frame is repeated while the anonymizer is slower). ``port=0`` picks a
+    free port (see ``.port``/``.url`` after start).
     """
 
     def __init__(
@@ -49,6 +51,7 @@ class LiveSession:
         port: int = 8080,
         token: str | None = None,
         record: str | None = None,
+        record_fps: float | None = None,
         loop: bool = False,
         pace: bool | None = None,
         open_source: Callable[[str], object] | None = None,
@@ -78,6 +81,7 @@ class LiveSession:
         )
         self._server_args = {"host": host, "port": port, "token": token, "send_timeout": send_timeout}
         self._record = record
+        self._record_fps = record_fps
         self._open_sink = open_sink or _default_open_sink
         self.server: LiveServer | None = None
         self.recorder: Recorder | None = None
@@ -98,7 +102,7 @@ class LiveSession:
         self.server.start()
         self.worker.start()
         if self._record:
-            fps = getattr(info, "fps", None) or 25.0
+            fps = self._record_fps or getattr(info, "fps", None) or 25.0
             self.recorder = Recorder(self.store, self._record, fps, self._open_sink)
             self.recorder.start()
         self.reader.start()
