@@ -87,6 +87,7 @@ class StreamClient(threading.Thread):
         super().__init__(daemon=True, name="bench-client")
         self.port = port
         self.latencies: list[float] = []
+        self.pipeline_ms: list[float] = []
         self.received = 0
         self.stop = threading.Event()
         self.t_first = None
@@ -111,6 +112,7 @@ class StreamClient(threading.Thread):
                 fp.read(int(headers["content-length"]))
                 now = time.time()
                 self.latencies.append(now - float(headers["x-frame-read-time"]))
+                self.pipeline_ms.append(float(headers["x-frame-pipeline-ms"]))
                 self.received += 1
                 self.t_first = self.t_first or time.monotonic()
                 self.t_last = time.monotonic()
@@ -153,14 +155,10 @@ def bench_mode(mode: str, clip: Path, duration: float, rss_every: float, device:
     client = StreamClient(session.port)
     client.start()
     t0 = time.monotonic()
-    pipeline_lat = []
     try:
         while (elapsed := time.monotonic() - t0) < duration:
             time.sleep(min(rss_every, max(0.0, duration - elapsed)))
             rss.append((round(time.monotonic() - t0), rss_mb()))
-            lat = session.worker.stats()["latency_avg_ms"]
-            if lat is not None:
-                pipeline_lat.append(lat)
             print(f"  [{mode}] t={rss[-1][0]:>5}s served={client.received:>6} rss={rss[-1][1]:.0f} MiB",
                   file=sys.stderr, flush=True)
     finally:
@@ -169,6 +167,8 @@ def bench_mode(mode: str, clip: Path, duration: float, rss_every: float, device:
         session.stop()
         client.join(10)
     lats = sorted(client.latencies[5:] or client.latencies)  # skip start-up
+    pipe = client.pipeline_ms[5:] or client.pipeline_ms
+    serve = [1000 * lat - p for lat, p in zip(client.latencies[5:] or client.latencies, pipe)]
     span = (client.t_last - client.t_first) if client.received > 1 else float("nan")
     served_fps = (client.received - 1) / span if client.received > 1 else 0.0
     return {
@@ -183,7 +183,8 @@ def bench_mode(mode: str, clip: Path, duration: float, rss_every: float, device:
         "lat_p50": 1000 * statistics.median(lats) if lats else float("nan"),
         "lat_p95": 1000 * lats[int(0.95 * (len(lats) - 1))] if lats else float("nan"),
         "lat_max": 1000 * lats[-1] if lats else float("nan"),
-        "pipe_ms": statistics.mean(pipeline_lat) if pipeline_lat else float("nan"),
+        "pipe_ms": statistics.median(pipe) if pipe else float("nan"),
+        "serve_ms": statistics.median(serve) if serve else float("nan"),
         "rss_first": rss[0][1] if rss else float("nan"),
         "rss_last": rss[-1][1] if rss else float("nan"),
         "rss_max": max(r[1] for r in rss) if rss else float("nan"),
@@ -221,19 +222,21 @@ def main() -> None:
     print(f"\nfaceanon live, {width}x{height} @ {args.fps} fps source, {os.cpu_count()} CPUs, "
           f"device={args.device}, tile={args.tile}, detect_size={args.detect_size}, {args.duration:.0f} s per mode, "
           f"load average at end {os.getloadavg()[0]:.1f}")
-    head = ("mode", "served", "fps", "offline fps", "ratio", "lat p50 ms", "p95", "max", "read->anon ms",
-            "skipped", "RSS MiB first/last/max")
+    head = ("mode", "served", "fps", "offline fps", "ratio", "lat p50 ms", "p95", "max", "read->anon p50",
+            "anon->recv p50", "skipped", "RSS MiB first/last/max")
     print(" | ".join(head))
     for r in rows:
         ratio = r["served_fps"] / r["offline_fps"] if r["offline_fps"] else float("nan")
         print(" | ".join([
             r["mode"], str(r["served"]), f"{r['served_fps']:.2f}", f"{r['offline_fps']:.2f}", f"{ratio:.2f}",
             f"{r['lat_p50']:.0f}", f"{r['lat_p95']:.0f}", f"{r['lat_max']:.0f}", f"{r['pipe_ms']:.0f}",
+            f"{r['serve_ms']:.1f}",
             str(r["skipped"]), f"{r['rss_first']:.0f}/{r['rss_last']:.0f}/{r['rss_max']:.0f}",
         ]))
     print("\nfps = frames received by the HTTP client per second; offline fps = Anonymizer.process back to back "
-          "(same frames, no server); lat = client receive time - reader take time; skipped = source frames "
-          "replaced by newer ones before the worker took them (latest-frame policy).")
+          "(same frames, no server); lat = client receive time - reader take time "
+          "(read->anon: until anonymized + JPEG-encoded; anon->recv: from there to the client); skipped = source "
+          "frames replaced by newer ones before the worker took them (latest-frame policy).")
     for r in rows:
         print(f"RSS series [{r['mode']}] (s, MiB): " + ", ".join(f"{t}:{m:.0f}" for t, m in r["rss_series"]))
 
