@@ -1,7 +1,7 @@
 """Build ``examples/astronaut.mp4`` deterministically from scikit-image's astronaut photo.
 
 The photo (``skimage.data.astronaut()``, Eileen Collins, NASA, public domain) is placed twice on a
-larger 2400x1350 canvas - once large, once small (a face about 30-45 px tall in the output, the
+larger 2400x1350 canvas - once large, once small (a face box about 29-42 px tall in the output, the
 drone-footage case) - and a virtual camera pans and zooms over it: 90 frames, 1280x720, exactly
 30 fps, with a 440 Hz AAC sine tone from ffmpeg's ``lavfi`` as the audio track.
 
