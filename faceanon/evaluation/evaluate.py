@@ -63,7 +63,9 @@ DEFINITIONS = {
     "vo": "monocular visual odometry on each video: ORB matches (ratio 0.8) between frames k and "
           "k+vo_stride, refined by Lucas-Kanade, essential matrix (RANSAC 0.5 px), recoverPose; "
           "pinhole K with f = longer frame side unless --focal; per-step rotation error = angle of "
-          "R_orig^T R_anon, translation error = angle between the unit translations",
+          "R_orig^T R_anon, translation error = angle between the unit translations, over the steps "
+          "a homography does not explain (>= 90 % of the essential matrix's inliers: planar scene or "
+          "pure rotation, where the translation direction is undetermined)",
 }
 
 
@@ -738,6 +740,7 @@ def build_report(evaluators: list[ItemEvaluator], options: EvalOptions, *, meta:
               "rotation_error_deg_max": max((x["rotation_error_deg"]["max"] or 0.0) for x in vos),
               "translation_error_deg_mean": mean_of("translation_error_deg", "mean"),
               "translation_error_deg_median": mean_of("translation_error_deg", "median"),
+              "steps_degenerate": sum(x.get("degenerate", 0) for x in vos),
               "lost_original": sum(x["lost_original"] for x in vos),
               "lost_anonymized": sum(x["lost_anonymized"] for x in vos)}
     speeds = [it["speed"] for it in items if it.get("speed")]

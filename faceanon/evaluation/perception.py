@@ -31,6 +31,7 @@ ORB_SCALE = 1.2
 ORB_LEVELS = 8
 MATCH_RADIUS = 3.0
 MATCH_MAX_HAMMING = 50  # ORB-SLAM2 ORBmatcher::TH_LOW
+DEGENERATE_H = 0.9  # VO step whose matches a homography explains this well: t is undetermined
 
 
 def face_mask(shape_hw: tuple[int, int], boxes, scale: float = 1.0) -> np.ndarray:
@@ -264,9 +265,11 @@ def intrinsics(width: int, height: int, focal: float | None = None) -> np.ndarra
 
 def relative_pose(a: OrbFeatures, b: OrbFeatures, K: np.ndarray, *, min_matches: int = 12,
                   ratio: float = 0.8, threshold: float = 0.5
-                  ) -> tuple[np.ndarray, np.ndarray, int, float] | None:
-    """Camera motion from frame a to frame b: ``(R (3,3), t (3,) unit, inliers, median flow px)``
-    with x_b = R x_a + t, or None when too few matches / no pose (tracking lost).
+                  ) -> tuple[np.ndarray, np.ndarray, int, float, float] | None:
+    """Camera motion from frame a to frame b: ``(R (3,3), t (3,) unit, inliers, median flow px,
+    h_ratio)`` with x_b = R x_a + t, or None when too few matches / no pose (tracking lost).
+    ``h_ratio``: homography inliers / essential-matrix inliers; near 1 (>= :data:`DEGENERATE_H`)
+    the step is degenerate (planar scene or pure rotation: the translation direction is noise).
 
     ORB matches (Hamming, Lowe ratio) are refined to sub-pixel positions in b by pyramidal
     Lucas-Kanade started at the matched keypoint (ORB keypoints of coarse pyramid levels sit on
@@ -301,7 +304,12 @@ def relative_pose(a: OrbFeatures, b: OrbFeatures, K: np.ndarray, *, min_matches:
     t = t.reshape(3)
     t = t / max(np.linalg.norm(t), 1e-12)
     flow = float(np.median(np.linalg.norm(pa - pb, axis=1)))
-    return R, t, int(n), flow
+    # How much of the motion a homography explains (ORB-SLAM2 initialises with H instead of F
+    # when it does): a planar scene or a camera that only rotates leaves t undetermined.
+    _, hin = cv2.findHomography(pa, pb, cv2.RANSAC, 2.0 * threshold)
+    e_in = int(inl.sum()) if inl is not None else len(pa)
+    h_ratio = float(hin.sum()) / max(e_in, 1) if hin is not None else 0.0
+    return R, t, int(n), flow, h_ratio
 
 
 def rotation_angle_deg(R: np.ndarray) -> float:
@@ -369,19 +377,24 @@ def compare_trajectories(a: Trajectory, b: Trajectory) -> dict:
     """Per-step difference of trajectory ``b`` (anonymized) against ``a`` (original).
 
     ``rotation_error_deg``: angle of R_a^T R_b per step; ``translation_error_deg``: angle between
-    the unit translations; steps lost in either are counted, not compared. ``ate``: mean distance
-    between the integrated camera centres divided by the path length (both unit-step).
+    the unit translations, over the steps that are not degenerate in ``a`` (see
+    :func:`relative_pose`; None when all are); steps lost in either are counted, not compared.
+    ``ate_over_path``: mean distance between the integrated camera centres divided by the path
+    length (both unit-step).
     """
     rot, tr = [], []
     lost_a = sum(s is None for s in a.steps)
     lost_b = sum(s is None for s in b.steps)
-    flows = []
+    flows, degenerate = [], 0
     for sa, sb in zip(a.steps, b.steps, strict=False):
         if sa is None or sb is None:
             continue
         rot.append(rotation_angle_deg(sa[0].T @ sb[0]))
-        tr.append(angle_between_deg(sa[1], sb[1]))
         flows.append(sa[3])
+        if sa[4] >= DEGENERATE_H:
+            degenerate += 1
+            continue
+        tr.append(angle_between_deg(sa[1], sb[1]))
     pa, pb = a.positions(), b.positions()
     k = min(len(pa), len(pb))
     path = float(np.linalg.norm(np.diff(pa[:k], axis=0), axis=1).sum()) if k > 1 else 0.0
@@ -396,6 +409,7 @@ def compare_trajectories(a: Trajectory, b: Trajectory) -> dict:
     return {
         "steps": len(a.steps),
         "compared": len(rot),
+        "degenerate": degenerate,
         "lost_original": lost_a,
         "lost_anonymized": lost_b,
         "rotation_error_deg": stats(rot),

@@ -162,6 +162,7 @@ def markdown(report: dict, plot_paths: dict[str, dict[str, str]]) -> str:
               f"{_f(vo['rotation_error_deg_max'])} |",
               f"| translation direction error, mean / median (deg) | {_f(vo['translation_error_deg_mean'], 2)} / "
               f"{_f(vo['translation_error_deg_median'], 2)} |",
+              f"| steps degenerate (planar / rotation only) | {vo.get('steps_degenerate', 0)} |",
               f"| steps lost original / anonymized | {vo['lost_original']} / {vo['lost_anonymized']} |",
               "", f"VO: {report['definitions']['vo']}.", ""]
 

@@ -74,6 +74,6 @@ def parallax_clip(background: np.ndarray, floor: np.ndarray, foreground: np.ndar
         Rb, tb = poses[k]
         R_ab = Rb @ Ra.T
         t_ab = tb - R_ab @ ta
-        truth.steps.append((R_ab, t_ab / np.linalg.norm(t_ab), 0, 0.0))
+        truth.steps.append((R_ab, t_ab / np.linalg.norm(t_ab), 0, 0.0, 0.0))
         truth.frames.append(k)
     return frames, truth, K, boxes
