@@ -15,9 +15,11 @@ WEIGHTS = "centerface.onnx"
 BACKENDS = ("auto", "opencv", "onnxruntime")
 CANDIDATE_THRESHOLD = 0.02
 """Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
-1080p most 16-20 px faces score 0.05-0.5, and the background gives almost no candidates that low."""
+1080p 17 of 18 20-px faces score >= 0.02 (15 of 18 >= 0.05), with ~30 background candidates per frame
+(1 at 0.05); at most ``TiledDetector.recheck_max`` of them are rechecked."""
 
-# What "auto" picks on the CPU, from benchmarks/bench_detector.py (2 cores, 640x360 .. 1920x1080).
+# What "auto" picks on the CPU: benchmarks/bench_detector.py, 2 busy cores, onnxruntime 1.32 vs cv2
+# 5.1 dnn: onnxruntime 1.3-1.4x faster at 640x360, 1280x720 and 1920x1080.
 AUTO_CPU_BACKEND = "onnxruntime"
 
 

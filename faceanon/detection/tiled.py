@@ -1,13 +1,14 @@
 """Small faces: detect-size downscaling, upscaled tiles and an upscaled re-check of weak candidates,
 all behind the one :class:`~faceanon.detection.base.Detector` protocol.
 
-Why these three (measured in ``benchmarks/bench_small_faces.py``): CenterFace at native 1080p finds
-faces >= ~24 px tall and misses most below 20 px. Finding a smaller face needs more pixels per face,
-i.e. upscaling. Upscaling the whole frame (or, equivalently, tiles of it) costs the square of the
-factor. But the native pass already *sees* most small faces, only with a low heatmap score (0.05
-to 0.5) and almost no false candidates, so re-detecting just those weak candidates on small
-upscaled crops finds them at a fraction of the cost ("recheck"). Tiling stays for the cases the
-candidates miss (faces below ~12 px) where the cost is acceptable (GPU, offline runs).
+Why these three (``benchmarks/bench_small_faces.py``, 1080p, 36 real faces per height, threshold
+0.5): CenterFace's single native pass finds faces >= 30 px (recall 0.94; 0.78 at 24 px, 0.39 at
+20 px, 0 at 16 px). A smaller face needs more pixels per face, i.e. upscaling; upscaling the whole
+frame, or tiles of it, costs the square of the factor (tiles x2: ~7x the single pass). But the
+native pass already *sees* most small faces, only with a low heatmap score (0.02 to 0.5), and the
+background gives few candidates that weak, so re-detecting just those candidates on small upscaled
+crops ("recheck", the default) reaches recall 0.92 at 20 px (0.72 at 16 px) at about the cost of
+the single pass. Tiles x2 ("on") reach 0.94 at 16 px, for GPUs or offline runs.
 """
 
 from __future__ import annotations
