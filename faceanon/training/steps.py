@@ -106,21 +106,31 @@ def straight_through_one_hot(probs: torch.Tensor) -> tuple[torch.Tensor, torch.T
     return hard + probs - probs.detach(), labels
 
 
+Targets = tuple[list[list[torch.Tensor]], list[torch.Tensor]]
+
+
+@torch.no_grad()
+def synthesis_targets(nets: Networks, batch: Batch, cfg: TrainConfig) -> Targets:
+    """The constant sides of eqs. (16) and (13): D^s features of ξ_j(x~) (masks from x~'s own
+    labels) and ψ(x). Neither depends on G or G^s, and D^s changes only in the last update of the
+    step, so one Algorithm-1 step computes them once for both learning parts."""
+    return nets.D_s(L.xi_stack(batch.x_t, batch.y_t_idx, cfg.s_xi_indices)), nets.psi(batch.x)
+
+
 def synthesis_generator_terms(nets: Networks, y_hat: torch.Tensor, y_hat_idx: torch.Tensor, batch: Batch,
-                              z: torch.Tensor | None, cfg: TrainConfig,
-                              margins: tuple[float, ...]) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+                              z: torch.Tensor | None, cfg: TrainConfig, margins: tuple[float, ...],
+                              targets: Targets | None = None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
     """G^s's own loss L_{G^s} (eq. 11) with the paper's modified terms: the generator half of the
     per-component adversarial loss (eq. 14, over S_ξ, masks from ŷ), feature matching against x~
     (eq. 16, masks from x~'s labels) and the VGG loss with margins ε (eq. 13, against x).
 
     Returns ({"adv", "fm", "vgg"} weighted by 1, lambda_fm, lambda_vgg; the fake G^s(ŷ)).
+    ``targets`` = :func:`synthesis_targets` (computed here when None).
     """
     s_xi = cfg.s_xi_indices
     fake = nets.G_s(y_hat, z)
     d_fake = nets.D_s(L.xi_stack(fake, y_hat_idx, s_xi))
-    with torch.no_grad():
-        d_tilde = nets.D_s(L.xi_stack(batch.x_t, batch.y_t_idx, s_xi))
-        feats_x = nets.psi(batch.x)
+    d_tilde, feats_x = targets if targets is not None else synthesis_targets(nets, batch, cfg)
     terms = {
         "adv": L.adv_s_g_loss(d_fake, cfg.gan_mode_syn),
         "fm": cfg.lambda_fm * L.feature_matching_loss(d_tilde, d_fake),
@@ -130,29 +140,33 @@ def synthesis_generator_terms(nets: Networks, y_hat: torch.Tensor, y_hat_idx: to
 
 
 def segmentation_generator_losses(nets: Networks, batch: Batch, cfg: TrainConfig, margins: tuple[float, ...],
-                                  z: torch.Tensor | None) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
+                                  z: torch.Tensor | None, targets: Targets | None = None
+                                  ) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
     """L_G (eq. 8) + L_F (eq. 9's L_F = L_adv,F + λ_cyc L_cyc,F), the terms G and F minimize.
 
     G(x) is taken as softmax probabilities (D_Y, F, L_dist see them); L_{G^s} is evaluated on the
     straight-through one-hot of G(x) so G^s sees what it sees in the pipeline while G gets the
-    gradient. Returns (named weighted terms, {"fake_x": F(y), "fake_y": G(x)} detached for D).
+    gradient. ``lambda_s == 0`` drops the L_{G^s} term and skips computing it (a cheap ablation).
+    Returns (named weighted terms, {"fake_x": F(y), "fake_y": G(x)} detached for D).
     """
     logits = nets.G(batch.x_in)
     p = logits.softmax(1)
     fake_x = nets.F(batch.y)
     y_rec = nets.G(fake_x).softmax(1)
-    y_st, y_hat_idx = straight_through_one_hot(p)
-    s_terms, _ = synthesis_generator_terms(nets, y_st, y_hat_idx, batch, z, cfg, margins)
     out = {
         "adv_G": L.gan_g_loss(nets.D_Y(p), cfg.gan_mode_seg),
         "cyc_G": cfg.lambda_cyc * L.cycle_loss_G(batch.x_in, nets.F(p)),
-        "s_adv": cfg.lambda_s * s_terms["adv"],
-        "s_fm": cfg.lambda_s * s_terms["fm"],
-        "s_vgg": cfg.lambda_s * s_terms["vgg"],
+    }
+    if cfg.lambda_s:
+        y_st, y_hat_idx = straight_through_one_hot(p)
+        s_terms, _ = synthesis_generator_terms(nets, y_st, y_hat_idx, batch, z, cfg, margins, targets)
+        out.update({k_out: cfg.lambda_s * s_terms[k] for k_out, k in (("s_adv", "adv"), ("s_fm", "fm"),
+                                                                      ("s_vgg", "vgg"))})
+    out.update({
         "dist": cfg.lambda_dist * L.dist_loss(p, batch.y),
         "adv_F": L.gan_g_loss(nets.D_X(fake_x), cfg.gan_mode_seg),
         "cyc_F": cfg.lambda_cyc * L.cycle_loss_F(batch.y, y_rec),
-    }
+    })
     if cfg.dist_loss == "l1+ce":
         out["ce"] = cfg.lambda_dist * L.cross_entropy_loss(logits, batch.y_idx)
     return out, {"fake_x": fake_x.detach(), "fake_y": p.detach()}
@@ -169,7 +183,8 @@ def segmentation_discriminator_losses(nets: Networks, batch: Batch, fake_x: torc
 
 
 def synthesis_generator_losses(nets: Networks, batch: Batch, cfg: TrainConfig, margins: tuple[float, ...],
-                               z: torch.Tensor | None) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
+                               z: torch.Tensor | None, targets: Targets | None = None
+                               ) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
     """L_syn (eq. 17) as G^s minimizes it: per-component adversarial (14), feature matching vs x~
     (16), VGG with margins (13) and the cycle term L_cyc,G^s = ‖G(G^s(G(x))) − G(x)‖₁, with ŷ the
     one-hot arg-max of G(x) (G fixed). Returns (terms, {"fake": G^s(ŷ), "y_hat_idx"} detached)."""
@@ -177,7 +192,7 @@ def synthesis_generator_losses(nets: Networks, batch: Batch, cfg: TrainConfig, m
         p_x = nets.G(batch.x_in).softmax(1)
         y_hat_idx = p_x.argmax(1)
         y_hat = F.one_hot(y_hat_idx, N_PARTS).permute(0, 3, 1, 2).to(p_x.dtype)
-    terms, fake = synthesis_generator_terms(nets, y_hat, y_hat_idx, batch, z, cfg, margins)
+    terms, fake = synthesis_generator_terms(nets, y_hat, y_hat_idx, batch, z, cfg, margins, targets)
     terms["cyc"] = cfg.lambda_cyc_s * L.cycle_loss_Gs(nets.G(fake).softmax(1), p_x)
     return terms, {"fake": fake.detach(), "y_hat_idx": y_hat_idx}
 
@@ -191,40 +206,83 @@ def synthesis_discriminator_losses(nets: Networks, batch: Batch, fake: torch.Ten
     return {"D_s": L.adv_s_d_loss(d_real, d_fake, cfg.gan_mode_syn)}
 
 
-def _descend(terms: dict[str, torch.Tensor], opt: torch.optim.Optimizer) -> torch.Tensor:
+def _descend(terms: dict[str, torch.Tensor], opt: torch.optim.Optimizer, prefix: str) -> dict[str, float]:
+    """Sum the named terms (the objective), backpropagate, step ``opt``; the terms as floats."""
     opt.zero_grad(set_to_none=True)
     total = sum(terms.values())
     total.backward()
     opt.step()
-    return total
+    opt.zero_grad(set_to_none=True)  # free the gradients until this objective's next update
+    logs = {f"{prefix}/{k}": float(v.detach()) for k, v in terms.items()}
+    logs[f"{prefix}/total"] = float(total.detach())
+    return logs
+
+
+@dataclass
+class StepState:
+    """What one Algorithm-1 iteration passes between its four updates."""
+
+    batch: Batch
+    targets: Targets
+    z_seg: torch.Tensor | None = None
+    z_syn: torch.Tensor | None = None
+    fakes: dict[str, torch.Tensor] | None = None
+    synth: dict[str, torch.Tensor] | None = None
+
+
+def update_seg_generators(nets: Networks, opts: Optimizers, st: StepState, cfg: TrainConfig,
+                          margins: tuple[float, ...]) -> dict[str, float]:
+    """Algorithm 1 step 2, first half: minimize L_G + L_F over G and F (G^s, D^s, D_X, D_Y fixed)."""
+    nets.trainable("G", "F")
+    terms, st.fakes = segmentation_generator_losses(nets, st.batch, cfg, margins, st.z_seg, st.targets)
+    return _descend(terms, opts.seg_G, "seg_G")
+
+
+def update_seg_discriminators(nets: Networks, opts: Optimizers, st: StepState, cfg: TrainConfig,
+                              pools: dict[str, ImagePool]) -> dict[str, float]:
+    """Algorithm 1 step 2, second half: maximize eq. (9) over D_X and D_Y."""
+    if st.fakes is None:
+        raise RuntimeError("update_seg_generators must run first in a step")
+    nets.trainable("D_X", "D_Y")
+    terms = segmentation_discriminator_losses(nets, st.batch, pools["x"].query(st.fakes["fake_x"]),
+                                              pools["y"].query(st.fakes["fake_y"]), cfg)
+    return _descend(terms, opts.seg_D, "seg_D")
+
+
+def update_syn_generator(nets: Networks, opts: Optimizers, st: StepState, cfg: TrainConfig,
+                         margins: tuple[float, ...]) -> dict[str, float]:
+    """Algorithm 1 step 3, first half: minimize L_syn over G^s (G, F, D^s fixed)."""
+    nets.trainable("G_s")
+    terms, st.synth = synthesis_generator_losses(nets, st.batch, cfg, margins, st.z_syn, st.targets)
+    return _descend(terms, opts.syn_G, "syn_G")
+
+
+def update_syn_discriminators(nets: Networks, opts: Optimizers, st: StepState, cfg: TrainConfig) -> dict[str, float]:
+    """Algorithm 1 step 3, second half: maximize eq. (14) over every D^s_X,k."""
+    if st.synth is None:
+        raise RuntimeError("update_syn_generator must run first in a step")
+    nets.trainable("D_s")
+    terms = synthesis_discriminator_losses(nets, st.batch, st.synth["fake"], st.synth["y_hat_idx"], cfg)
+    return _descend(terms, opts.syn_D, "syn_D")
+
+
+def begin_step(nets: Networks, batch: Batch, cfg: TrainConfig, z_seg: torch.Tensor | None = None,
+               z_syn: torch.Tensor | None = None) -> StepState:
+    """Algorithm 1 step 1 done (the batch is selected): compute the step's constant targets."""
+    nets.trainable()
+    return StepState(batch=batch, targets=synthesis_targets(nets, batch, cfg), z_seg=z_seg, z_syn=z_syn)
 
 
 def algorithm1_step(nets: Networks, opts: Optimizers, batch: Batch, cfg: TrainConfig, margins: tuple[float, ...],
                     pools: dict[str, ImagePool], z_seg: torch.Tensor | None,
                     z_syn: torch.Tensor | None) -> dict[str, float]:
-    """One iteration of Algorithm 1 on a selected (x, y, x~) batch; returns every named term as a
-    float, prefixed by its objective (``seg_G/``, ``seg_D/``, ``syn_G/``, ``syn_D/``) plus totals."""
-    logs: dict[str, float] = {}
-
-    def record(prefix: str, terms: dict[str, torch.Tensor], total: torch.Tensor) -> None:
-        for k, v in terms.items():
-            logs[f"{prefix}/{k}"] = float(v.detach())
-        logs[f"{prefix}/total"] = float(total.detach())
-
-    # 2) Update G, F, D_X, D_Y with G^s (eqs. 8-10).
-    nets.trainable("G", "F")
-    terms, fakes = segmentation_generator_losses(nets, batch, cfg, margins, z_seg)
-    record("seg_G", terms, _descend(terms, opts.seg_G))
-    nets.trainable("D_X", "D_Y")
-    terms = segmentation_discriminator_losses(nets, batch, pools["x"].query(fakes["fake_x"]),
-                                              pools["y"].query(fakes["fake_y"]), cfg)
-    record("seg_D", terms, _descend(terms, opts.seg_D))
-    # 3) Update G^s and every D^s_X,k with G and F (eqs. 17-18).
-    nets.trainable("G_s")
-    terms, out = synthesis_generator_losses(nets, batch, cfg, margins, z_syn)
-    record("syn_G", terms, _descend(terms, opts.syn_G))
-    nets.trainable("D_s")
-    terms = synthesis_discriminator_losses(nets, batch, out["fake"], out["y_hat_idx"], cfg)
-    record("syn_D", terms, _descend(terms, opts.syn_D))
+    """One iteration of Algorithm 1 on a selected (x, y, x~) batch: 2) update G, F, then D_X, D_Y
+    (with G^s); 3) update G^s, then D^s_X,k (with G and F). Returns every named term as a float,
+    prefixed by its objective (``seg_G/``, ``seg_D/``, ``syn_G/``, ``syn_D/``), plus each total."""
+    st = begin_step(nets, batch, cfg, z_seg, z_syn)
+    logs = update_seg_generators(nets, opts, st, cfg, margins)
+    logs |= update_seg_discriminators(nets, opts, st, cfg, pools)
+    logs |= update_syn_generator(nets, opts, st, cfg, margins)
+    logs |= update_syn_discriminators(nets, opts, st, cfg)
     nets.trainable()
     return logs
