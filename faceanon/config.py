@@ -16,8 +16,10 @@ class DetectionConfig:
     threshold: minimum detector score in [0, 1].
     detect_size: run the detector on the frame downscaled so its longer side is this many pixels
         (None = native resolution); boxes are mapped back to full resolution.
-    tile: also detect on overlapping tiles of the (detect-size) frame so small faces are found;
-        "auto" tiles frames whose longer side is > tile_size * 1.5.
+    tile: how hard to look for small (distant) faces. "auto": one whole-frame pass plus a recheck
+        of weak small candidates on 3x upscaled crops (finds ~20 px faces at 1080p for about the
+        cost of one pass); "on": also detect on overlapping 2x-upscaled tiles (~16 px, ~7x the
+        cost); "off": one plain pass (~30 px). See benchmarks/bench_small_faces.py.
     tile_size: tile edge in pixels of the detection frame; tile_overlap: fraction of overlap.
     nms_iou: IoU above which two boxes of the same face are merged.
     """
