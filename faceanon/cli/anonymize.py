@@ -162,7 +162,8 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
 @click.option("--detect-size", type=int, default=None,
               help="Detect on the frame downscaled to this longer side (px); output keeps full resolution.")
 @click.option("--tile", type=click.Choice(("auto", "on", "off")), default="auto", show_default=True,
-              help="Detect on overlapping tiles too, to find small (distant) faces.")
+              help="Small (distant) faces: auto rechecks weak small candidates upscaled (~20 px at 1080p); "
+                   "on adds 2x tiles (~16 px, ~7x slower); off is one plain pass (~30 px).")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")
