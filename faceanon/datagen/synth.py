@@ -44,7 +44,7 @@ class Labeller:
 
     def __call__(self, image: np.ndarray, size: int | None = None) -> tuple[np.ndarray, np.ndarray, float]:
         """image (H, W, 3) uint8 RGB, square -> (image at size, part map (size, size) uint8,
-        landmarks (468, 3) in output pixels, presence score)."""
+        landmarks (468, 3) in output pixels, FaceMesh presence score in [0, 1])."""
         size = size or image.shape[0]
         if image.shape[0] != size:
             image = cv2.resize(image, (size, size), interpolation=cv2.INTER_CUBIC if size > image.shape[0]
@@ -94,6 +94,8 @@ def synthesize(out: str, n: int, seed: int = 0, size: int = 64, batch: int = 64,
     stats.skipped = len(have)
     t0 = time.perf_counter()
     i = 0
+    # indices are scanned in order, so every index below `scanned` is either kept or was dropped
+    scanned = max((int(sid.rsplit("_", 1)[1]) + 1 for sid in have), default=0)
     with writer:
         while len(writer.ids) < n:
             idx = list(range(i, i + batch))
@@ -107,6 +109,7 @@ def synthesize(out: str, n: int, seed: int = 0, size: int = 64, batch: int = 64,
             for j, img in zip(todo, imgs, strict=True):
                 if len(writer.ids) >= n:
                     break
+                scanned = max(scanned, j + 1)
                 img, pmap, lm, score = label(img, size)
                 if not trusted(lm, score, size, min_score):
                     stats.dropped += 1
@@ -117,7 +120,9 @@ def synthesize(out: str, n: int, seed: int = 0, size: int = 64, batch: int = 64,
             if progress:
                 progress(len(writer.ids) - before)
         stats.seconds = time.perf_counter() - t0
-        head = writer.close(tried=i, dropped_this_run=stats.dropped)
+        n_kept = len(writer.ids)
+        head = writer.close(indices_scanned=scanned, dropped=scanned - n_kept,
+                            kept_share=round(n_kept / scanned, 4) if scanned else None)
     return head, stats
 
 

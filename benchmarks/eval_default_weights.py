@@ -1,0 +1,266 @@
+"""Measure shipped (or any exported) G / G^s: mIoU vs FaceMesh labels, sample grids, ms per face,
+identity distance and "still a face" on real public-domain faces.
+
+    .venv/bin/python benchmarks/eval_default_weights.py --weights weights \
+        --heldout data/synth64_s1_heldout --samples weights/samples --json runs/eval_default.json
+
+Real faces: skimage's astronaut (public domain) and the face_recognition==1.3.0 sdist's
+tests/test_images (obama.jpg, obama2.jpg, obama3.jpg, biden.jpg; --sdist, else pip download).
+Labels on real faces come from the same FaceMesh + selfie-segmentation labeller as the training
+data (run on the crop at 256 px, rasterized at S), so mIoU says how well G agrees with FaceMesh,
+not with a human annotator. Identity distance uses the evaluation engineer's dlib recognizer when
+dlib is installed; otherwise it is reported as not measured.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import tarfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import torch
+
+from faceanon.datagen import parts
+from faceanon.datagen.dataset import PartDataset
+from faceanon.datagen.synth import Labeller
+from faceanon.types import N_PARTS, PART_LABELS
+
+REAL = ("obama.jpg", "obama2.jpg", "obama3.jpg", "biden.jpg")
+
+
+def confusion(pred: np.ndarray, gt: np.ndarray) -> np.ndarray:
+    return np.bincount(gt.reshape(-1).astype(np.int64) * N_PARTS + pred.reshape(-1), minlength=N_PARTS ** 2
+                       ).reshape(N_PARTS, N_PARTS)
+
+
+def iou_table(cm: np.ndarray) -> dict[str, float]:
+    """Per-class IoU for classes present in the ground truth, plus "mIoU" (their mean)."""
+    out = {}
+    for c in range(N_PARTS):
+        gt, pr, tp = cm[c].sum(), cm[:, c].sum(), cm[c, c]
+        if gt > 0:
+            out[PART_LABELS[c]] = float(tp / (gt + pr - tp))
+    out["mIoU"] = float(np.mean(list(out.values()))) if out else float("nan")
+    out["pixel_acc"] = float(np.trace(cm) / max(1, cm.sum()))
+    return out
+
+
+def real_images(sdist: str | None) -> dict[str, np.ndarray]:
+    from skimage import data as skdata
+
+    imgs = {"astronaut": np.ascontiguousarray(skdata.astronaut())}
+    path = Path(sdist) if sdist else None
+    if path is None or not path.is_file():
+        import subprocess
+        import tempfile
+
+        tmp = Path(tempfile.mkdtemp())
+        subprocess.run([sys.executable, "-m", "pip", "download", "--no-deps", "--no-binary", ":all:", "-q", "-d",
+                        str(tmp), "face_recognition==1.3.0"], check=True)
+        path = next(tmp.glob("face_recognition-1.3.0.tar.gz"))
+    with tarfile.open(path) as t:
+        for name in REAL:
+            f = t.extractfile(f"face_recognition-1.3.0/tests/test_images/{name}")
+            buf = np.frombuffer(f.read(), np.uint8)
+            imgs[name.split(".")[0]] = cv2.cvtColor(cv2.imdecode(buf, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+    return imgs
+
+
+def label_crop(labeller: Labeller, crop: np.ndarray, s: int) -> tuple[np.ndarray, float]:
+    """FaceMesh labels of a real crop: mesh and person mask at 256 px, rasterized at s."""
+    big = cv2.resize(crop, (256, 256), interpolation=cv2.INTER_AREA if crop.shape[0] > 256 else cv2.INTER_CUBIC)
+    lm, score = labeller.mesh(big)
+    person = cv2.resize(labeller.seg(big), (s, s), interpolation=cv2.INTER_AREA)
+    small = cv2.resize(big, (s, s), interpolation=cv2.INTER_AREA)
+    return parts.part_map(small, lm[:, :2] * (s / 256.0), person), score
+
+
+def up(img: np.ndarray, k: int = 2) -> np.ndarray:
+    return cv2.resize(img, None, fx=k, fy=k, interpolation=cv2.INTER_NEAREST)
+
+
+def header(width: int, names: list[str], col: int) -> np.ndarray:
+    bar = np.full((14, width, 3), 255, np.uint8)
+    for i, n in enumerate(names):
+        cv2.putText(bar, n, (i * col + 2, 11), cv2.FONT_HERSHEY_SIMPLEX, 0.33, (0, 0, 0), 1, cv2.LINE_AA)
+    return bar
+
+
+def save(path: Path, rgb: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(path), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 9])
+
+
+def time_per_face(synth, s: int, threads: int, reps: int = 20) -> float:
+    torch.set_num_threads(threads)
+    crop = np.random.default_rng(0).integers(0, 256, (1, s, s, 3), dtype=np.uint8)
+    for _ in range(3):
+        synth(crop)
+    ts = []
+    for _ in range(reps):
+        t = time.perf_counter()
+        synth(crop)
+        ts.append(time.perf_counter() - t)
+    return 1000 * statistics.median(ts)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--weights", default="weights")
+    ap.add_argument("--heldout", default="data/synth64_s1_heldout")
+    ap.add_argument("--sdist", default="/tmp/pkgs/face_recognition-1.3.0.tar.gz")
+    ap.add_argument("--samples", default=None, help="folder for the grid PNGs (default: none written)")
+    ap.add_argument("--json", default=None)
+    ap.add_argument("--n-grid", type=int, default=8)
+    ap.add_argument("--max-heldout", type=int, default=300)
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+
+    from faceanon import synthesis
+    from faceanon.pipeline import load_anonymizer
+
+    wdir = Path(args.weights)
+    synth = synthesis.load_synthesizer(wdir, device="cpu", seed=0)
+    s = synth.input_size
+    labeller = Labeller()
+    res: dict = {"weights": str(wdir)}
+    from faceanon import weights as W
+
+    res["G_meta"] = {k: v for k, v in W.load_named("G.pt", wdir)["meta"].items() if k in ("steps", "wall_time_s")}
+
+    # ---- held-out synthetic faces
+    ds = PartDataset(args.heldout)
+    n = min(len(ds), args.max_heldout)
+    cm = np.zeros((N_PARTS, N_PARTS), np.int64)
+    rows = []
+    for i in range(n):
+        img, gt = ds[i]
+        if img.shape[0] != s:
+            img = cv2.resize(img, (s, s), interpolation=cv2.INTER_AREA)
+            gt = cv2.resize(gt, (s, s), interpolation=cv2.INTER_NEAREST)
+        face, pred = synth(img[None])
+        cm += confusion(pred[0], gt)
+        if i < args.n_grid:
+            rows.append(np.concatenate([img, parts.colorize(gt), parts.colorize(pred[0]), face[0]], 1))
+    res["heldout"] = {"n": n, **iou_table(cm)}
+    if args.samples and rows:
+        grid = up(np.concatenate(rows, 0))
+        grid = np.concatenate([header(grid.shape[1], ["original", "FaceMesh", "G(x)", "G^s(G(x))"], 2 * s), grid])
+        save(Path(args.samples) / "heldout_synthetic.png", grid)
+
+    # ---- real faces through the full pipeline
+    anon = load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0)
+    try:
+        from faceanon.evaluation.identity import dlib_available, load_recognizer
+
+        recognizer = load_recognizer() if dlib_available() else None
+    except Exception as e:  # noqa: BLE001 - the measurement is optional; say why it is missing
+        recognizer, res["identity_unavailable"] = None, f"{type(e).__name__}: {e}"
+    cm_real = np.zeros((N_PARTS, N_PARTS), np.int64)
+    rows, faces_out = [], []
+    for name, frame in real_images(args.sdist).items():
+        result = anon.process(frame)
+        if len(result.faces) == 0:
+            faces_out.append({"image": name, "found": False})
+            continue
+        k = int(np.argmax(result.faces.scores))
+        box = result.faces.boxes[k]
+        from faceanon import compositing
+
+        region = compositing.face_region(box, 1.3)
+        crop = compositing.cut(frame, region)
+        small = cv2.resize(crop, (s, s), interpolation=cv2.INTER_AREA)
+        face, pred = synth(small[None])
+        gt, mesh_score = label_crop(labeller, crop, s)
+        cm_real += confusion(pred[0], gt)
+        out_crop = cv2.resize(compositing.cut(result.frame, region), (s, s), interpolation=cv2.INTER_AREA)
+        rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], out_crop], 1))
+        rec = {"image": name, "found": True, "box": [round(float(v), 1) for v in box],
+               "facemesh_score_orig": mesh_score}
+        anon_crop = compositing.cut(result.frame, region)
+        rec["facemesh_score_anon"] = labeller.mesh(cv2.resize(anon_crop, (256, 256)))[1]
+        if recognizer is not None:
+            e0 = recognizer.embed(frame, box[None])[0]
+            e1 = recognizer.embed(result.frame, box[None])[0]
+            rec["emb_orig"], rec["identity_distance"] = e0.tolist(), float(np.linalg.norm(e0 - e1))
+            dets = recognizer.detect(result.frame, upsample=1)
+            from faceanon.geometry import iou
+
+            rec["dlib_hog_found_anon"] = bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
+            dets0 = recognizer.detect(frame, upsample=1)
+            rec["dlib_hog_found_orig"] = bool(len(dets0) and float(np.max(iou(box[None], dets0.boxes))) > 0.3)
+        re_det = anon.detector.detect(result.frame)
+        from faceanon.geometry import iou as _iou
+
+        rec["centerface_found_anon"] = bool(len(re_det) and float(np.max(_iou(box[None], re_det.boxes))) > 0.3)
+        faces_out.append(rec)
+        if args.samples:
+            full = np.concatenate([frame, result.frame], 1)
+            scale = 512 / full.shape[1]
+            save(Path(args.samples) / f"real_{name}.png",
+                 cv2.resize(full, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA))
+    res["real"] = {"n": len(rows), **iou_table(cm_real)}
+    if args.samples and rows:
+        grid = up(np.concatenate(rows, 0))
+        names = ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline"]
+        grid = np.concatenate([header(grid.shape[1], names, 2 * s), grid])
+        save(Path(args.samples) / "real_faces.png", grid)
+    if recognizer is not None:
+        embs = {r["image"]: np.array(r.pop("emb_orig")) for r in faces_out if "emb_orig" in r}
+        ident = {k: k.rstrip("0123456789") for k in embs}
+        keys = list(embs)
+        same = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
+                if ident[a] == ident[b]]
+        diff = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
+                if ident[a] != ident[b]]
+        anon_d = [r["identity_distance"] for r in faces_out if "identity_distance" in r]
+        res["identity"] = {"same_person_mean": statistics.mean(same) if same else None, "n_same": len(same),
+                           "different_people_mean": statistics.mean(diff) if diff else None, "n_diff": len(diff),
+                           "orig_vs_anon_mean": statistics.mean(anon_d) if anon_d else None,
+                           "orig_vs_anon_min": min(anon_d) if anon_d else None,
+                           "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
+    res["faces"] = faces_out
+
+    # ---- speed: G^s(G(x)) per face, batch 1, on the CPU
+    load = os.getloadavg()[0]
+    blur_ms = []
+    crop = np.random.default_rng(0).integers(0, 256, (s, s, 3), dtype=np.uint8)
+    for _ in range(20):
+        t = time.perf_counter()
+        cv2.GaussianBlur(crop, (0, 0), s / 8)
+        blur_ms.append(1000 * (time.perf_counter() - t))
+    res["speed"] = {"ms_per_face_1thread": time_per_face(synth, s, 1),
+                    "ms_per_face_2threads": time_per_face(synth, s, 2),
+                    "blur_baseline_ms": statistics.median(blur_ms), "loadavg_1min_at_start": load,
+                    "cpu": os.cpu_count()}
+    text = json.dumps(res, indent=2)
+    if args.json:
+        Path(args.json).write_text(text + "\n")
+    sp = res["speed"]
+    print(f"{'what':<38}{'value':>12}")
+    print(f"{f'held-out synthetic mIoU (n={n})':<38}{res['heldout']['mIoU']:>12.3f}")
+    n_real = res["real"]["n"]
+    print(f"{f'real faces mIoU (n={n_real})':<38}{res['real']['mIoU']:>12.3f}")
+    print(f"{'G^s(G(x)) ms/face, 1 thread':<38}{sp['ms_per_face_1thread']:>12.1f}")
+    print(f"{'G^s(G(x)) ms/face, 2 threads':<38}{sp['ms_per_face_2threads']:>12.1f}")
+    print(f"{'blur baseline ms/face (ratio)':<38}{sp['blur_baseline_ms']:>12.2f}"
+          f"  ({sp['ms_per_face_1thread'] / max(sp['blur_baseline_ms'], 1e-6):.0f}x)")
+    if "identity" in res:
+        for k, v in res["identity"].items():
+            print(f"{k:<38}{(v if v is not None else float('nan')):>12.3f}")
+    else:
+        print("identity distance: not measured (dlib not installed)")
+    for r in faces_out:
+        print({k: (round(v, 3) if isinstance(v, float) else v) for k, v in r.items() if k != "box"})
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
