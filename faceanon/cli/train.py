@@ -59,7 +59,9 @@ def _parse_set(items: tuple[str, ...]) -> dict:
 @click.option("--image-every", "image_every", type=int)
 @click.option("--checkpoint-every", "checkpoint_every", type=int)
 @click.option("--device", default="auto", show_default=True, help="auto, cpu or cuda[:N].")
-@click.option("--threads", type=int, help="CPU threads for torch (default: torch's choice).")
+@click.option("--threads", type=int,
+              help="CPU threads for torch (default: torch's choice). On a shared, busy CPU use 1: "
+                   "OpenMP threads spinning against other jobs made steps ~30x slower here.")
 @click.option("--resume", is_flag=True, help="Continue RUN_DIR/checkpoints/last.pt exactly where it stopped.")
 @click.option("--celeba-crop", "celeba_crop", type=click.Choice(["detector", "center"]), default="detector",
               show_default=True, help="CelebAMask-HQ only: face-detector crops, or centred crops (aligned photos).")
@@ -81,6 +83,10 @@ def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **
 
     if threads:
         torch.set_num_threads(threads)
+    from faceanon.errors import ConfigError
+
+    if resume and config_file:
+        raise ConfigError("--resume continues with the run's own config; drop --config (flags may change steps)")
     values: dict = {}
     if config_file:
         values.update(TrainConfig.from_json(Path(config_file)).to_dict())

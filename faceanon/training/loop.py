@@ -78,7 +78,7 @@ class Trainer:
     """
 
     def __init__(self, cfg: TrainConfig, dataset: PartsDataset, device: str = "cpu",
-                 psi: torch.nn.Module | None = None) -> None:
+                 psi: torch.nn.Module | None = None, margins: tuple[float, ...] | None = None) -> None:
         self.cfg, self.dataset, self.device = cfg, dataset, device
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(cfg.seed)
@@ -94,9 +94,9 @@ class Trainer:
         self.pools = {"x": ImagePool(cfg.pool_size, self.rng), "y": ImagePool(cfg.pool_size, self.rng)}
         self.step = 0
         self.wall = 0.0
-        self.margins: tuple[float, ...] = tuple(cfg.vgg_margins) if cfg.vgg_margins is not None else ()
-        if not self.margins:
-            self.margins = self.calibrate_margins()
+        # ε of eq. (13): the config's, the ones given (a resumed run's), or calibrated on the data.
+        chosen = cfg.vgg_margins if cfg.vgg_margins is not None else margins
+        self.margins: tuple[float, ...] = tuple(chosen) if chosen is not None else self.calibrate_margins()
 
     @torch.no_grad()
     def calibrate_margins(self, n_pairs: int = 64) -> tuple[float, ...]:
@@ -248,7 +248,7 @@ def train(cfg: TrainConfig, dataset: PartsDataset, out_dir: str | Path, *, devic
     if dataset.size != cfg.size:
         raise ConfigError(f"dataset is read at {dataset.size}px but the config says size {cfg.size}")
     out.mkdir(parents=True, exist_ok=True)
-    trainer = Trainer(cfg, dataset, device, psi=psi)
+    trainer = Trainer(cfg, dataset, device, psi=psi, margins=None if state is None else tuple(state["margins"]))
     log = out / "losses.jsonl"
     if state is not None:
         trainer.load_state_dict(state)
