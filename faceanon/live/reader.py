@@ -204,8 +204,8 @@ class LatestFrameReader:
                 if self._stop.is_set():
                     return
                 if self._error is None and not is_live_spec(self.spec):
-                    if self.loop:
-                        continue  # reopen the file at once
+                    if self.loop and n > 0:
+                        continue  # reopen the file at once (a file with no frames would spin)
                     self.status, self.message = "ended", "end of file"
                     return
                 if not self.reconnect:
