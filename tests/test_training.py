@@ -284,9 +284,26 @@ def test_full_step_gives_finite_named_losses(dataset_dir):
     assert logs["seg_G/total"] == pytest.approx(sum(logs[k] for k in parts), rel=1e-5)
     assert _changed(tr.nets, before) == set(S.NET_NAMES)  # all six trained, psi frozen
     assert len(tr.margins) == 5 and all(m > 0 for m in tr.margins)
+    # syn_gt_prob (not in the paper) feeds G^s the ground truth y: the G^s update still runs and is finite
+    logs_gt = Trainer(tiny_config(syn_gt_prob=1.0), PartsDataset(dataset_dir)).train_step()
+    assert np.isfinite(logs_gt["syn_G/total"])
     # lambda_s = 0 drops the L_{G^s} term from L_G entirely
     logs0 = Trainer(tiny_config(lambda_s=0.0), PartsDataset(dataset_dir)).train_step()
     assert "seg_G/s_fm" not in logs0 and np.isfinite(logs0["seg_G/total"])
+
+
+def test_synthesis_input_is_G_of_x_unless_ground_truth_is_asked_for(dataset_dir):
+    cfg = tiny_config()
+    tr = Trainer(cfg, PartsDataset(dataset_dir))
+    batch = tr.sampler.next()
+    _, out = S.synthesis_generator_losses(tr.nets, batch, cfg, tr.margins, None)
+    with torch.no_grad():
+        assert torch.equal(out["y_hat_idx"], tr.nets.G(batch.x_in).argmax(1))  # ŷ = G(x), the paper
+    use_gt = torch.tensor([True, False])
+    _, out = S.synthesis_generator_losses(tr.nets, batch, cfg, tr.margins, None, use_gt=use_gt)
+    assert torch.equal(out["y_hat_idx"][0], batch.y_idx[0])
+    with torch.no_grad():
+        assert torch.equal(out["y_hat_idx"][1], tr.nets.G(batch.x_in).argmax(1)[1])
 
 
 @pytest.mark.parametrize("mode", ["log", "log_ns"])

@@ -48,6 +48,9 @@ class TrainConfig:
     ``vgg_layer_weights``: per-layer weights (paper: none, i.e. 1).
     ``dist_loss``: "l1" is the paper's ‖G(x) − y‖₁ on softmax probabilities; "l1+ce" adds
     cross-entropy (a deviation, off by default) for faster convergence of G.
+    ``syn_gt_prob``: probability that a sample's G^s update (step 3) is fed its ground-truth y
+    instead of G(x) (a deviation, default 0 = the paper): early in training G(x) is poor, and G^s
+    otherwise learns only from it.
 
     Optimizers: Adam, betas ``betas_seg`` = (0.5, 0.999) and ``betas_syn`` = (0, 0.999) (paper);
     learning rates ``lr_seg`` (G, F, D_X, D_Y: CycleGAN 2e-4), ``lr_gs`` / ``lr_ds`` (SPADE's
@@ -90,6 +93,7 @@ class TrainConfig:
     vgg_margin_scale: float = 0.5
     vgg_layer_weights: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0)
     dist_loss: str = "l1"
+    syn_gt_prob: float = 0.0
     # optimizers
     lr_seg: float = 2e-4
     lr_gs: float = 1e-4
@@ -130,6 +134,8 @@ class TrainConfig:
             bad("vgg_margins needs 5 values (one per VGG16 layer) or null for auto")
         if len(self.vgg_layer_weights) != 5:
             bad("vgg_layer_weights needs 5 values")
+        if not 0 <= self.syn_gt_prob <= 1:
+            bad("syn_gt_prob must be in [0, 1]")
         if not 0 <= self.p_lowres <= 1 or any(not 0 < r <= 1 for r in self.resolutions):
             bad("p_lowres must be in [0, 1] and resolutions in (0, 1]")
         if len(self.betas_seg) != 2 or len(self.betas_syn) != 2:

@@ -126,7 +126,11 @@ class Trainer:
         t0 = time.perf_counter()
         batch = self.sampler.next().to(self.device)
         z_seg, z_syn = self._noise(), self._noise()
-        logs = algorithm1_step(self.nets, self.opts, batch, self.cfg, self.margins, self.pools, z_seg, z_syn)
+        use_gt = None
+        if self.cfg.syn_gt_prob > 0:
+            use_gt = (torch.rand(self.cfg.batch_size, generator=self.rng) < self.cfg.syn_gt_prob).to(self.device)
+        logs = algorithm1_step(self.nets, self.opts, batch, self.cfg, self.margins, self.pools, z_seg, z_syn,
+                               use_gt)
         self.step += 1
         self.wall += time.perf_counter() - t0
         return logs

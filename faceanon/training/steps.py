@@ -183,14 +183,20 @@ def segmentation_discriminator_losses(nets: Networks, batch: Batch, fake_x: torc
 
 
 def synthesis_generator_losses(nets: Networks, batch: Batch, cfg: TrainConfig, margins: tuple[float, ...],
-                               z: torch.Tensor | None, targets: Targets | None = None
+                               z: torch.Tensor | None, targets: Targets | None = None,
+                               use_gt: torch.Tensor | None = None
                                ) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
     """L_syn (eq. 17) as G^s minimizes it: per-component adversarial (14), feature matching vs x~
     (16), VGG with margins (13) and the cycle term L_cyc,G^s = ‖G(G^s(G(x))) − G(x)‖₁, with ŷ the
-    one-hot arg-max of G(x) (G fixed). Returns (terms, {"fake": G^s(ŷ), "y_hat_idx"} detached)."""
+    one-hot arg-max of G(x) (G fixed). ``use_gt`` (N,) bool (``syn_gt_prob``, not in the paper)
+    feeds those samples' ground-truth y instead of G(x), the cycle target becoming y.
+    Returns (terms, {"fake": G^s(ŷ), "y_hat_idx"} detached)."""
     with torch.no_grad():
         p_x = nets.G(batch.x_in).softmax(1)
         y_hat_idx = p_x.argmax(1)
+        if use_gt is not None:
+            y_hat_idx = torch.where(use_gt.view(-1, 1, 1), batch.y_idx, y_hat_idx)
+            p_x = torch.where(use_gt.view(-1, 1, 1, 1), batch.y, p_x)
         y_hat = F.one_hot(y_hat_idx, N_PARTS).permute(0, 3, 1, 2).to(p_x.dtype)
     terms, fake = synthesis_generator_terms(nets, y_hat, y_hat_idx, batch, z, cfg, margins, targets)
     terms["cyc"] = cfg.lambda_cyc_s * L.cycle_loss_Gs(nets.G(fake).softmax(1), p_x)
@@ -226,6 +232,7 @@ class StepState:
     targets: Targets
     z_seg: torch.Tensor | None = None
     z_syn: torch.Tensor | None = None
+    use_gt: torch.Tensor | None = None
     fakes: dict[str, torch.Tensor] | None = None
     synth: dict[str, torch.Tensor] | None = None
 
@@ -253,7 +260,7 @@ def update_syn_generator(nets: Networks, opts: Optimizers, st: StepState, cfg: T
                          margins: tuple[float, ...]) -> dict[str, float]:
     """Algorithm 1 step 3, first half: minimize L_syn over G^s (G, F, D^s fixed)."""
     nets.trainable("G_s")
-    terms, st.synth = synthesis_generator_losses(nets, st.batch, cfg, margins, st.z_syn, st.targets)
+    terms, st.synth = synthesis_generator_losses(nets, st.batch, cfg, margins, st.z_syn, st.targets, st.use_gt)
     return _descend(terms, opts.syn_G, "syn_G")
 
 
@@ -267,19 +274,20 @@ def update_syn_discriminators(nets: Networks, opts: Optimizers, st: StepState, c
 
 
 def begin_step(nets: Networks, batch: Batch, cfg: TrainConfig, z_seg: torch.Tensor | None = None,
-               z_syn: torch.Tensor | None = None) -> StepState:
+               z_syn: torch.Tensor | None = None, use_gt: torch.Tensor | None = None) -> StepState:
     """Algorithm 1 step 1 done (the batch is selected): compute the step's constant targets."""
     nets.trainable()
-    return StepState(batch=batch, targets=synthesis_targets(nets, batch, cfg), z_seg=z_seg, z_syn=z_syn)
+    return StepState(batch=batch, targets=synthesis_targets(nets, batch, cfg), z_seg=z_seg, z_syn=z_syn,
+                     use_gt=use_gt)
 
 
 def algorithm1_step(nets: Networks, opts: Optimizers, batch: Batch, cfg: TrainConfig, margins: tuple[float, ...],
                     pools: dict[str, ImagePool], z_seg: torch.Tensor | None,
-                    z_syn: torch.Tensor | None) -> dict[str, float]:
+                    z_syn: torch.Tensor | None, use_gt: torch.Tensor | None = None) -> dict[str, float]:
     """One iteration of Algorithm 1 on a selected (x, y, x~) batch: 2) update G, F, then D_X, D_Y
     (with G^s); 3) update G^s, then D^s_X,k (with G and F). Returns every named term as a float,
     prefixed by its objective (``seg_G/``, ``seg_D/``, ``syn_G/``, ``syn_D/``), plus each total."""
-    st = begin_step(nets, batch, cfg, z_seg, z_syn)
+    st = begin_step(nets, batch, cfg, z_seg, z_syn, use_gt)
     logs = update_seg_generators(nets, opts, st, cfg, margins)
     logs |= update_seg_discriminators(nets, opts, st, cfg, pools)
     logs |= update_syn_generator(nets, opts, st, cfg, margins)
