@@ -185,10 +185,12 @@ class Face:
     found_by: list[str]
 
 
-# CenterFace box -> the box dlib's HOG detector would give the same face (measured on the real
-# faces of tests/data: HOG boxes are ~0.8x as wide and sit lower, inside the CenterFace box).
-DLIB_BOX_SCALE = (1.0, 1.0)
-DLIB_BOX_SHIFT = (0.0, 0.0)
+# CenterFace box -> the box dlib's HOG detector gives the same face. Measured on the 7 real faces
+# of tests/data/eval, skimage's astronaut and the sdist's two partial Obama faces: the HOG box is
+# 0.68-0.72x the CenterFace box's longer side and sits 0.02 of it lower. Descriptors from the
+# mapped box are 0.00-0.12 (mean 0.05) from those of the HOG box; from the raw box 0.05-0.20.
+DLIB_BOX_SCALE = (0.72, 0.72)
+DLIB_BOX_SHIFT = (0.0, 0.02)
 
 
 def to_dlib_box(box) -> np.ndarray:

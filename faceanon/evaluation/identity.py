@@ -39,8 +39,8 @@ RECOGNIZER_FILE = "dlib_face_recognition_resnet_model_v1.dat"
 PREDICTOR_FILE = "shape_predictor_5_face_landmarks.dat"
 # sha256 of the two files as shipped in face-recognition-models==0.3.0 (checked before loading).
 MODEL_SHA256 = {
-    RECOGNIZER_FILE: "",
-    PREDICTOR_FILE: "",
+    RECOGNIZER_FILE: "55533b28a95800a551ba546ba62fe69625c7e95a7061c338adffead08719da30",
+    PREDICTOR_FILE: "c4b1e9804792707d3a405c2c16a80a20269e6675021f64a41d30fffafbc41888",
 }
 _ENV = "FACEANON_DLIB_MODELS"
 

@@ -207,6 +207,8 @@ def _max_channel_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _opened(m: np.ndarray) -> np.ndarray:
     # A 3x3 opening keeps changed areas, drops isolated pixels (codec noise is speckle).
+    if not m.any():
+        return m
     return cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
 
 
