@@ -233,6 +233,13 @@ def test_prepare_celebamask_hq_writes_a_parts_dataset(tmp_path, crop):
     assert "CelebAMask-HQ" in ds.source
 
 
+@pytest.mark.weights
+def test_prepare_celebamask_hq_with_the_shipped_face_detector(tmp_path):
+    _write_celeba(tmp_path / "celeba", 2)
+    ds = PartsDataset(prepare_celebamask_hq(tmp_path / "celeba", tmp_path / "out", 32, crop="detector"))
+    assert len(ds) == 2 and ds.info["skipped_no_face"] == 0
+
+
 # ---------------------------------------------------------------- Algorithm 1
 
 

@@ -32,7 +32,8 @@ _PRELOAD_BYTES = 1 << 30  # datasets smaller than this are held in memory
 
 # CelebAMask-HQ's 19 classes (index = its label id; file suffix = the name) and the paper's merge
 # (§III-D "Training Dataset") to PART_LABELS: l/r merged, u_lip + l_lip → lip, eye_g → eyeglass;
-# hat, ear_r (earring), neck_l (necklace) and cloth are not face components → background.
+# hat, ear_r (earring), neck_l (necklace) and cloth are not face components → background. Masks are
+# painted in CelebAMask-HQ's own class order, so neck (17) covers a necklace (16) where both are set.
 CELEBA_LABELS = ("background", "skin", "nose", "eye_g", "l_eye", "r_eye", "l_brow", "r_brow", "l_ear", "r_ear",
                  "mouth", "u_lip", "l_lip", "hair", "hat", "ear_r", "neck_l", "neck", "cloth")
 CELEBA_TO_PART = {
