@@ -114,6 +114,8 @@ def _summary_lines(rep: dict, json_path: Path, md_path: Path) -> list[str]:
 @click.option("--max-frames", type=int, default=None, help="Stop after this many frames per file.")
 @click.option("--hog-upsample", type=int, default=1, show_default=True,
               help="dlib HOG detector upsampling (1 finds faces down to ~40 px; 0 is 4x faster).")
+@click.option("--hog-min-margin", type=float, default=0.3, show_default=True,
+              help="A face only dlib's HOG finds in the original counts if its SVM margin is at least this.")
 @click.option("--vo/--no-vo", default=True, show_default=True, help="Monocular visual odometry on videos.")
 @click.option("--vo-stride", type=int, default=3, show_default=True, help="Frames between VO steps.")
 @click.option("--focal", type=float, default=None, help="VO focal length in px (default: longer frame side).")
@@ -128,7 +130,7 @@ def _summary_lines(rep: dict, json_path: Path, md_path: Path) -> list[str]:
 @click.option("-q", "--quiet", is_flag=True, help="No progress bars or summary.")
 @user_errors
 def eval_cmd(paths, run_input, report_dir, output, mode, device, threshold, mask_scale, seed, reid_threshold,
-             region_scale, every, max_frames, hog_upsample, vo, vo_stride, focal, crf, codec_reference,
+             region_scale, every, max_frames, hog_upsample, hog_min_margin, vo, vo_stride, focal, crf, codec_reference,
              noise_tolerance, require_identity, fail_on_leak, quiet):
     """Measure how well faces were anonymized and how much else was kept.
 
@@ -163,7 +165,8 @@ def eval_cmd(paths, run_input, report_dir, output, mode, device, threshold, mask
         raise ConfigError(f"--hog-upsample must be 0 or more, got {hog_upsample}")
 
     options = E.EvalOptions(reid_threshold=reid_threshold, region_scale=region_scale, every=every,
-                            max_frames=max_frames, hog_upsample=hog_upsample, vo=vo, vo_stride=vo_stride,
+                            max_frames=max_frames, hog_upsample=hog_upsample,
+                            hog_alone_min_margin=hog_min_margin, vo=vo, vo_stride=vo_stride,
                             focal=focal, crf=crf, codec_reference=codec_reference, noise_tolerance=noise_tolerance)
     pairs = E.list_inputs(paths[0]) if run_input else E.match_inputs(paths[0], paths[1])
     report_path = Path(report_dir)

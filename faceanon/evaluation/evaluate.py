@@ -47,7 +47,8 @@ DEFINITIONS = {
             "that overlaps an original face (intersection >= leak_overlap of the smaller box) and is at "
             "distance < reid_threshold from that original face",
     "original_faces": "faces of the original frame found by the pipeline's detector and dlib's HOG "
-                      "detector, merged (--run: the pipeline's own refined detections + HOG)",
+                      "detector, merged (--run: the pipeline's own refined detections + HOG); a face only "
+                      "HOG finds needs an SVM margin >= hog_alone_min_margin",
     "face_regions": "--run: the pixels the pipeline's mattes touched (alpha > 0); compare mode: the "
                     "square of each original face box grown by region_scale",
     "orb_matched": "an original ORB keypoint (ORB-SLAM2 settings: 2000 features, scale 1.2, 8 levels, "
@@ -77,6 +78,7 @@ class EvalOptions:
     region_scale: float = 1.6
     leak_overlap: float = 0.3
     hog_upsample: int = 1
+    hog_alone_min_margin: float = 0.3
     orb_features: int = perception.ORB_FEATURES
     every: int = 1
     max_frames: int | None = None
@@ -178,11 +180,13 @@ def list_inputs(path: str | os.PathLike) -> list[Pair]:
 @dataclass
 class Face:
     """One original face: the box used for the recognizer (dlib-style), the union of every
-    detector's box for it (used for regions and overlaps), and which detectors found it."""
+    detector's box for it (used for regions and overlaps), which detectors found it and the best
+    score each gave."""
 
     box: np.ndarray
     extent: np.ndarray
     found_by: list[str]
+    scores: dict[str, float] = field(default_factory=dict)
 
 
 # CenterFace box -> the box dlib's HOG detector gives the same face. Measured on the 7 real faces
@@ -210,27 +214,35 @@ def overlap(a, b) -> np.ndarray:
     return np.where(smaller > 0, inter / np.maximum(smaller, 1e-9), 0.0)
 
 
-def merge_faces(found: dict[str, Detections], min_overlap: float = 0.5) -> list[Face]:
+def merge_faces(found: dict[str, Detections], min_overlap: float = 0.5,
+                hog_alone_min_margin: float = 0.0) -> tuple[list[Face], int]:
     """Merge the boxes several detectors found into one :class:`Face` each (greedy, by overlap).
 
     The recognizer box is the ``dlib_hog`` box when HOG found the face (the framing dlib's shape
-    predictor expects), else :func:`to_dlib_box` of the first other detector's box.
+    predictor expects), else :func:`to_dlib_box` of the first other detector's box. A face that
+    only HOG found is kept only if its SVM margin is >= ``hog_alone_min_margin`` (HOG alone fires
+    on face-like patterns, e.g. the astronaut's mission patch at margin 0.12; real faces missed by
+    the pipeline score like the others, 0.6-2.0 on the test faces). Returns (faces, number of
+    HOG-only boxes dropped).
     """
     faces: list[Face] = []
     order = sorted(found, key=lambda k: k != "dlib_hog")
     for name in order:
-        for box in found[name].boxes:
+        for box, score in zip(found[name].boxes, found[name].scores, strict=True):
             for f in faces:
                 if overlap(box, f.extent)[0, 0] >= min_overlap:
                     f.extent = np.array([min(f.extent[0], box[0]), min(f.extent[1], box[1]),
                                          max(f.extent[2], box[2]), max(f.extent[3], box[3])], np.float32)
                     if name not in f.found_by:
                         f.found_by.append(name)
+                    f.scores[name] = max(f.scores.get(name, 0.0), float(score))
                     break
             else:
                 rbox = np.asarray(box, np.float32) if name == "dlib_hog" else to_dlib_box(box)
-                faces.append(Face(rbox, np.asarray(box, np.float32).copy(), [name]))
-    return faces
+                faces.append(Face(rbox, np.asarray(box, np.float32).copy(), [name], {name: float(score)}))
+    min_score = 1.0 / (1.0 + np.exp(-hog_alone_min_margin))  # HOG scores are sigmoid(margin)
+    kept = [f for f in faces if f.found_by != ["dlib_hog"] or f.scores["dlib_hog"] >= min_score]
+    return kept, len(faces) - len(kept)
 
 
 # ---------------------------------------------------------------------------------- evaluator
@@ -339,7 +351,7 @@ class ItemEvaluator:
                 found["dlib_hog"] = self.rec.detect(original, opt.hog_upsample)
         else:
             found = self._detect_all(original)
-        faces = merge_faces(found)
+        faces, dropped = merge_faces(found, hog_alone_min_margin=opt.hog_alone_min_margin)
         out_found = self._detect_all(anonymized)
 
         # Face regions the anonymizer may change.
@@ -351,6 +363,7 @@ class ItemEvaluator:
 
         rec: dict = {"frame": k, "faces": len(faces),
                      "found_by": {name: len(d) for name, d in found.items()},
+                     "hog_alone_dropped": dropped,
                      "output_faces": {name: len(d) for name, d in out_found.items()}}
         if result is not None:
             rec["regions"] = int(len(result.regions))
