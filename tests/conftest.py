@@ -89,3 +89,15 @@ def pattern_frames():
         return [_pattern(i, width, height) for i in range(n)]
 
     return make
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _one_torch_thread():
+    """Tiny test networks gain nothing from threads, and OpenMP threads spinning against other
+    processes on a busy 2-core machine make torch 30-60x slower (measured by the training tests)."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)
