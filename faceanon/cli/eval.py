@@ -1,9 +1,10 @@
 """``faceanon eval ORIGINAL ANONYMIZED`` and ``faceanon eval --run INPUT``: the evidence that the
 faces are gone and the rest of the picture is not (paper §IV).
 
-Writes ``REPORT/report.json`` and ``REPORT/report.md`` (+ PNG crops and plots) and prints a short
-summary. Identity and leaks need the ``eval`` extra (dlib); without it they are reported as not
-measured and a warning says so (``--require-identity`` makes that an error).
+Writes ``REPORT/report.json`` and ``REPORT/report.md`` (+ PNG crops and plots in
+``REPORT/{crops,leaks,plots}/``, whose old PNGs are removed first) and prints a short summary.
+Identity and leaks need the ``eval`` extra (dlib); without it they are reported as not measured
+and a warning says so (``--require-identity`` makes that an error).
 """
 
 from __future__ import annotations
@@ -51,6 +52,16 @@ def _check_report_dir(report: Path, inputs: list[Path]) -> None:
             raise OutputError(f"report folder {report} is (inside) the input {p}: choose another -r")
     if report.exists() and not report.is_dir():
         raise OutputError(f"report folder {report} exists and is not a folder")
+
+
+def _clear_old_pngs(report: Path) -> None:
+    """Remove the PNGs an earlier report left in REPORT/{crops,leaks,plots} (they would be mixed
+    up with this run's); nothing else in the folder is touched."""
+    for sub in ("crops", "leaks", "plots"):
+        d = report / sub
+        if d.is_dir():
+            for f in d.glob("*.png"):
+                f.unlink()
 
 
 def _summary_lines(rep: dict, json_path: Path, md_path: Path) -> list[str]:
@@ -171,6 +182,7 @@ def eval_cmd(paths, run_input, report_dir, output, mode, device, threshold, mask
     pairs = E.list_inputs(paths[0]) if run_input else E.match_inputs(paths[0], paths[1])
     report_path = Path(report_dir)
     _check_report_dir(report_path, [Path(p) for p in paths])
+    _clear_old_pngs(report_path)
 
     recognizer = None
     if identity.dlib_available():

@@ -43,7 +43,7 @@ DEFINITIONS = {
     "reid_threshold": identity.REID_THRESHOLD,
     "reidentified": "an original face whose anonymized version (same box, same frame) is at distance "
                     "< reid_threshold from it",
-    "leak": "a face found in the anonymized frame (by the pipeline's detector or by dlib's HOG detector) "
+    "leak": "A face found in the anonymized frame (by the pipeline's detector or by dlib's HOG detector) "
             "that overlaps an original face (intersection >= leak_overlap of the smaller box) and is at "
             "distance < reid_threshold from that original face",
     "original_faces": "faces of the original frame found by the pipeline's detector and dlib's HOG "
