@@ -296,7 +296,9 @@ class ItemEvaluator:
         self.orb = perception.make_orb(options.orb_features)
         self.vo_o: perception.VisualOdometry | None = None
         self.vo_a: perception.VisualOdometry | None = None
-        self.crop_every = max(1, -(-(n_frames or 30 * options.crops_per_item) // max(1, options.crops_per_item)))
+        # Crops are taken on evenly spaced evaluated frames: about crops_per_item of them per file.
+        n_eval = -(-(n_frames or 30 * options.crops_per_item) // max(1, options.every))
+        self.crop_every = max(1, -(-n_eval // max(1, options.crops_per_item)))
         self.timings: dict[str, float] = {}
         self.regions_total = 0
         self.process_seconds = 0.0
@@ -387,9 +389,9 @@ class ItemEvaluator:
             self.label_embeddings.append(e_o[largest])
             rec["leaks"] = self._leaks(k, original, anonymized, faces, e_o, out_found)
             for i, f in enumerate(faces):
-                if k % self.crop_every == 0 and len(self.crops) < opt.crops_per_item * 4:
+                if len(self.frames) % self.crop_every == 0 and len(self.crops) < opt.crops_per_item * 4:
                     self._save_crop(k, i, f, original, anonymized, dists[i])
-        elif faces and k % self.crop_every == 0 and len(self.crops) < opt.crops_per_item * 4:
+        elif faces and len(self.frames) % self.crop_every == 0 and len(self.crops) < opt.crops_per_item * 4:
             for i, f in enumerate(faces):
                 self._save_crop(k, i, f, original, anonymized, None)
         rec["distances"] = [round(d, 4) for d in dists]
