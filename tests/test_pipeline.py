@@ -123,7 +123,7 @@ def test_tracker_keeps_face_anonymized_after_detector_loses_it():
                       tracker=Tracker(TrackingConfig(hold_frames=2)))
     results = [anon.process(f) for f in frames]
     assert [r.held for r in results] == [0, 1, 1, 0]
-    for f, r in zip(frames[:3], results[:3]):
+    for r in results[:3]:
         assert (r.frame[60:140, 100:160] == 0).all()
     assert np.array_equal(results[3].frame, frames[3])
 
@@ -158,6 +158,16 @@ def test_rejects_non_rgb_uint8_frames():
 
 
 def test_pipeline_import_pulls_in_neither_click_nor_training():
-    code = "import sys, faceanon.pipeline; print('click' in sys.modules, any(m.startswith('faceanon.training') for m in sys.modules))"
+    code = ("import sys, faceanon.pipeline; "
+            "print('click' in sys.modules, any(m.startswith('faceanon.training') for m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert out == ["False", "False"]
+
+
+def test_draw_marks_boxes_only_when_asked():
+    frame = np.full((120, 160, 3), 128, np.uint8)
+    det = FixedDetector([[40, 30, 90, 80]])
+    plain = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE).process(frame).frame
+    drawn = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE, draw=True).process(frame).frame
+    assert (plain[30, 40:90] == 0).all()
+    assert (drawn[30, 40:90] == (0, 255, 0)).all()
