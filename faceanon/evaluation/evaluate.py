@@ -354,6 +354,7 @@ class ItemEvaluator:
         else:
             found = self._detect_all(original)
         faces, dropped = merge_faces(found, hog_alone_min_margin=opt.hog_alone_min_margin)
+        hog_min = 1.0 / (1.0 + np.exp(-opt.hog_alone_min_margin))
         out_found = self._detect_all(anonymized)
 
         # Face regions the anonymizer may change.
@@ -366,7 +367,10 @@ class ItemEvaluator:
         rec: dict = {"frame": k, "faces": len(faces),
                      "found_by": {name: len(d) for name, d in found.items()},
                      "hog_alone_dropped": dropped,
-                     "output_faces": {name: len(d) for name, d in out_found.items()}}
+                     # HOG boxes counted here as faces only above hog_alone_min_margin (its weak
+                     # hits are face-like patterns); the leak check uses them all.
+                     "output_faces": {name: int((d.scores >= hog_min).sum()) if name == "dlib_hog" else len(d)
+                                      for name, d in out_found.items()}}
         if result is not None:
             rec["regions"] = int(len(result.regions))
             rec["held"] = int(getattr(result, "held", 0))

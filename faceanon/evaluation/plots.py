@@ -42,7 +42,9 @@ def line_plot(series: list[tuple[str, np.ndarray]], *, title: str = "", xlabel: 
     """
     w, h = size
     img = np.full((h, w, 3), 255, np.uint8)
-    left, right, top, bottom = 56, 16, 28, 40
+    # The legend sits in its own column right of the plot, so it never hides a line.
+    legend_w = 200 if series else 0
+    left, right, top, bottom = 56, 16 + legend_w, 28, 40
     pw, ph = w - left - right, h - top - bottom
     n = max((len(v) for _, v in series), default=0)
     xs = np.arange(n, dtype=np.float64) if x is None else np.asarray(x, np.float64)
@@ -87,8 +89,8 @@ def line_plot(series: list[tuple[str, np.ndarray]], *, title: str = "", xlabel: 
             cv2.polylines(img, [np.int32(pts)], False, color, 2, cv2.LINE_AA)
         elif len(pts) == 1:
             cv2.circle(img, (int(pts[0][0]), int(pts[0][1])), 3, color, -1)
-        lx = left + pw - 190
-        ly = top + 14 + 16 * i
+        lx = left + pw + 12
+        ly = top + 10 + 16 * i
         cv2.line(img, (lx, ly - 4), (lx + 18, ly - 4), color, 2)
         _text(img, label, (lx + 24, ly), 0.4)
     return img

@@ -47,7 +47,8 @@ def item_plots(item: dict, out_dir: Path, slug: str) -> dict[str, str]:
     else:
         series.append(("faces changed", [f["changed"] for f in frames]))
     for name in sorted({k for f in frames for k in f["output_faces"]}):
-        series.append((f"faces in output ({name})", [f["output_faces"].get(name, np.nan) for f in frames]))
+        label = "dlib HOG" if name == "dlib_hog" else name
+        series.append((f"faces in output ({label})", [f["output_faces"].get(name, np.nan) for f in frames]))
     if any("leaks" in f for f in frames):
         series.append(("leaks", [f.get("leaks", np.nan) for f in frames]))
     img = plots.line_plot([(a, np.asarray(b, np.float64)) for a, b in series], x=x,
