@@ -256,6 +256,10 @@ def test_cli_errors_are_one_line(tmp_path, astro):
     _touch(tmp_path / "o" / "x.png")
     _touch(tmp_path / "n" / "y.png")
     assert "no anonymized file for x.png" in _one_error_line(_cli([str(tmp_path / "o"), str(tmp_path / "n")]), 2)
+    # --run -o onto an existing file
+    exists = _touch(tmp_path / "exists.png")
+    assert "already exists" in _one_error_line(
+        _cli(["--run", str(a), "--mode", "blur", "-o", str(exists), "-r", str(tmp_path / "r0")]), 3)
     # report folder inside the input
     assert "report folder" in _one_error_line(
         _cli([str(tmp_path / "o"), str(tmp_path / "o"), "-r", str(tmp_path / "o" / "rep")]), 3)

@@ -111,6 +111,7 @@ def _summary_lines(rep: dict, json_path: Path, md_path: Path) -> list[str]:
               help="Folder for report.json, report.md and the PNGs.")
 @click.option("-o", "--output", default=None, metavar="OUT",
               help="With --run: also write the anonymized file (or folder) here.")
+@click.option("--overwrite", is_flag=True, help="With -o: replace outputs that already exist.")
 @click.option("--mode", type=click.Choice(("auto", *MODES)), default="auto", show_default=True,
               help="With --run: anonymization mode.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
@@ -140,7 +141,7 @@ def _summary_lines(rep: dict, json_path: Path, md_path: Path) -> list[str]:
 @click.option("--fail-on-leak", is_flag=True, help="Exit with status 1 when any leak is found.")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bars or summary.")
 @user_errors
-def eval_cmd(paths, run_input, report_dir, output, mode, device, threshold, mask_scale, seed, reid_threshold,
+def eval_cmd(paths, run_input, report_dir, output, overwrite, mode, device, threshold, mask_scale, seed, reid_threshold,
              region_scale, every, max_frames, hog_upsample, hog_min_margin, vo, vo_stride, focal, crf, codec_reference,
              noise_tolerance, require_identity, fail_on_leak, quiet):
     """Measure how well faces were anonymized and how much else was kept.
@@ -197,7 +198,7 @@ def eval_cmd(paths, run_input, report_dir, output, mode, device, threshold, mask
             else None}
     try:
         if run_input:
-            evaluators, mode_used = _run(pairs, paths[0], output, options, recognizer, report_path, bars,
+            evaluators, mode_used = _run(pairs, paths[0], output, overwrite, options, recognizer, report_path, bars,
                                          mode=mode, device=device, threshold=threshold, mask_scale=mask_scale,
                                          seed=seed)
             meta.update(mode=mode_used, evaluated_on="the pipeline's frames in memory, before encoding (lossless)")
@@ -221,24 +222,25 @@ def eval_cmd(paths, run_input, report_dir, output, mode, device, threshold, mask
         sys.exit(1)
 
 
-def _run(pairs, input_path, output, options, recognizer, report_path, bars, *, mode, device, threshold,
-         mask_scale, seed):
+def _run(pairs, input_path, output, overwrite, options, recognizer, report_path, bars, *, mode, device,
+         threshold, mask_scale, seed):
     from faceanon import media
     from faceanon.evaluation import evaluate as E
     from faceanon.pipeline import load_anonymizer
 
     many = media.classify(input_path) == "dir"
+    targets: dict[str, Path] = {}
+    if output is not None:
+        # All outputs are checked before anything runs: no half-done folder for a bad -o.
+        for pair in pairs:
+            target = media.mirrored_output(pair.original, input_path, output) if many else Path(output)
+            media.check_output(target, [p.original for p in pairs], make_dirs=many)
+            if target.exists() and not overwrite:
+                raise OutputError(f"{target} already exists (use --overwrite to replace it)")
+            targets[pair.name] = target
 
     def output_for(pair):
-        if output is None:
-            return None
-        if many:
-            target = media.mirrored_output(pair.original, input_path, output)
-            target.parent.mkdir(parents=True, exist_ok=True)
-        else:
-            target = Path(output)
-        media.check_output(target, [pair.original])
-        return target
+        return targets.get(pair.name)
 
     video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale, seed=seed)
     image_anon = None
