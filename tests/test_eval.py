@@ -378,3 +378,17 @@ def test_cli_identical_folders_and_run_blur_table1(tmp_path):
     assert rep["background"]["verdict"] == "identical"
     assert rep["speed"]["frames"] == 4 and rep["speed"]["replace_ms_per_face"] > 0
     assert "| mean distance |" in (rep_dir / "report.md").read_text()
+
+
+def test_cli_without_dlib_says_identity_not_checked(tmp_path, astro, monkeypatch):
+    monkeypatch.setattr(identity, "dlib_available", lambda: False)
+    o = tmp_path / "o.png"
+    cv2.imwrite(str(o), astro[..., ::-1])
+    res = _cli([str(o), str(o), "-r", str(tmp_path / "rep")])
+    assert res.exit_code == 0, res.output
+    assert "faceanon: warning: identity and leaks not measured" in res.stderr
+    assert "leaks: NOT CHECKED" in res.stdout
+    rep = json.loads((tmp_path / "rep" / "report.json").read_text())
+    assert rep["summary"]["leaks"] is None and rep["identity"]["measured"] is False
+    assert "**leaks: NOT CHECKED**" in (tmp_path / "rep" / "report.md").read_text()
+    assert "--require-identity" in _one_error_line(_cli([str(o), str(o), "--require-identity"]), 2)

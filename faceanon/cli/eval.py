@@ -54,6 +54,14 @@ def _check_report_dir(report: Path, inputs: list[Path]) -> None:
         raise OutputError(f"report folder {report} exists and is not a folder")
 
 
+def _command_line() -> str | None:
+    """The command as typed (for the report), when this process is the ``faceanon eval`` CLI."""
+    argv = sys.argv
+    if "eval" not in argv[1:2]:
+        return None  # called from Python (tests, a library user): argv is someone else's
+    return "faceanon eval " + " ".join(shlex.quote(a) for a in argv[2:])
+
+
 def _clear_old_pngs(report: Path) -> None:
     """Remove the PNGs an earlier report left in REPORT/{crops,leaks,plots} (they would be mixed
     up with this run's); nothing else in the folder is touched."""
@@ -194,8 +202,7 @@ def eval_cmd(paths, run_input, report_dir, output, overwrite, mode, device, thre
         click.echo(f"faceanon: warning: identity and leaks not measured; {identity.INSTALL_HINT}", err=True)
 
     bars = _Bars(quiet)
-    meta = {"command": "faceanon eval " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2
-            else None}
+    meta = {"command": _command_line()}
     try:
         if run_input:
             evaluators, mode_used = _run(pairs, paths[0], output, overwrite, options, recognizer, report_path, bars,
