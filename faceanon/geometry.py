@@ -58,14 +58,19 @@ def to_int(box) -> tuple[int, int, int, int]:
     return int(np.floor(b[0])), int(np.floor(b[1])), int(np.ceil(b[2])), int(np.ceil(b[3]))
 
 
-def iou(a, b) -> np.ndarray:
-    """(N, M) intersection over union of boxes ``a`` (N) against ``b`` (M)."""
-    a, b = as_boxes(a), as_boxes(b)
+def _intersection(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(N, M) intersection areas of (N, 4) boxes ``a`` with (M, 4) boxes ``b``."""
     x1 = np.maximum(a[:, None, 0], b[None, :, 0])
     y1 = np.maximum(a[:, None, 1], b[None, :, 1])
     x2 = np.minimum(a[:, None, 2], b[None, :, 2])
     y2 = np.minimum(a[:, None, 3], b[None, :, 3])
-    inter = np.clip(x2 - x1, 0, None) * np.clip(y2 - y1, 0, None)
+    return np.clip(x2 - x1, 0, None) * np.clip(y2 - y1, 0, None)
+
+
+def iou(a, b) -> np.ndarray:
+    """(N, M) intersection over union of boxes ``a`` (N) against ``b`` (M)."""
+    a, b = as_boxes(a), as_boxes(b)
+    inter = _intersection(a, b)
     union = area(a)[:, None] + area(b)[None, :] - inter
     return np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0).astype(np.float32)
 
@@ -73,12 +78,7 @@ def iou(a, b) -> np.ndarray:
 def intersection_over_first(a, b) -> np.ndarray:
     """(N, M) share of each box of ``a`` covered by each box of ``b``."""
     a, b = as_boxes(a), as_boxes(b)
-    x1 = np.maximum(a[:, None, 0], b[None, :, 0])
-    y1 = np.maximum(a[:, None, 1], b[None, :, 1])
-    x2 = np.minimum(a[:, None, 2], b[None, :, 2])
-    y2 = np.minimum(a[:, None, 3], b[None, :, 3])
-    inter = np.clip(x2 - x1, 0, None) * np.clip(y2 - y1, 0, None)
-    return (inter / np.maximum(area(a)[:, None], 1e-9)).astype(np.float32)
+    return (_intersection(a, b) / np.maximum(area(a)[:, None], 1e-9)).astype(np.float32)
 
 
 def nms(boxes, scores, iou_threshold: float) -> np.ndarray:
