@@ -77,6 +77,17 @@ def ellipse_alpha(region: IntBox, core_box) -> np.ndarray:
     return (r <= 1.0).astype(np.float32)
 
 
+def edge_ramp(size: tuple[int, int], feather_px: float) -> np.ndarray:
+    """(h, w) matte that is 1 inside and falls smoothly to 0 over ``feather_px`` at the border, so
+    a region's content never ends in a hard seam at the region's edge."""
+    w, h = size
+    if feather_px <= 0:
+        return np.ones((h, w), np.float32)
+    ys = np.minimum(np.arange(h), np.arange(h)[::-1]).astype(np.float32)[:, None] + 0.5
+    xs = np.minimum(np.arange(w), np.arange(w)[::-1]).astype(np.float32)[None, :] + 0.5
+    return _smoothstep(np.minimum(xs, ys) / feather_px)
+
+
 def part_alpha(parts: np.ndarray, size: tuple[int, int], feather_px: float) -> np.ndarray:
     """B(G(f_D)) of Algorithm 2 as a soft matte: 1 where the part map is not background.
 

@@ -199,10 +199,10 @@ class Anonymizer:
                 skin = cv2.resize((part == SKIN).astype(np.uint8), size, interpolation=cv2.INTER_NEAREST)
                 f_a = compositing.color_match(f_a, crop, skin)
             feather = cfg.feather * size[0]
-            # B(G(f_D)) keeps the original background; the face oval is always replaced.
-            alpha = np.maximum(
-                compositing.part_alpha(part, size, feather), compositing.ellipse_alpha(region, box)
-            )
+            # B(G(f_D)) keeps the original background, faded out towards the region's border so
+            # no seam shows; the face oval inside the detected box is always replaced.
+            soft = compositing.part_alpha(part, size, feather) * compositing.edge_ramp(size, feather)
+            alpha = np.maximum(soft, compositing.ellipse_alpha(region, box))
             jobs.append((region, f_a, alpha))
         return jobs
 

@@ -77,3 +77,10 @@ def test_face_region_is_square_and_grown():
     x1, y1, x2, y2 = c.face_region([10, 10, 30, 50], 1.5)
     assert x2 - x1 == y2 - y1
     assert x1 <= 10 and y1 <= 10 and x2 >= 30 and y2 >= 50
+
+
+def test_edge_ramp_fades_to_zero_at_border_and_is_one_inside():
+    r = c.edge_ramp((40, 30), feather_px=5)
+    assert r.shape == (30, 40)
+    assert r[0, :].max() < 0.05 and r[:, -1].max() < 0.05
+    assert (r[6:-6, 6:-6] == 1).all()
