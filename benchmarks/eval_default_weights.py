@@ -52,6 +52,12 @@ def iou_table(cm: np.ndarray) -> dict[str, float]:
     return out
 
 
+def majority3(labels: np.ndarray) -> np.ndarray:
+    """3x3 majority (mode) filter of a label map: what a denoised G(x) would give (not in the pipeline)."""
+    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
+    return np.argmax(cv2.blur(onehot, (3, 3), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
+
+
 def real_images(sdist: str | None) -> dict[str, np.ndarray]:
     from skimage import data as skdata
 
@@ -139,6 +145,7 @@ def main() -> int:
     ds = PartDataset(args.heldout)
     n = min(len(ds), args.max_heldout)
     cm = np.zeros((N_PARTS, N_PARTS), np.int64)
+    cm_f = cm.copy()
     rows = []
     for i in range(n):
         img, gt = ds[i]
@@ -147,9 +154,10 @@ def main() -> int:
             gt = cv2.resize(gt, (s, s), interpolation=cv2.INTER_NEAREST)
         face, pred = synth(img[None])
         cm += confusion(pred[0], gt)
+        cm_f += confusion(majority3(pred[0]), gt)
         if i < args.n_grid:
             rows.append(np.concatenate([img, parts.colorize(gt), parts.colorize(pred[0]), face[0]], 1))
-    res["heldout"] = {"n": n, **iou_table(cm)}
+    res["heldout"] = {"n": n, **iou_table(cm), "mIoU_majority3": iou_table(cm_f)["mIoU"]}
     if args.samples and rows:
         grid = up(np.concatenate(rows, 0))
         grid = np.concatenate([header(grid.shape[1], ["original", "FaceMesh", "G(x)", "G^s(G(x))"], 2 * s), grid])
@@ -164,6 +172,7 @@ def main() -> int:
     except Exception as e:  # noqa: BLE001 - the measurement is optional; say why it is missing
         recognizer, res["identity_unavailable"] = None, f"{type(e).__name__}: {e}"
     cm_real = np.zeros((N_PARTS, N_PARTS), np.int64)
+    cm_real_f = cm_real.copy()
     rows, faces_out = [], []
     for name, frame in real_images(args.sdist).items():
         result = anon.process(frame)
@@ -180,6 +189,7 @@ def main() -> int:
         face, pred = synth(small[None])
         gt, mesh_score = label_crop(labeller, crop, s)
         cm_real += confusion(pred[0], gt)
+        cm_real_f += confusion(majority3(pred[0]), gt)
         out_crop = cv2.resize(compositing.cut(result.frame, region), (s, s), interpolation=cv2.INTER_AREA)
         rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], out_crop], 1))
         rec = {"image": name, "found": True, "box": [round(float(v), 1) for v in box],
@@ -206,7 +216,7 @@ def main() -> int:
             scale = 512 / full.shape[1]
             save(Path(args.samples) / f"real_{name}.png",
                  cv2.resize(full, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA))
-    res["real"] = {"n": len(rows), **iou_table(cm_real)}
+    res["real"] = {"n": len(rows), **iou_table(cm_real), "mIoU_majority3": iou_table(cm_real_f)["mIoU"]}
     if args.samples and rows:
         grid = up(np.concatenate(rows, 0))
         names = ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline"]
