@@ -261,3 +261,23 @@ def test_cli_data_synth_rejects_bad_size():
 
     r = CliRunner().invoke(main, ["data", "synth", "--n", "1", "--out", "x", "--size", "96"])
     assert r.exit_code == 2 and "96" in r.output
+
+
+@pytest.mark.weights
+def test_shipped_generators_label_a_real_face_and_draw_one():
+    from faceanon import synthesis
+
+    if not synthesis.generators_installed():
+        pytest.skip("weights/G.pt and weights/G_s.pt are not installed")
+    skdata = pytest.importorskip("skimage.data")
+    import cv2
+
+    crop = skdata.astronaut()[30:210, 140:320]  # the astronaut's face, ~1.3x the face box
+    synth = synthesis.load_synthesizer()
+    s = synth.input_size
+    faces, labels = synth(cv2.resize(crop, (s, s), interpolation=cv2.INTER_AREA)[None])
+    assert faces.shape == (1, s, s, 3) and labels.shape == (1, s, s)
+    centre = labels[0, s // 4: 3 * s // 4, s // 4: 3 * s // 4]
+    face_parts = np.isin(centre, [L["skin"], L["nose"], L["eyes"], L["eyebrows"], L["mouth"], L["lip"]])
+    assert face_parts.mean() > 0.6  # G finds a face in the middle of a real face crop
+    assert faces.std() > 10  # G^s draws something, not a flat image
