@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 import torch
 
-from faceanon.datagen import augment, dcgan, parts, registry
+from faceanon.datagen import dcgan, parts, registry
 from faceanon.datagen.dataset import PartDataset, PartDatasetWriter
 from faceanon.errors import InputError, WeightsError
+from faceanon.training import augment
 from faceanon.types import PART_LABELS
 
 L = {n: i for i, n in enumerate(PART_LABELS)}

@@ -161,6 +161,18 @@ def test_sampler_is_seeded_and_resumable(dataset_dir):
         assert torch.equal(ba.x_in, bb.x_in) and torch.equal(ba.idx_t, bb.idx_t) and torch.equal(ba.y_t_idx, bb.y_t_idx)
 
 
+def test_photometric_augmentation_touches_only_Gs_input(dataset_dir):
+    ds = PartsDataset(dataset_dir)
+    plain = PairSampler(ds, 2, seed=3).next()
+    aug_a = PairSampler(ds, 2, seed=3, photometric=True).next()
+    aug_b = PairSampler(ds, 2, seed=3, photometric=True).next()
+    assert torch.equal(aug_a.x, plain.x)  # the clean target is untouched
+    assert not torch.equal(aug_a.x_in, plain.x_in)  # G sees colour/blur/noise/JPEG variants
+    assert torch.equal(aug_a.x_in, aug_b.x_in)  # seeded
+    assert aug_a.x_in.min() >= -1 and aug_a.x_in.max() <= 1
+    assert TrainConfig().photometric
+
+
 def test_degrade_gives_the_same_face_at_lower_resolution():
     x = torch.rand(1, 3, 32, 32) * 2 - 1
     low = degrade(x, 0.25)

@@ -11,7 +11,6 @@ Nothing here is imported by the anonymizing pipeline. The pieces:
 * :mod:`faceanon.datagen.parts` — landmarks + person mask -> part map over ``PART_LABELS``.
 * :mod:`faceanon.datagen.dataset` — the on-disk ``faceanon.parts/1`` format (writer and reader).
 * :mod:`faceanon.datagen.synth` — the engine behind ``faceanon data synth``.
-* :mod:`faceanon.datagen.augment` — photometric / resolution augmentation for training readers.
 """
 
 DATASET_FORMAT = "faceanon.parts/1"

@@ -67,6 +67,9 @@ class TrainConfig:
     resolutions: tuple[float, ...] = (0.5, 0.25)
     p_lowres: float = 0.5
     flip: bool = True
+    # Colour, blur, noise and JPEG artefacts on G's input (faceanon.training.augment): at run time G
+    # sees real camera faces, not clean training crops.
+    photometric: bool = True
     # networks
     ngf: int = 32
     n_blocks: int = 6

@@ -25,6 +25,7 @@ import torch.nn.functional as F
 
 from faceanon import geometry
 from faceanon.errors import ConfigError, InputError
+from faceanon.training import augment
 from faceanon.types import N_PARTS, PART_LABELS
 
 DATASET_FORMAT = "faceanon.parts/1"
@@ -296,11 +297,12 @@ class PairSampler:
     resume the exact sequence."""
 
     def __init__(self, dataset: PartsDataset, batch_size: int, seed: int, *, resolutions: tuple[float, ...] = (),
-                 p_lowres: float = 0.0, flip: bool = False) -> None:
+                 p_lowres: float = 0.0, flip: bool = False, photometric: bool = False) -> None:
         if len(dataset) < 2:
             raise InputError("training needs at least 2 samples (x and x~ != x)")
         self.dataset, self.batch_size = dataset, batch_size
         self.resolutions, self.p_lowres, self.flip = tuple(resolutions), float(p_lowres), flip
+        self.photometric = photometric
         self.gen = torch.Generator().manual_seed(int(seed))
         self.epoch, self.pos = 0, 0
         self.perm = torch.randperm(len(dataset), generator=self.gen)
@@ -331,6 +333,9 @@ class PairSampler:
                 if float(torch.rand(1, generator=self.gen)) < self.p_lowres:
                     r = self.resolutions[int(torch.randint(len(self.resolutions), (1,), generator=self.gen))]
                     x_in[b: b + 1] = degrade(x[b: b + 1], r)
+        if self.photometric:
+            # Only G's input is degraded; x stays the clean target of D_X, D^s and the VGG loss.
+            x_in = augment.photometric(x_in, self.gen)
         y = F.one_hot(y_idx, N_PARTS).permute(0, 3, 1, 2).float()
         return Batch(x=x, x_in=x_in, y=y, y_idx=y_idx, x_t=x_t, y_t_idx=y_t_idx,
                      idx=torch.tensor(idx), idx_t=torch.tensor(idx_t))

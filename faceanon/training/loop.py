@@ -89,7 +89,7 @@ class Trainer:
         self.nets = Networks(**{k: v.to(device).train() for k, v in nets.items()}, psi=psi.to(device).eval())
         self.opts = make_optimizers(self.nets, cfg)
         self.sampler = PairSampler(dataset, cfg.batch_size, cfg.seed + 1, resolutions=cfg.resolutions,
-                                   p_lowres=cfg.p_lowres, flip=cfg.flip)
+                                   p_lowres=cfg.p_lowres, flip=cfg.flip, photometric=cfg.photometric)
         self.rng = torch.Generator().manual_seed(cfg.seed + 2)
         self.pools = {"x": ImagePool(cfg.pool_size, self.rng), "y": ImagePool(cfg.pool_size, self.rng)}
         self.step = 0
