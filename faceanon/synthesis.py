@@ -68,6 +68,10 @@ class Synthesizer:
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
             labels = self.G(x).argmax(1)
             onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
+            # 3x3 majority vote: G's maps carry isolated pixels (a dotted pattern) that G^s would
+            # otherwise paint into the face; the vote removes them without moving part borders.
+            labels = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1, count_include_pad=False).argmax(1)
+            onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.z_dim:
                 z = torch.randn(n, self.z_dim, generator=self._gen).to(self.device)
                 fake = self.G_s(onehot, z=z)

@@ -123,3 +123,26 @@ def test_broken_synthesizer_fails_closed_with_real_detector(wdir):
     x1, y1, x2, y2 = (int(v) for v in res.regions[0])
     face = (slice(y1, y2), slice(x1, x2))
     assert np.abs(res.frame[face].astype(int) - img[face].astype(int)).mean() > 8
+
+
+class LabelsG(torch.nn.Module):
+    """Stand-in G that returns fixed logits: skin everywhere with isolated 'nose' pixels."""
+
+    def forward(self, x):
+        logits = torch.zeros(x.shape[0], N_PARTS, x.shape[2], x.shape[3])
+        logits[:, 1] = 1.0
+        logits[:, 2, ::4, ::4] = 5.0  # dotted noise
+        logits[:, 2, 8:16, 8:16] = 5.0  # a real 8x8 part
+        return logits
+
+
+class EchoGs(torch.nn.Module):
+    def forward(self, seg):
+        return seg[:, :3] * 2 - 1
+
+
+def test_majority_vote_removes_isolated_label_pixels_but_keeps_parts():
+    synth = synthesis.Synthesizer(LabelsG(), EchoGs(), input_size=S)
+    _, parts = synth(np.zeros((1, S, S, 3), np.uint8))
+    assert (parts[0, 9:15, 9:15] == 2).all()
+    assert parts[0, 20, 20] == 1 and parts[0, 24, 24] == 1  # lone dots voted away
