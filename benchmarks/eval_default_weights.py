@@ -28,8 +28,8 @@ import numpy as np
 import torch
 
 from faceanon.datagen import parts
-from faceanon.datagen.dataset import PartDataset
 from faceanon.datagen.synth import Labeller
+from faceanon.training.data import PartsDataset as PartDataset
 from faceanon.types import N_PARTS, PART_LABELS
 
 REAL = ("obama.jpg", "obama2.jpg", "obama3.jpg", "biden.jpg")

@@ -11,9 +11,10 @@ import pytest
 import torch
 
 from faceanon.datagen import dcgan, parts, registry
-from faceanon.datagen.dataset import PartDataset, PartDatasetWriter
+from faceanon.datagen.dataset import PartDatasetWriter
 from faceanon.errors import InputError, WeightsError
 from faceanon.training import augment
+from faceanon.training.data import PartsDataset as PartDataset
 from faceanon.types import PART_LABELS
 
 L = {n: i for i, n in enumerate(PART_LABELS)}

@@ -20,7 +20,7 @@ import cv2
 import numpy as np
 
 from faceanon.datagen import DATASET_FORMAT
-from faceanon.errors import InputError, OutputError
+from faceanon.errors import OutputError
 from faceanon.types import N_PARTS, PART_LABELS
 
 
@@ -96,34 +96,4 @@ def _id_of(line: str) -> str | None:
     except (ValueError, KeyError, TypeError):
         return None
 
-
-class PartDataset:
-    """Read a ``faceanon.parts/1`` folder. ``ds[i] -> (image (S,S,3) uint8 RGB, parts (S,S) uint8)``."""
-
-    def __init__(self, root: str | Path) -> None:
-        self.root = Path(root)
-        head = self.root / "dataset.json"
-        if not head.is_file():
-            raise InputError(f"{self.root} is not a finished faceanon dataset (no dataset.json)")
-        try:
-            self.info = json.loads(head.read_text())
-        except ValueError as e:
-            raise InputError(f"{head} is not valid JSON: {e}") from None
-        if self.info.get("format") != DATASET_FORMAT:
-            raise InputError(f"{head}: format {self.info.get('format')!r}, expected {DATASET_FORMAT}")
-        if list(self.info.get("labels", [])) != list(PART_LABELS):
-            raise InputError(f"{head}: labels differ from faceanon.types.PART_LABELS")
-        self.size = int(self.info["size"])
-        self.meta = [json.loads(ln) for ln in (self.root / "meta.jsonl").read_text().splitlines() if ln.strip()]
-        self.ids = [m["id"] for m in self.meta]
-
-    def __len__(self) -> int:
-        return len(self.ids)
-
-    def __getitem__(self, i: int) -> tuple[np.ndarray, np.ndarray]:
-        sid = self.ids[i]
-        img = cv2.imread(str(self.root / "images" / f"{sid}.png"), cv2.IMREAD_COLOR)
-        parts = cv2.imread(str(self.root / "parts" / f"{sid}.png"), cv2.IMREAD_UNCHANGED)
-        if img is None or parts is None:
-            raise InputError(f"sample {sid} of {self.root} is missing or unreadable")
-        return cv2.cvtColor(img, cv2.COLOR_BGR2RGB), parts
+# The reader is faceanon.training.data.PartsDataset (one reader for the format).

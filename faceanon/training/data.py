@@ -77,8 +77,8 @@ class PartsDataset:
         self.size = int(size or self.stored_size)
         meta = self.root / "meta.jsonl"
         try:
-            lines = meta.read_text().splitlines()
-            self.ids = [str(json.loads(ln)["id"]) for ln in lines if ln.strip()]
+            self.meta = [json.loads(ln) for ln in meta.read_text().splitlines() if ln.strip()]
+            self.ids = [str(m["id"]) for m in self.meta]
         except (OSError, ValueError, KeyError, TypeError) as e:
             raise InputError(f"{meta} cannot be read: {e}") from None
         if len(self.ids) < 2:
@@ -108,6 +108,8 @@ class PartsDataset:
 
     def load(self, i: int) -> tuple[np.ndarray, np.ndarray]:
         return self._cache[i] if self._cache is not None else self._read(i)
+
+    __getitem__ = load
 
 
 # ---------------------------------------------------------------- CelebAMask-HQ
