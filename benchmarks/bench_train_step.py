@@ -59,7 +59,7 @@ def child_train(size: int, preset: str, steps: int, batch: int, threads: int, de
     import torch
 
     torch.set_num_threads(threads)
-    from faceanon.training import vgg
+    from faceanon import registry
     from faceanon.training.config import TrainConfig
     from faceanon.training.data import PartsDataset
     from faceanon.training.loop import Trainer
@@ -75,7 +75,7 @@ def child_train(size: int, preset: str, steps: int, batch: int, threads: int, de
     (tmp / "meta.jsonl").write_text("".join(json.dumps({"id": str(i)}) + "\n" for i in range(8)))
     (tmp / "dataset.json").write_text(json.dumps({"format": "faceanon.parts/1", "size": size, "n": 8,
                                                   "labels": list(PART_LABELS), "source": "bench noise"}))
-    real = (vgg.cache_dir() / vgg.CKPT).is_file()
+    real = registry.is_cached("vgg16")
     cfg = TrainConfig(size=size, batch_size=batch, vgg="vgg16" if real else "tiny", vgg_margins=(0.1,) * 5,
                       **PRESETS[preset])
     tr = Trainer(cfg, PartsDataset(tmp), device)

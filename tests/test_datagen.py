@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 import torch
 
-from faceanon.datagen import dcgan, parts, registry
+from faceanon import registry
+from faceanon.datagen import dcgan, parts
 from faceanon.datagen.dataset import PartDatasetWriter
 from faceanon.errors import InputError, WeightsError
 from faceanon.training import augment

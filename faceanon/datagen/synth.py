@@ -15,7 +15,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from faceanon.datagen import dcgan, parts, registry
+from faceanon import registry
+from faceanon.datagen import dcgan, parts
 from faceanon.datagen.dataset import PartDatasetWriter
 from faceanon.datagen.mediapipe_models import FaceMesh, SelfieSegmenter
 

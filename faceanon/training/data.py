@@ -242,7 +242,7 @@ def open_dataset(path: str | Path, size: int, *, celeba_crop: str = "detector", 
     if (path / "dataset.json").is_file():
         return PartsDataset(path, size)
     if is_celebamask_hq(path):
-        from faceanon.training.vgg import cache_dir
+        from faceanon.registry import cache_dir
 
         out = Path(cache or cache_dir()) / f"celebamask-hq-{size}-{celeba_crop}"
         return PartsDataset(prepare_celebamask_hq(path, out, size, crop=celeba_crop, progress=progress), size)
