@@ -41,10 +41,11 @@ class Synthesizer:
     """Wraps ready G and G^s modules (eval mode, float32, on ``device``).
 
     ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise G^s draws
-    (when it takes any), so a run is reproducible.
+    (when it takes any), so a run is reproducible. ``smooth_parts`` applies a 3x3 majority vote
+    to G's part map before G^s.
     """
 
-    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0):
+    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0, smooth_parts: bool = False):
         import torch
 
         self.G = G.to(device).eval()
@@ -52,6 +53,7 @@ class Synthesizer:
         self.input_size = int(input_size)
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
+        self.smooth_parts = smooth_parts
         self._gen = torch.Generator(device="cpu").manual_seed(int(seed))
 
     def __call__(self, crops: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -68,10 +70,13 @@ class Synthesizer:
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
             labels = self.G(x).argmax(1)
             onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
-            # 3x3 majority vote: G's maps carry isolated pixels (a dotted pattern) that G^s would
-            # otherwise paint into the face; the vote removes them without moving part borders.
-            labels = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1, count_include_pad=False).argmax(1)
-            onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
+            if self.smooth_parts:
+                # 3x3 majority vote against the isolated pixels (a dotted pattern) in G's maps.
+                # Off by default: with the shipped weights it raised identity distance but cut the
+                # share of results dlib's HOG still finds as faces from 5/5 to 2/5 (weights/README.md).
+                pooled = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1, count_include_pad=False)
+                labels = pooled.argmax(1)
+                onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.z_dim:
                 z = torch.randn(n, self.z_dim, generator=self._gen).to(self.device)
                 fake = self.G_s(onehot, z=z)

@@ -142,7 +142,9 @@ class EchoGs(torch.nn.Module):
 
 
 def test_majority_vote_removes_isolated_label_pixels_but_keeps_parts():
-    synth = synthesis.Synthesizer(LabelsG(), EchoGs(), input_size=S)
-    _, parts = synth(np.zeros((1, S, S, 3), np.uint8))
+    zeros = np.zeros((1, S, S, 3), np.uint8)
+    assert synthesis.Synthesizer(LabelsG(), EchoGs(), input_size=S)(zeros)[1][0, 24, 24] == 2  # default: as G says
+    synth = synthesis.Synthesizer(LabelsG(), EchoGs(), input_size=S, smooth_parts=True)
+    _, parts = synth(zeros)
     assert (parts[0, 9:15, 9:15] == 2).all()
     assert parts[0, 20, 20] == 1 and parts[0, 24, 24] == 1  # lone dots voted away
