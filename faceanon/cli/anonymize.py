@@ -61,7 +61,7 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
             out_root = Path(output) if output else media.default_output(root)
             files = media.list_media(root)
             if not files:
-                raise InputError(f"{spec}: folder holds no images or videos")
+                raise InputError(f"input {spec}: folder holds no images or videos")
             for f in files:
                 # Don't re-anonymize our own outputs when -o lies inside the input folder.
                 if out_root.resolve() in f.resolve().parents:
@@ -76,7 +76,7 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
             made.append(False)
         else:
             if not Path(spec).exists():
-                raise InputError(f"{spec}: no such file")
+                raise InputError(f"input {spec}: no such file")
             if output is None:
                 target = str(media.default_output(Path(spec)))
             elif many or Path(output).is_dir():
