@@ -183,7 +183,7 @@ def test_unreadable_camera():
 
 
 def test_raw_stdin_needs_size(tmp_path):
-    one_error_line(run_cli("-", "-o", "-", "--input-format", "raw", input=b"\0" * 300))
+    assert "--size" in one_error_line(run_cli("-", "-o", "-", "--input-format", "raw", input=b"\0" * 300))
 
 
 def test_synth_without_generator_weights(clip, tmp_path):

@@ -363,6 +363,8 @@ def _open_stdin(stream: BinaryIO | None, size, fps, input_format) -> FrameSource
     if fmt in ("y4m", "yuv4mpegpipe"):
         raise InputError("input stdin: not y4m (no YUV4MPEG2 header)")
     if not size or not fps:
+        if fmt in ("raw", "rawvideo", "rgb24"):
+            raise InputError("input stdin: raw rgb24 frames need --size WxH and --fps N")
         if not head:
             raise InputError("input stdin: no data")
         raise InputError("input stdin: not y4m; for raw rgb24 frames give --size WxH and --fps N")
