@@ -265,9 +265,8 @@ def load_anonymizer(
     if mode == "synth":
         synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed)
         input_size = synthesizer.input_size
-    detector = load_detector(
-        DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile), backend=backend, device=device
-    )
+    detector = load_detector(DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile),
+                             backend=backend, device=device, weights_dir=weights_dir)
     return Anonymizer(
         detector,
         composite=CompositeConfig(

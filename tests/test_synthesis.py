@@ -148,3 +148,13 @@ def test_majority_vote_removes_isolated_label_pixels_but_keeps_parts():
     _, parts = synth(zeros)
     assert (parts[0, 9:15, 9:15] == 2).all()
     assert parts[0, 20, 20] == 1 and parts[0, 24, 24] == 1  # lone dots voted away
+
+
+def test_weights_dir_also_locates_the_detector(wdir, tmp_path):
+    bad = tmp_path / "bad_detector"
+    shutil.copytree(wdir, bad)
+    data = bytearray((bad / "centerface.onnx").read_bytes())
+    data[4000] ^= 0xFF
+    (bad / "centerface.onnx").write_bytes(bytes(data))
+    with pytest.raises(WeightsError, match="sha256"):
+        load_anonymizer("blur", weights_dir=bad, device="cpu")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+from pathlib import Path
 
 from faceanon import weights
 from faceanon.config import DetectionConfig
@@ -36,7 +37,7 @@ def _cuda_provider() -> bool:
 
 
 def load_detector(config: DetectionConfig, backend: str = "auto", device: str = "cpu",
-                  threads: int | None = None) -> Detector:
+                  threads: int | None = None, weights_dir: Path | None = None) -> Detector:
     """Build the configured face detector (CenterFace from ``weights/centerface.onnx``, sha256-checked).
 
     ``backend``: "opencv" (cv2.dnn, CPU, no extra dependency), "onnxruntime" (needs the ``fast``
@@ -45,7 +46,8 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
     when the installed onnxruntime has it; "auto" otherwise runs on the CPU, "cuda" with an explicit
     ``backend="onnxruntime"`` raises :class:`DeviceError`, and "cuda" with backend "auto" falls back
     to the CPU (the detector is small; ``detector.name`` says where it runs). ``threads``: CPU
-    threads for the backend (None = its default).
+    threads for the backend (None = its default). ``weights_dir``: the weights folder (default
+    ``faceanon.weights.weights_dir()``).
 
     Returns a :class:`TiledDetector` (detect-size, small-face recheck and tiles per ``config``) or,
     with ``config.tile == "off"``, a plain :class:`CenterFaceDetector`.
@@ -62,7 +64,7 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
         raise ConfigError(f"detect size must be at least 32 pixels, got {config.detect_size}")
     if config.tile not in ("auto", "on", "off"):
         raise ConfigError(f"tile must be auto, on or off, got {config.tile!r}")
-    path = weights.resolve(WEIGHTS)
+    path = weights.resolve(WEIGHTS, weights_dir)
 
     if backend == "onnxruntime" and not onnxruntime_available():
         raise ConfigError("detector backend onnxruntime is not installed (pip install 'faceanon[fast]')")
