@@ -362,39 +362,23 @@ def _encode_image(frame: np.ndarray, ext: str, target: Path) -> bytes:
     return buf.tobytes()
 
 
-class ImageSink(FrameSink):
-    """One image file (png/jpg/... by extension; RGB -> BGR for OpenCV). Takes exactly one frame."""
+class _RenamingSink(FrameSink):
+    """Sinks that write finished files to hidden temps (``self._pending``: (temp, final) pairs) and
+    rename them all at ``close()``; ``abort()`` deletes the temps."""
 
-    def __init__(self, target: Path, info: StreamInfo):
-        self.path = target
-        self.info = info
-        self.n_written = 0
-        self._temp = _temp_for(target)
-        self._done = False
-
-    def write(self, frame: Frame) -> None:
-        if self._done:
-            raise ValueError(f"sink {self.path} is closed")
-        if self.n_written:
-            self.abort()
-            raise OutputError(f"output {self.path}: an image holds one frame; write videos to .mp4 "
-                              "or to an image pattern like frames/%06d.png")
-        frame = self._check(frame, self.info.width, self.info.height)
-        data = _encode_image(frame, self.path.suffix.lower(), self.path)
-        try:
-            self._temp.write_bytes(data)
-        except OSError as e:
-            self.abort()
-            raise OutputError(f"output {self.path}: cannot write ({e.strerror or e})") from None
-        self.n_written = 1
+    path: Path
+    n_written: int
+    _pending: list[tuple[Path, Path]]
+    _done: bool
 
     def close(self) -> Path:
         if self._done:
             return self.path
         try:
             if not self.n_written:
-                raise OutputError(f"output {self.path}: no frame to write")
-            os.replace(self._temp, self.path)
+                raise OutputError(f"output {self.path}: no frames to write")
+            for temp, final in self._pending:
+                os.replace(temp, final)
         except OSError as e:
             self.abort()
             raise OutputError(f"output {self.path}: cannot rename the finished file ({e.strerror or e})") from None
@@ -408,10 +392,38 @@ class ImageSink(FrameSink):
         if self._done:
             return
         self._done = True
-        _kill_and_delete(None, [self._temp])
+        _kill_and_delete(None, [t for t, _ in self._pending])
 
 
-class ImageSequenceSink(FrameSink):
+class ImageSink(_RenamingSink):
+    """One image file (png/jpg/... by extension; RGB -> BGR for OpenCV). Takes exactly one frame."""
+
+    def __init__(self, target: Path, info: StreamInfo):
+        self.path = target
+        self.info = info
+        self.n_written = 0
+        self._pending = [(_temp_for(target), target)]
+        self._done = False
+
+    def write(self, frame: Frame) -> None:
+        if self._done:
+            raise ValueError(f"sink {self.path} is closed")
+        if self.n_written:
+            self.abort()
+            raise OutputError(f"output {self.path}: an image holds one frame; write videos to .mp4 "
+                              "or to an image pattern like frames/%06d.png")
+        frame = self._check(frame, self.info.width, self.info.height)
+        data = _encode_image(frame, self.path.suffix.lower(), self.path)
+        try:
+            self._pending[0][0].write_bytes(data)
+        except OSError as e:
+            self.abort()
+            raise OutputError(f"output {self.path}: cannot write ({e.strerror or e})") from None
+        self.n_written = 1
+
+
+
+class ImageSequenceSink(_RenamingSink):
     """Numbered image files from a printf pattern (``frames/%06d.png``), numbered from 1 like
     ffmpeg. Each frame goes to a hidden temp; all are renamed at ``close()``, deleted on abort."""
 
@@ -441,28 +453,6 @@ class ImageSequenceSink(FrameSink):
         self._pending.append((temp, final))
         self.n_written += 1
 
-    def close(self) -> Path:
-        if self._done:
-            return self.path
-        try:
-            if not self.n_written:
-                raise OutputError(f"output {self.path}: no frames to write")
-            for temp, final in self._pending:
-                os.replace(temp, final)
-        except OSError as e:
-            self.abort()
-            raise OutputError(f"output {self.path}: cannot rename ({e.strerror or e})") from None
-        except BaseException:
-            self.abort()
-            raise
-        self._done = True
-        return self.path
-
-    def abort(self) -> None:
-        if self._done:
-            return
-        self._done = True
-        _kill_and_delete(None, [t for t, _ in self._pending])
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -187,12 +187,17 @@ def _info(width=0, height=0, fps: Fraction = Fraction(30), **kw) -> StreamInfo:
     return StreamInfo(width=width, height=height, fps=float(fps), fps_fraction=fraction_str(fps), **kw)
 
 
-def _open_video(path: str, allow_damaged: bool = False) -> FrameSource:
-    p = Path(path)
+def _check_is_file(p: Path, path: str) -> None:
+    """InputError unless ``p`` exists and is not a folder (``path`` is how the user wrote it)."""
     if not p.exists():
         raise InputError(f"input {path}: no such file")
     if p.is_dir():
         raise InputError(f"input {path}: is a folder, expected a video or image file")
+
+
+def _open_video(path: str, allow_damaged: bool = False) -> FrameSource:
+    p = Path(path)
+    _check_is_file(p, path)
     try:
         size = p.stat().st_size
         with open(p, "rb"):
@@ -226,10 +231,7 @@ class ImageSource(FrameSource):
 
     def __init__(self, path: str):
         p = Path(path)
-        if not p.exists():
-            raise InputError(f"input {path}: no such file")
-        if p.is_dir():
-            raise InputError(f"input {path}: is a folder, expected a video or image file")
+        _check_is_file(p, path)
         try:
             data = np.fromfile(p, dtype=np.uint8)
         except OSError as e:
