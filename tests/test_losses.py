@@ -147,3 +147,15 @@ def test_per_component_adversarial_uses_final_scores():
     d_real = [[torch.zeros(6, 4, 2, 2), torch.full((6, 1, 2, 2), 2.0)]]
     d_fk = [[torch.zeros(6, 4, 2, 2), torch.full((6, 1, 2, 2), -2.0)]]
     assert L.adv_s_d_loss(d_real, d_fk, "hinge").item() == 0
+
+
+def test_low_pass_keeps_smooth_maps_and_removes_a_dot_pattern():
+    flat = torch.rand(2, 3, 1, 1).expand(2, 3, 16, 16).contiguous()
+    assert torch.allclose(L.low_pass(flat, 1.0), flat, atol=1e-6)  # constants (and sums) survive
+    assert L.low_pass(flat, 0.0) is flat  # σ 0: the paper, untouched
+    dots = torch.zeros(1, 1, 16, 16)
+    dots[..., ::2, ::2] = 1.0  # the period-2 label dots CycleGAN's G hides a photo in
+    out = L.low_pass(dots, 1.0)
+    assert out.shape == dots.shape
+    assert float(out.std()) < 0.05 * float(dots.std())
+    assert abs(float(out.mean()) - 0.25) < 1e-3

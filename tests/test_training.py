@@ -309,6 +309,10 @@ def test_full_step_gives_finite_named_losses(dataset_dir):
     # lambda_s = 0 drops the L_{G^s} term from L_G entirely
     logs0 = Trainer(tiny_config(lambda_s=0.0), PartsDataset(dataset_dir)).train_step()
     assert "seg_G/s_fm" not in logs0 and np.isfinite(logs0["seg_G/total"])
+    # cyc_blur (not in the paper) changes only what F reads in L_cyc,G: same seed, same other terms
+    logs_b = Trainer(tiny_config(dist_loss="l1+ce", cyc_blur=2.0), PartsDataset(dataset_dir)).train_step()
+    assert logs_b["seg_G/cyc_G"] != pytest.approx(logs["seg_G/cyc_G"], rel=1e-6)
+    assert logs_b["seg_G/dist"] == pytest.approx(logs["seg_G/dist"], rel=1e-5)
 
 
 def test_synthesis_input_is_G_of_x_unless_ground_truth_is_asked_for(dataset_dir):
@@ -496,3 +500,21 @@ def test_real_vgg16_weights_if_cached():
     from faceanon.training.losses import vgg_distances
 
     assert (vgg_distances(feats, near) < vgg_distances(feats, far)).all()
+
+
+def test_resume_may_change_loss_settings_and_records_them(dataset_dir, tmp_path):
+    ds = PartsDataset(dataset_dir)
+    train(tiny_config(steps=2), ds, tmp_path / "r", device="cpu")
+    with pytest.raises(ConfigError, match="ngf"):  # shapes may not change
+        train(tiny_config(steps=3, ngf=5, cyc_blur=1.0), ds, tmp_path / "r", device="cpu", resume=True)
+    t = train(tiny_config(steps=4, cyc_blur=1.0, syn_gt_prob=0.5), ds, tmp_path / "r", device="cpu", resume=True)
+    assert t.step == 4 and t.cfg.cyc_blur == 1.0 and t.cfg.syn_gt_prob == 0.5
+    assert t.history == [{"step": 2, "changes": {"syn_gt_prob": [0.0, 0.5], "cyc_blur": [0.0, 1.0]}}]
+    info = json.loads((tmp_path / "r" / "config.json").read_text())
+    assert info["config_history"] == t.history and info["config"]["cyc_blur"] == 1.0
+    # continuing again with the same settings adds nothing; the history travels with checkpoints and export
+    t = train(tiny_config(steps=5, cyc_blur=1.0, syn_gt_prob=0.5), ds, tmp_path / "r", device="cpu", resume=True)
+    assert len(t.history) == 1
+    export(tmp_path / "r", tmp_path / "w", register=False)
+    blob = torch.load(tmp_path / "w" / "G.pt", weights_only=True)
+    assert blob["meta"]["config_history"] == t.history

@@ -51,6 +51,10 @@ class TrainConfig:
     ``syn_gt_prob``: probability that a sample's G^s update (step 3) is fed its ground-truth y
     instead of G(x) (a deviation, default 0 = the paper): early in training G(x) is poor, and G^s
     otherwise learns only from it.
+    ``cyc_blur``: σ (pixels at S) of a Gaussian low-pass applied to G(x) before F in L_cyc,G (a
+    deviation, default 0 = the paper). Without it G learns CycleGAN's steganography: it hides the
+    photo's texture in a high-frequency dot pattern of part labels that F decodes, and G^s then
+    paints the dots. Low-passing F's input takes that channel away.
 
     Optimizers: Adam, betas ``betas_seg`` = (0.5, 0.999) and ``betas_syn`` = (0, 0.999) (paper);
     learning rates ``lr_seg`` (G, F, D_X, D_Y: CycleGAN 2e-4), ``lr_gs`` / ``lr_ds`` (SPADE's
@@ -97,6 +101,7 @@ class TrainConfig:
     vgg_layer_weights: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0)
     dist_loss: str = "l1"
     syn_gt_prob: float = 0.0
+    cyc_blur: float = 0.0
     # optimizers
     lr_seg: float = 2e-4
     lr_gs: float = 1e-4
@@ -139,6 +144,8 @@ class TrainConfig:
             bad("vgg_layer_weights needs 5 values")
         if not 0 <= self.syn_gt_prob <= 1:
             bad("syn_gt_prob must be in [0, 1]")
+        if not 0 <= self.cyc_blur <= self.size / 8:
+            bad(f"cyc_blur must be in [0, {self.size / 8}] pixels")
         if not 0 <= self.p_lowres <= 1 or any(not 0 < r <= 1 for r in self.resolutions):
             bad("p_lowres must be in [0, 1] and resolutions in (0, 1]")
         if len(self.betas_seg) != 2 or len(self.betas_syn) != 2:

@@ -94,6 +94,7 @@ class Trainer:
         self.pools = {"x": ImagePool(cfg.pool_size, self.rng), "y": ImagePool(cfg.pool_size, self.rng)}
         self.step = 0
         self.wall = 0.0
+        self.history: list[dict] = []  # config changes of continued runs: {"step", "changes"}
         # ε of eq. (13): the config's, the ones given (a resumed run's), or calibrated on the data.
         chosen = cfg.vgg_margins if cfg.vgg_margins is not None else margins
         self.margins: tuple[float, ...] = tuple(chosen) if chosen is not None else self.calibrate_margins()
@@ -172,6 +173,7 @@ class Trainer:
             "cuda_rng": torch.cuda.get_rng_state_all() if torch.cuda.is_available() else [],
             "pools": {k: p.state_dict() for k, p in self.pools.items()},
             "margins": list(self.margins),
+            "config_history": list(self.history),
             "data_source": self.dataset.source,
             "hardware": hardware(self.device),
         }
@@ -193,6 +195,7 @@ class Trainer:
         for k, p in self.pools.items():
             p.load_state_dict(state["pools"][k], self.device)
         self.margins = tuple(state["margins"])
+        self.history = list(state.get("config_history", []))
         self.step, self.wall = int(state["step"]), float(state["wall"])
 
     def save(self, path: Path) -> Path:
@@ -225,28 +228,40 @@ def _truncate_log(log: Path, step: int) -> None:
     log.write_text("".join(ln + "\n" for ln in keep))
 
 
+RUNTIME_KEYS = ("steps", "log_every", "image_every", "checkpoint_every")
+# Loss weights and data-side choices a continued run may change (each change is recorded with the step
+# it took effect in the checkpoint's ``config_history``); everything else fixes the networks' shapes
+# or the optimizers' state and must stay.
+TUNABLE_KEYS = ("lambda_cyc", "lambda_s", "lambda_dist", "lambda_fm", "lambda_vgg", "lambda_cyc_s", "dist_loss",
+                "syn_gt_prob", "cyc_blur", "photometric", "p_lowres", "resolutions", "flip")
+
+
 def train(cfg: TrainConfig, dataset: PartsDataset, out_dir: str | Path, *, device: str = "auto",
           resume: bool = False, command: str = "", psi: torch.nn.Module | None = None,
           on_step: Callable[[int, dict[str, float]], None] | None = None) -> Trainer:
     """Run Algorithm 1 until ``cfg.steps`` iterations are done; returns the Trainer.
 
-    ``resume``: continue from ``out_dir/checkpoints/last.pt`` (its config is used; only ``steps``,
-    ``log_every``, ``image_every`` and ``checkpoint_every`` may be changed); without it an existing
+    ``resume``: continue from ``out_dir/checkpoints/last.pt`` (its config is used; ``RUNTIME_KEYS``
+    and the loss/data settings of ``TUNABLE_KEYS`` may be changed, the latter recorded in
+    ``config_history`` with the step they took effect); without it an existing
     checkpoint there is an OutputError (never overwrite a run silently). ``on_step(step, logs)`` is
     called after every iteration (the CLI's progress bar).
     """
     out = Path(out_dir)
     ckpt = out / "checkpoints" / "last.pt"
     device = resolve_device(device)
-    state = None
+    state, changes = None, {}
     if resume:
         state = load_state(ckpt)
         old = TrainConfig.from_dict(state["config"])
-        runtime = ("steps", "log_every", "image_every", "checkpoint_every")
-        diff = [k for k in old.to_dict() if k not in runtime and old.to_dict()[k] != cfg.to_dict()[k]]
-        if diff:
-            raise ConfigError(f"--resume with a config that differs from the run's in {', '.join(diff)}")
-        cfg = old.replace(**{k: getattr(cfg, k) for k in runtime})
+        before, after = old.to_dict(), cfg.to_dict()
+        diff = [k for k in before if k not in RUNTIME_KEYS and before[k] != after[k]]
+        fixed = [k for k in diff if k not in TUNABLE_KEYS]
+        if fixed:
+            raise ConfigError(f"--resume with a config that differs from the run's in {', '.join(fixed)} "
+                              f"(only {', '.join(TUNABLE_KEYS)} may change when a run continues)")
+        cfg = old.replace(**{k: getattr(cfg, k) for k in (*RUNTIME_KEYS, *diff)})
+        changes = {k: [before[k], after[k]] for k in diff}
     elif ckpt.exists():
         raise OutputError(f"{out} already holds a training run; pass --resume to continue it or choose another --out")
     if dataset.size != cfg.size:
@@ -257,9 +272,13 @@ def train(cfg: TrainConfig, dataset: PartsDataset, out_dir: str | Path, *, devic
     if state is not None:
         trainer.load_state_dict(state)
         _truncate_log(log, trainer.step)
+        trainer.history = [h for h in trainer.history if h["step"] < trainer.step]
+        if changes:
+            trainer.history.append({"step": trainer.step, "changes": changes})
     (out / "config.json").write_text(json.dumps({"config": cfg.to_dict(), "data": str(dataset.root),
                                                  "data_source": dataset.source, "command": command,
                                                  "vgg_margins": list(trainer.margins), "device": device,
+                                                 "config_history": trainer.history,
                                                  "hardware": hardware(device)}, indent=2) + "\n")
     sums: dict[str, float] = {}
     count = 0
@@ -317,7 +336,7 @@ def export(run_dir: str | Path, out_dir: str | Path, *, checkpoint: str | Path |
             "config": cfg.to_dict(), "data_source": data, "wall_time_s": round(float(state["wall"]), 1),
             "hardware": state.get("hardware", ""), "train_command": info.get("command", ""),
             "licence": LICENCE_NOTE.format(data=data), "vgg": f"{cfg.vgg} ({VGG_LICENCE})",
-            "vgg_margins": list(state["margins"])}
+            "vgg_margins": list(state["margins"]), "config_history": list(state.get("config_history", []))}
     written = []
     for name, role, file in (("G", "segmentation", "G.pt"), ("G_s", "synthesis", "G_s.pt")):
         arch, args = cfg.arch_args()[name]

@@ -14,6 +14,7 @@ the batch (and over patch positions for patch discriminators).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import torch
@@ -80,6 +81,23 @@ def l1(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
 def cycle_loss_G(x: torch.Tensor, x_rec: torch.Tensor) -> torch.Tensor:
     """Eq. (4): L_cyc,G(F) = E_x[‖F(G(x)) − x‖₁]; ``x_rec`` = F(G(x))."""
     return l1(x_rec, x)
+
+
+def low_pass(maps: torch.Tensor, sigma: float) -> torch.Tensor:
+    """Per-channel Gaussian blur (σ in pixels, reflect padding) of (N, C, H, W) maps; σ 0 = none.
+
+    Used on G(x) before F in L_cyc,G (``cyc_blur``): a high-frequency label pattern then carries
+    almost nothing F can decode, so G gains nothing by hiding the photo in one."""
+    if sigma <= 0:
+        return maps
+    r = max(1, math.ceil(3 * sigma))
+    t = torch.arange(-r, r + 1, dtype=maps.dtype, device=maps.device)
+    k = torch.exp(-0.5 * (t / sigma) ** 2)
+    k = k / k.sum()
+    c = maps.shape[1]
+    out = F.pad(maps, (r, r, r, r), mode="reflect")
+    out = F.conv2d(out, k.view(1, 1, 1, -1).expand(c, 1, 1, -1), groups=c)
+    return F.conv2d(out, k.view(1, 1, -1, 1).expand(c, 1, -1, 1), groups=c)
 
 
 def cycle_loss_F(y: torch.Tensor, y_rec: torch.Tensor) -> torch.Tensor:

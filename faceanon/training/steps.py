@@ -146,7 +146,8 @@ def segmentation_generator_losses(nets: Networks, batch: Batch, cfg: TrainConfig
 
     G(x) is taken as softmax probabilities (D_Y, F, L_dist see them); L_{G^s} is evaluated on the
     straight-through one-hot of G(x) so G^s sees what it sees in the pipeline while G gets the
-    gradient. ``lambda_s == 0`` drops the L_{G^s} term and skips computing it (a cheap ablation).
+    gradient. F reads G(x) low-passed by ``cyc_blur`` (0 = as the paper). ``lambda_s == 0`` drops
+    the L_{G^s} term and skips computing it (a cheap ablation).
     Returns (named weighted terms, {"fake_x": F(y), "fake_y": G(x)} detached for D).
     """
     logits = nets.G(batch.x_in)
@@ -155,7 +156,7 @@ def segmentation_generator_losses(nets: Networks, batch: Batch, cfg: TrainConfig
     y_rec = nets.G(fake_x).softmax(1)
     out = {
         "adv_G": L.gan_g_loss(nets.D_Y(p), cfg.gan_mode_seg),
-        "cyc_G": cfg.lambda_cyc * L.cycle_loss_G(batch.x_in, nets.F(p)),
+        "cyc_G": cfg.lambda_cyc * L.cycle_loss_G(batch.x_in, nets.F(L.low_pass(p, cfg.cyc_blur))),
     }
     if cfg.lambda_s:
         y_st, y_hat_idx = straight_through_one_hot(p)
