@@ -160,7 +160,8 @@ class Anonymizer:
         fallbacks = sum(1 for i in range(len(tracked)) if cfg.mode == "synth" and i not in to_synth)
         if to_synth:
             try:
-                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth])
+                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth],
+                                               [tracked[i].track_id for i in to_synth])
                 for i, job in zip(to_synth, synthesized):
                     jobs[i] = job
             except Exception:
@@ -183,14 +184,15 @@ class Anonymizer:
         feather = self.composite.feather * (region[2] - region[0])
         return region, content, compositing.box_alpha(region, box, feather)
 
-    def _synthesize(self, frame: Frame, boxes: list[np.ndarray]):
-        """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background."""
+    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int]):
+        """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background. ``keys``
+        (track ids) fix each face's noise z, so a tracked face keeps its new identity."""
         cfg = self.composite
         s = self.synthesizer.input_size
         regions = [compositing.face_region(b, cfg.mask_scale) for b in boxes]
         crops = [compositing.cut(frame, r) for r in regions]
         small = np.stack([_resize(c, (s, s)) for c in crops])
-        faces, parts = self.synthesizer(small)
+        faces, parts = self.synthesizer(small, keys)
         jobs = []
         for box, region, crop, face, part in zip(boxes, regions, crops, faces, parts):
             size = (region[2] - region[0], region[3] - region[1])

@@ -40,8 +40,9 @@ def generators_installed(directory: Path | None = None) -> bool:
 class Synthesizer:
     """Wraps ready G and G^s modules (eval mode, float32, on ``device``).
 
-    ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise G^s draws
-    (when it takes any), so a run is reproducible. ``smooth_parts`` applies a 3x3 majority vote
+    ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise z G^s draws
+    (when it takes any), so a run is reproducible; with ``keys`` (the tracker's ids) each face's z
+    depends only on (seed, key), so a tracked face keeps one new identity from frame to frame. ``smooth_parts`` applies a 3x3 majority vote
     to G's part map before G^s.
     """
 
@@ -54,10 +55,14 @@ class Synthesizer:
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
         self.smooth_parts = smooth_parts
-        self._gen = torch.Generator(device="cpu").manual_seed(int(seed))
+        self.seed = int(seed)
+        self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
 
-    def __call__(self, crops: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(N, S, S, 3) uint8 crops -> ((N, S, S, 3) uint8 new faces, (N, S, S) uint8 part maps)."""
+    def __call__(self, crops: np.ndarray, keys=None) -> tuple[np.ndarray, np.ndarray]:
+        """(N, S, S, 3) uint8 crops -> ((N, S, S, 3) uint8 new faces, (N, S, S) uint8 part maps).
+
+        ``keys``: N ints (track ids) that fix each face's noise z; None draws z from the running
+        generator."""
         import torch
 
         crops = np.asarray(crops)
@@ -78,12 +83,24 @@ class Synthesizer:
                 labels = pooled.argmax(1)
                 onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.z_dim:
-                z = torch.randn(n, self.z_dim, generator=self._gen).to(self.device)
+                z = self._noise(n, keys).to(self.device)
                 fake = self.G_s(onehot, z=z)
             else:
                 fake = self.G_s(onehot)
             faces = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
         return faces, labels.byte().cpu().numpy()
+
+    def _noise(self, n: int, keys) -> "torch.Tensor":  # noqa: F821 - torch is imported lazily
+        import torch
+
+        if keys is None:
+            return torch.randn(n, self.z_dim, generator=self._gen)
+        keys = [int(k) for k in keys]
+        if len(keys) != n:
+            raise ValueError(f"expected {n} keys, got {len(keys)}")
+        g = torch.Generator(device="cpu")
+        return torch.stack([torch.randn(self.z_dim, generator=g.manual_seed(self.seed * 1_000_003 + k))
+                            for k in keys])
 
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0) -> Synthesizer:

@@ -39,7 +39,7 @@ class FlatSynth:
         self.fail = fail
         self.calls = 0
 
-    def __call__(self, crops):
+    def __call__(self, crops, keys=None):
         self.calls += 1
         if self.fail:
             raise RuntimeError("synthesis exploded")

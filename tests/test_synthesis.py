@@ -62,6 +62,21 @@ def test_seed_makes_synthesis_reproducible(wdir):
     assert np.array_equal(a, b)
 
 
+def test_keys_fix_each_faces_noise(wdir):
+    """A tracked face (same key) gets the same new face in every frame, whatever else is in the batch."""
+    crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    synth = synthesis.load_synthesizer(wdir, seed=7)
+    a = synth(crops, keys=[5, 9])[0]
+    b = synth(crops[::-1].copy(), keys=[9, 5])[0]  # later call, other order
+    assert np.array_equal(a, b[::-1])
+    c = synth(crops, keys=[6, 9])[0]
+    assert not np.array_equal(a[0], c[0]) and np.array_equal(a[1], c[1])
+    d = synthesis.load_synthesizer(wdir, seed=8)(crops, keys=[5, 9])[0]
+    assert not np.array_equal(a, d)  # the run's seed still matters
+    with pytest.raises(ValueError):
+        synth(crops, keys=[1])
+
+
 def test_synth_mode_end_to_end_on_real_face(wdir):
     anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
     assert anon.mode == "synth"
@@ -109,7 +124,7 @@ def test_cuda_request_without_cuda_is_device_error():
 class Boom:
     input_size = S
 
-    def __call__(self, crops):
+    def __call__(self, crops, keys=None):
         raise RuntimeError("nan in G^s")
 
 
