@@ -515,6 +515,14 @@ def test_resume_may_change_loss_settings_and_records_them(dataset_dir, tmp_path)
     # continuing again with the same settings adds nothing; the history travels with checkpoints and export
     t = train(tiny_config(steps=5, cyc_blur=1.0, syn_gt_prob=0.5), ds, tmp_path / "r", device="cpu", resume=True)
     assert len(t.history) == 1
+    # calibrated VGG margins follow a changed vgg_margin_scale
+    eps = t.margins
+    t = train(tiny_config(steps=6, cyc_blur=1.0, syn_gt_prob=0.5, vgg_margin_scale=1.0), ds, tmp_path / "r",
+              device="cpu", resume=True)
+    assert t.margins == pytest.approx(tuple(2 * m for m in eps)) and len(t.history) == 2
+    t = train(tiny_config(steps=6, cyc_blur=1.0, syn_gt_prob=0.5, vgg_margin_scale=1.0), ds, tmp_path / "r",
+              device="cpu", resume=True)
+    assert t.margins == pytest.approx(tuple(2 * m for m in eps))  # kept, not rescaled twice
     export(tmp_path / "r", tmp_path / "w", register=False)
     blob = torch.load(tmp_path / "w" / "G.pt", weights_only=True)
     assert blob["meta"]["config_history"] == t.history

@@ -233,7 +233,7 @@ RUNTIME_KEYS = ("steps", "log_every", "image_every", "checkpoint_every")
 # it took effect in the checkpoint's ``config_history``); everything else fixes the networks' shapes
 # or the optimizers' state and must stay.
 TUNABLE_KEYS = ("lambda_cyc", "lambda_s", "lambda_dist", "lambda_fm", "lambda_vgg", "lambda_cyc_s", "dist_loss",
-                "syn_gt_prob", "cyc_blur", "photometric", "p_lowres", "resolutions", "flip")
+                "syn_gt_prob", "cyc_blur", "photometric", "p_lowres", "resolutions", "flip", "vgg_margin_scale")
 
 
 def train(cfg: TrainConfig, dataset: PartsDataset, out_dir: str | Path, *, device: str = "auto",
@@ -273,6 +273,10 @@ def train(cfg: TrainConfig, dataset: PartsDataset, out_dir: str | Path, *, devic
         trainer.load_state_dict(state)
         _truncate_log(log, trainer.step)
         trainer.history = [h for h in trainer.history if h["step"] < trainer.step]
+        if "vgg_margin_scale" in changes and cfg.vgg_margins is None:
+            # calibrated margins ε_i = scale × median d_i(x, x~): rescale them with the scale
+            old_scale, new_scale = changes["vgg_margin_scale"]
+            trainer.margins = tuple(m * new_scale / old_scale for m in trainer.margins)
         if changes:
             trainer.history.append({"step": trainer.step, "changes": changes})
     (out / "config.json").write_text(json.dumps({"config": cfg.to_dict(), "data": str(dataset.root),
