@@ -117,6 +117,77 @@ def time_per_face(synth, s: int, threads: int, reps: int = 20) -> float:
     return 1000 * statistics.median(ts)
 
 
+HEIGHTS = (24, 32, 48, 64, 96, 128, 256)
+
+
+def _distance_and_found(recognizer, frame, anonymized, box) -> tuple[float, bool]:
+    """dlib distance original <-> anonymized at ``box``, and whether dlib's HOG still finds a face
+    there (upsampled so its 80 px window reaches faces down to ~20 px)."""
+    from faceanon.geometry import iou
+
+    e0 = recognizer.embed(frame, box[None])[0]
+    e1 = recognizer.embed(anonymized, box[None])[0]
+    h = float(box[3] - box[1])
+    dets = recognizer.detect(anonymized, upsample=0 if h >= 80 else 1 if h >= 40 else 2)
+    found = bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
+    return float(np.linalg.norm(e0 - e1)), found
+
+
+def identity_by_height(anon, blur, recognizer, imgs: dict[str, np.ndarray], heights) -> dict:
+    """Each real image rescaled so its face is H px tall, anonymized by ``anon`` and (baseline, same
+    run) by ``blur``: mean/min dlib distance to the rescaled original, share >= 0.6, share still found
+    by HOG, and how many faces the pipeline missed (a miss leaves the face as it was: distance 0)."""
+    ref = {k: anon.detector.detect(v) for k, v in imgs.items()}
+    out = {}
+    for h in heights:
+        row = {}
+        for label, a in (("synth", anon), ("blur", blur)):
+            ds, found, missed = [], [], 0
+            for k, img in imgs.items():
+                if not len(ref[k]):
+                    continue
+                box = ref[k].boxes[int(np.argmax(ref[k].scores))]
+                f = h / float(box[3] - box[1])
+                small = np.ascontiguousarray(cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA))
+                res = a.process(small)
+                d, fnd = _distance_and_found(recognizer, small, res.frame, (box * f).astype(np.float32))
+                missed += int(d == 0.0)
+                ds.append(d)
+                found.append(fnd)
+            row[label] = {"n": len(ds), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
+                          "share_ge_0.6": float(np.mean([d >= 0.6 for d in ds])),
+                          "hog_found": float(np.mean(found)), "missed": missed}
+        out[str(h)] = row
+    return out
+
+
+def identity_on_clip(wdir, recognizer, clip: Path, every: int = 3) -> dict:
+    """The shipped example clip through the default video pipeline (tracking on), every ``every``-th
+    frame measured: per face, dlib distance to the original and whether HOG still finds it."""
+    from faceanon.media import open_source
+    from faceanon.pipeline import load_anonymizer
+
+    anon = load_anonymizer("auto", device="cpu", weights_dir=wdir, seed=0)
+    rows = []
+    with open_source(str(clip)) as src:
+        for i, frame in enumerate(src):
+            res = anon.process(frame)
+            if i % every:
+                continue
+            for box in res.faces.boxes:
+                d, fnd = _distance_and_found(recognizer, frame, res.frame, box)
+                rows.append({"frame": i, "height": round(float(box[3] - box[1]), 1), "distance": d, "found": fnd})
+    out = {"clip": str(clip), "mode": anon.mode, "every": every}
+    for name, sel in (("large (>= 48 px)", [r for r in rows if r["height"] >= 48]),
+                      ("small (< 48 px)", [r for r in rows if r["height"] < 48])):
+        if sel:
+            ds = [r["distance"] for r in sel]
+            out[name] = {"n": len(sel), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
+                         "share_ge_0.6": float(np.mean([d >= 0.6 for d in ds])),
+                         "hog_found": float(np.mean([r["found"] for r in sel]))}
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--weights", default="weights")
@@ -126,6 +197,8 @@ def main() -> int:
     ap.add_argument("--json", default=None)
     ap.add_argument("--n-grid", type=int, default=8)
     ap.add_argument("--max-heldout", type=int, default=300)
+    ap.add_argument("--clip", default="examples/astronaut.mp4", help="video measured through the default pipeline")
+    ap.add_argument("--clip-every", type=int, default=3)
     args = ap.parse_args()
     torch.set_num_threads(1)
 
@@ -237,6 +310,11 @@ def main() -> int:
                            "orig_vs_anon_min": min(anon_d) if anon_d else None,
                            "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
     res["faces"] = faces_out
+    if recognizer is not None:
+        res["by_height"] = identity_by_height(anon, load_anonymizer("blur", device="cpu", tracking=False,
+                                                                    weights_dir=wdir),
+                                              recognizer, real_images(args.sdist), HEIGHTS)
+        res["clip"] = identity_on_clip(wdir, recognizer, Path(args.clip), every=args.clip_every)
 
     # ---- speed: G^s(G(x)) per face, batch 1, on the CPU
     load = os.getloadavg()[0]
@@ -265,6 +343,17 @@ def main() -> int:
     if "identity" in res:
         for k, v in res["identity"].items():
             print(f"{k:<38}{(v if v is not None else float('nan')):>12.3f}")
+        print(f"\n{'face height':<12}{'synth mean':>11}{'min':>7}{'>=0.6':>7}{'HOG':>6}   "
+              f"{'blur mean':>10}{'min':>7}{'>=0.6':>7}{'HOG':>6}")
+        for h, row in res["by_height"].items():
+            a, b = row["synth"], row["blur"]
+            print(f"{h + ' px':<12}{a['mean']:>11.3f}{a['min']:>7.3f}{a['share_ge_0.6']:>7.2f}{a['hog_found']:>6.2f}   "
+                  f"{b['mean']:>10.3f}{b['min']:>7.3f}{b['share_ge_0.6']:>7.2f}{b['hog_found']:>6.2f}")
+        clip = res["clip"]
+        for k, v in clip.items():
+            if isinstance(v, dict):
+                print(f"clip ({clip['mode']}) {k}: n {v['n']} mean {v['mean']:.3f} min {v['min']:.3f} "
+                      f">=0.6 {v['share_ge_0.6']:.2f} HOG {v['hog_found']:.2f}")
     else:
         print("identity distance: not measured (dlib not installed)")
     for r in faces_out:

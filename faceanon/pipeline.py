@@ -5,7 +5,7 @@ crop + resize to S -> G -> G^s -> keep background with B(G(f_D)) -> colour match
 smallest face first. Classic modes (blur, mosaic, solid) use the same detection and regions.
 
 Fail closed: every region the tracker reports is anonymized. A face that cannot be synthesized
-(too small, mostly outside the frame, or any error in G/G^s) is blurred instead, and the matte
+safely (shorter than ``min_synth_px``, mostly outside the frame, or any error in G/G^s) is blurred, and the matte
 always covers the detected box (blur) or the face oval inside it (synth) with alpha 1.
 
 This module never imports click or ``faceanon.training``.
@@ -28,7 +28,7 @@ from faceanon.tracking import Tracked, Tracker
 from faceanon.types import Detections, Frame, check_frame
 
 SKIN = 1
-MIN_SYNTH_PX = 16  # faces shorter than this are blurred: G^s has nothing to work with
+MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothing to work with
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
 
 
@@ -152,7 +152,7 @@ class Anonymizer:
             region = compositing.face_region(tr.box, cfg.mask_scale)
             face_h = float(tr.box[3] - tr.box[1])
             if cfg.mode == "synth" and (
-                face_h >= MIN_SYNTH_PX and compositing.visible_fraction(region, w, h) >= MIN_VISIBLE
+                face_h >= cfg.min_synth_px and compositing.visible_fraction(region, w, h) >= MIN_VISIBLE
             ):
                 to_synth.append(i)
             else:
@@ -236,6 +236,7 @@ def load_anonymizer(
     max_rounds: int = RefineConfig.max_rounds,
     feather: float = CompositeConfig.feather,
     color_match: bool = True,
+    min_synth_px: int = CompositeConfig.min_synth_px,
     tracking: bool = True,
     hold_frames: int = TrackingConfig.hold_frames,
     seed: int = 0,
@@ -259,6 +260,8 @@ def load_anonymizer(
         raise ConfigError(f"--threshold must be between 0 and 1, got {threshold}")
     if mask_scale < 1.0:
         raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {mask_scale}")
+    if min_synth_px < MIN_SYNTH_PX:
+        raise ConfigError(f"--min-synth-size must be at least {MIN_SYNTH_PX} pixels, got {min_synth_px}")
     if detect_size is not None and detect_size < 32:
         raise ConfigError(f"--detect-size must be at least 32 pixels, got {detect_size}")
     device = synthesis.resolve_device(device)
@@ -272,7 +275,8 @@ def load_anonymizer(
     return Anonymizer(
         detector,
         composite=CompositeConfig(
-            mode=mode, mask_scale=mask_scale, feather=feather, input_size=input_size, color_match=color_match
+            mode=mode, mask_scale=mask_scale, feather=feather, input_size=input_size, color_match=color_match,
+            min_synth_px=min_synth_px,
         ),
         refine=RefineConfig(r_thr=r_thr, max_rounds=max_rounds),
         tracker=Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None,

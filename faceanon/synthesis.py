@@ -42,8 +42,8 @@ class Synthesizer:
 
     ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise z G^s draws
     (when it takes any), so a run is reproducible; with ``keys`` (the tracker's ids) each face's z
-    depends only on (seed, key), so a tracked face keeps one new identity from frame to frame. ``smooth_parts`` applies a 3x3 majority vote
-    to G's part map before G^s.
+    depends only on (seed, key), so a tracked face keeps one new identity from frame to frame.
+    ``smooth_parts`` applies a 3x3 majority vote to G's part map before G^s.
     """
 
     def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0, smooth_parts: bool = False):
@@ -90,7 +90,8 @@ class Synthesizer:
             faces = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
         return faces, labels.byte().cpu().numpy()
 
-    def _noise(self, n: int, keys) -> "torch.Tensor":  # noqa: F821 - torch is imported lazily
+    def _noise(self, n: int, keys):
+        """(n, z_dim) float32 CPU noise: from the running generator, or one fixed z per key."""
         import torch
 
         if keys is None:

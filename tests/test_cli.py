@@ -230,3 +230,8 @@ def test_ctrl_c_leaves_no_output(tmp_path):
     assert "Traceback" not in err.decode()
     assert not out.exists()
     assert not list(tmp_path.glob(".*partial*"))
+
+
+def test_min_synth_size_below_the_floor_is_one_line(clip, tmp_path):
+    line = one_error_line(run_cli(clip, "-o", tmp_path / "m.mp4", "--min-synth-size", "4"))
+    assert "--min-synth-size" in line and not (tmp_path / "m.mp4").exists()

@@ -9,7 +9,7 @@ import pytest
 
 from faceanon.config import CompositeConfig, RefineConfig, TrackingConfig
 from faceanon.errors import ConfigError
-from faceanon.pipeline import Anonymizer
+from faceanon.pipeline import Anonymizer, load_anonymizer
 from faceanon.tracking import Tracker
 from faceanon.types import Detections
 
@@ -102,6 +102,21 @@ def test_synthesis_error_fails_closed_to_blur():
     res = anonymizer("synth", FixedDetector([box]), FlatSynth(fail=True)).process(frame)
     assert res.fallbacks == 1
     assert changed_mask(frame, res.frame)[60:140, 100:160].mean() > 0.95
+
+
+def test_faces_below_min_synth_px_are_blurred_larger_ones_synthesized():
+    frame = textured()
+    small, large = [20, 20, 60, 70], [150, 40, 230, 140]  # 50 and 100 px tall
+    synth = FlatSynth()
+    res = anonymizer("synth", FixedDetector([small, large]), synth, color_match=False).process(frame)  # 64 px
+    assert synth.calls == 1 and res.fallbacks == 1
+    green = (res.frame == (10, 200, 30)).all(-1)
+    assert green[70:110, 170:210].mean() > 0.9  # the large face is the synthesized one
+    assert not green[20:70, 20:60].any() and changed_mask(frame, res.frame)[20:70, 20:60].mean() > 0.9
+    res = anonymizer("synth", FixedDetector([small, large]), FlatSynth(), min_synth_px=40).process(frame)
+    assert res.fallbacks == 0
+    with pytest.raises(ConfigError, match="min-synth-size"):
+        load_anonymizer("blur", min_synth_px=8)
 
 
 def test_tiny_face_and_edge_face_are_blurred_not_synthesized():
