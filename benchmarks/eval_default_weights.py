@@ -311,7 +311,9 @@ def main() -> int:
                            "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
     res["faces"] = faces_out
     if recognizer is not None:
-        res["by_height"] = identity_by_height(anon, load_anonymizer("blur", device="cpu", tracking=False,
+        # synthesis at every size (min_synth_px at its floor) against blur: where synthesis is safe
+        every_size = load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0, min_synth_px=16)
+        res["by_height"] = identity_by_height(every_size, load_anonymizer("blur", device="cpu", tracking=False,
                                                                     weights_dir=wdir),
                                               recognizer, real_images(args.sdist), HEIGHTS)
         res["clip"] = identity_on_clip(wdir, recognizer, Path(args.clip), every=args.clip_every)
