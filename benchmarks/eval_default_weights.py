@@ -133,15 +133,17 @@ def _distance_and_found(recognizer, frame, anonymized, box) -> tuple[float, bool
     return float(np.linalg.norm(e0 - e1)), found
 
 
-def identity_by_height(anon, blur, recognizer, imgs: dict[str, np.ndarray], heights) -> dict:
-    """Each real image rescaled so its face is H px tall, anonymized by ``anon`` and (baseline, same
-    run) by ``blur``: mean/min dlib distance to the rescaled original, share >= 0.6, share still found
-    by HOG, and how many faces the pipeline missed (a miss leaves the face as it was: distance 0)."""
-    ref = {k: anon.detector.detect(v) for k, v in imgs.items()}
+def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], heights) -> dict:
+    """Each real image rescaled so its face is H px tall, anonymized by each of ``variants`` (name ->
+    Anonymizer; blur is the baseline, in the same run): mean/min dlib distance to the rescaled
+    original, share >= 0.6, share still found by HOG, and how many faces the pipeline missed (a miss
+    leaves the face as it was: distance 0)."""
+    first = next(iter(variants.values()))
+    ref = {k: first.detector.detect(v) for k, v in imgs.items()}
     out = {}
     for h in heights:
         row = {}
-        for label, a in (("synth", anon), ("blur", blur)):
+        for label, a in variants.items():
             ds, found, missed = [], [], 0
             for k, img in imgs.items():
                 if not len(ref[k]):
@@ -311,11 +313,18 @@ def main() -> int:
                            "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
     res["faces"] = faces_out
     if recognizer is not None:
-        # synthesis at every size (min_synth_px at its floor) against blur: where synthesis is safe
-        every_size = load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0, min_synth_px=16)
-        res["by_height"] = identity_by_height(every_size, load_anonymizer("blur", device="cpu", tracking=False,
-                                                                    weights_dir=wdir),
-                                              recognizer, real_images(args.sdist), HEIGHTS)
+        # synthesis at every size (min_synth_px at its floor), own and donor parts, against blur
+        def every_size(parts):
+            return load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0, min_synth_px=16,
+                                   parts=parts)
+
+        from faceanon.synthesis import donors_installed
+
+        variants = {"own": every_size("own")}
+        if donors_installed(wdir):
+            variants["donor"] = every_size("donor")
+        variants["blur"] = load_anonymizer("blur", device="cpu", tracking=False, weights_dir=wdir)
+        res["by_height"] = identity_by_height(variants, recognizer, real_images(args.sdist), HEIGHTS)
         res["clip"] = identity_on_clip(wdir, recognizer, Path(args.clip), every=args.clip_every)
 
     # ---- speed: G^s(G(x)) per face, batch 1, on the CPU
@@ -345,12 +354,13 @@ def main() -> int:
     if "identity" in res:
         for k, v in res["identity"].items():
             print(f"{k:<38}{(v if v is not None else float('nan')):>12.3f}")
-        print(f"\n{'face height':<12}{'synth mean':>11}{'min':>7}{'>=0.6':>7}{'HOG':>6}   "
-              f"{'blur mean':>10}{'min':>7}{'>=0.6':>7}{'HOG':>6}")
+        names = list(next(iter(res["by_height"].values())))
+        print("\nidentity by face height: mean / min dlib distance, share >= 0.6, share HOG still finds")
+        print(f"{'height':<8}" + "".join(f"{n:>28}" for n in names))
         for h, row in res["by_height"].items():
-            a, b = row["synth"], row["blur"]
-            print(f"{h + ' px':<12}{a['mean']:>11.3f}{a['min']:>7.3f}{a['share_ge_0.6']:>7.2f}{a['hog_found']:>6.2f}   "
-                  f"{b['mean']:>10.3f}{b['min']:>7.3f}{b['share_ge_0.6']:>7.2f}{b['hog_found']:>6.2f}")
+            cells = "".join(f"{row[n]['mean']:>10.3f}{row[n]['min']:>6.3f}{row[n]['share_ge_0.6']:>6.2f}"
+                            f"{row[n]['hog_found']:>6.2f}" for n in names)
+            print(f"{h + ' px':<8}{cells}")
         clip = res["clip"]
         for k, v in clip.items():
             if isinstance(v, dict):

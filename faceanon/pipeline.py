@@ -29,6 +29,11 @@ from faceanon.types import Detections, Frame, check_frame
 
 SKIN = 1
 MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothing to work with
+# Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
+# weights/README.md "identity by face height"): with G's own map the shipped G^s keeps too much of
+# faces under 64 px; with donor parts synthesized faces stay >= 0.6 from their original down to 32 px.
+MIN_SYNTH_OWN = 64
+MIN_SYNTH_DONOR = 32
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
 
 
@@ -236,7 +241,8 @@ def load_anonymizer(
     max_rounds: int = RefineConfig.max_rounds,
     feather: float = CompositeConfig.feather,
     color_match: bool = True,
-    min_synth_px: int = CompositeConfig.min_synth_px,
+    min_synth_px: int | None = None,
+    parts: str = "auto",
     tracking: bool = True,
     hold_frames: int = TrackingConfig.hold_frames,
     seed: int = 0,
@@ -246,7 +252,9 @@ def load_anonymizer(
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
     mode "auto" is "synth" when generator weights are installed, else "blur". "synth" without
-    weights raises :class:`faceanon.errors.WeightsError`. ``tracking=False`` treats every frame
+    weights raises :class:`faceanon.errors.WeightsError`. ``parts`` (synth): "donor" | "own" |
+    "auto" (see :func:`faceanon.synthesis.load_synthesizer`); ``min_synth_px`` None picks the
+    measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
     independently (images); videos should keep it on.
     """
     from faceanon import synthesis
@@ -260,7 +268,7 @@ def load_anonymizer(
         raise ConfigError(f"--threshold must be between 0 and 1, got {threshold}")
     if mask_scale < 1.0:
         raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {mask_scale}")
-    if min_synth_px < MIN_SYNTH_PX:
+    if min_synth_px is not None and min_synth_px < MIN_SYNTH_PX:
         raise ConfigError(f"--min-synth-size must be at least {MIN_SYNTH_PX} pixels, got {min_synth_px}")
     if detect_size is not None and detect_size < 32:
         raise ConfigError(f"--detect-size must be at least 32 pixels, got {detect_size}")
@@ -268,8 +276,10 @@ def load_anonymizer(
     synthesizer = None
     input_size = CompositeConfig.input_size
     if mode == "synth":
-        synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed)
+        synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts)
         input_size = synthesizer.input_size
+    if min_synth_px is None:
+        min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
     detector = load_detector(DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile),
                              backend=backend, device=device, weights_dir=weights_dir)
     return Anonymizer(

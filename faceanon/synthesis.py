@@ -13,10 +13,17 @@ import numpy as np
 
 from faceanon import weights
 from faceanon.errors import DeviceError, WeightsError
-from faceanon.types import N_PARTS
+from faceanon.types import N_PARTS, PART_LABELS
 
 G_FILE = "G.pt"
 G_S_FILE = "G_s.pt"
+DONORS_FILE = "donor_parts.npz"
+PARTS_MODES = ("donor", "own")
+
+SKIN = PART_LABELS.index("skin")
+# The face proper (its outline is kept from G's map) and the parts inside it that carry identity.
+INNER = tuple(PART_LABELS.index(n) for n in ("nose", "eyes", "eyebrows", "mouth", "lip", "eyeglass"))
+FACE = (SKIN, *INNER)
 
 
 def resolve_device(device: str = "auto") -> str:
@@ -37,16 +44,105 @@ def generators_installed(directory: Path | None = None) -> bool:
     return weights.has(G_FILE, directory) and weights.has(G_S_FILE, directory)
 
 
+def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
+    """(S, S) bool: convex hull of the largest connected face region (skin and inner parts) of a
+    part map, or None when there is none covering ``min_share`` of the map. The hull ignores the
+    isolated hair/neck pixels G scatters over the skin."""
+    import cv2
+
+    mask = np.isin(labels, FACE).astype(np.uint8)
+    n, cc, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    if n < 2:
+        return None
+    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    if stats[k, cv2.CC_STAT_AREA] < min_share * labels.size:
+        return None
+    pts = np.argwhere(cc == k)[:, ::-1].astype(np.int32)
+    hull = np.zeros_like(mask)
+    cv2.fillConvexPoly(hull, cv2.convexHull(pts), 1)
+    return hull.astype(bool)
+
+
+def transplant_parts(own: np.ndarray, donor: np.ndarray) -> np.ndarray:
+    """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
+    ears and neck and its face outline, with the eyes, brows, nose and mouth of ``donor`` (a
+    synthetic face's map), scaled from the donor's face box into the own face's box.
+
+    The inner geometry is what a recognizer keys on beyond texture; taking it from a donor keeps
+    nothing of it from the original. When G's map has no face region the donor map is used whole
+    (the crop is centred on the detected face, so it still lands on it)."""
+    import cv2
+
+    h_own, h_don = face_hull(own), face_hull(donor)
+    if h_own is None:
+        return donor.copy()
+    if h_don is None:
+        raise ValueError("donor part map has no face region")
+    ys, xs = np.nonzero(h_own)
+    yd, xd = np.nonzero(h_don)
+    sx = (xs.max() - xs.min() + 1) / (xd.max() - xd.min() + 1)
+    sy = (ys.max() - ys.min() + 1) / (yd.max() - yd.min() + 1)
+    m = np.array([[sx, 0, xs.min() - sx * xd.min()], [0, sy, ys.min() - sy * yd.min()]], np.float32)
+    size = (own.shape[1], own.shape[0])
+    moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
+    out = own.copy()
+    out[h_own] = SKIN
+    put = h_own & np.isin(moved, INNER)
+    out[put] = moved[put]
+    return out
+
+
+def donors_installed(directory: Path | None = None) -> bool:
+    return weights.has(DONORS_FILE, directory)
+
+
+def load_donors(directory: Path | None = None) -> np.ndarray:
+    """(K, S, S) uint8 donor part maps from ``weights/donor_parts.npz`` (sha256-verified)."""
+    path = weights.resolve(DONORS_FILE, directory)
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            parts = np.asarray(z["parts"])
+    except (OSError, KeyError, ValueError) as e:
+        raise WeightsError(f"{path}: not a donor part-map file ({e})") from None
+    if parts.ndim != 3 or parts.shape[0] == 0 or parts.dtype != np.uint8 or parts.max() >= N_PARTS:
+        raise WeightsError(f"{path}: expected (K, S, S) uint8 part maps, got {parts.shape} {parts.dtype}")
+    if any(face_hull(p) is None for p in parts):
+        raise WeightsError(f"{path}: a donor part map has no face region")
+    return parts
+
+
+def save_donors(path: Path, parts: np.ndarray, **provenance) -> Path:
+    """Write donor part maps (K, S, S) uint8 and record them in the folder's manifest."""
+    import io
+    import zipfile
+
+    parts = np.ascontiguousarray(parts, np.uint8)
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    buf = io.BytesIO()
+    np.lib.format.write_array(buf, parts, allow_pickle=False)
+    # an .npz numpy reads, written with a fixed timestamp so the same maps give the same sha256
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr(zipfile.ZipInfo("parts.npy", date_time=(1980, 1, 1, 0, 0, 0)), buf.getvalue(),
+                   compress_type=zipfile.ZIP_DEFLATED)
+    tmp.replace(path)
+    weights.add_to_manifest(path, role="donor part maps", shape=list(parts.shape), **provenance)
+    return path
+
+
 class Synthesizer:
     """Wraps ready G and G^s modules (eval mode, float32, on ``device``).
 
     ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise z G^s draws
     (when it takes any), so a run is reproducible; with ``keys`` (the tracker's ids) each face's z
     depends only on (seed, key), so a tracked face keeps one new identity from frame to frame.
-    ``smooth_parts`` applies a 3x3 majority vote to G's part map before G^s.
+    ``smooth_parts`` applies a 3x3 majority vote to G's part map before G^s. ``donors``: (K, S, S)
+    part maps; when given, each face's eyes, brows, nose and mouth come from donor ``key % K``
+    (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
     """
 
-    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0, smooth_parts: bool = False):
+    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0, smooth_parts: bool = False,
+                 donors: np.ndarray | None = None):
         import torch
 
         self.G = G.to(device).eval()
@@ -55,6 +151,10 @@ class Synthesizer:
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
         self.smooth_parts = smooth_parts
+        if donors is not None and tuple(donors.shape[1:]) != (self.input_size, self.input_size):
+            raise WeightsError(f"donor part maps are {donors.shape[1:]}, the generators work at {self.input_size}")
+        self.donors = donors
+        self._count = 0
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
 
@@ -82,6 +182,15 @@ class Synthesizer:
                 pooled = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1, count_include_pad=False)
                 labels = pooled.argmax(1)
                 onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
+            if self.donors is not None:
+                if keys is None:
+                    keys = range(self._count, self._count + n)
+                    self._count += n
+                own = labels.cpu().numpy().astype(np.uint8)
+                mixed = np.stack([transplant_parts(o, self.donors[int(k) % len(self.donors)])
+                                  for o, k in zip(own, keys, strict=True)])
+                labels = torch.from_numpy(mixed).long().to(self.device)
+                onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.z_dim:
                 z = self._noise(n, keys).to(self.device)
                 fake = self.G_s(onehot, z=z)
@@ -104,8 +213,12 @@ class Synthesizer:
                             for k in keys])
 
 
-def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0) -> Synthesizer:
-    """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified)."""
+def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
+                     parts: str = "auto") -> Synthesizer:
+    """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified).
+
+    ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
+    paper) or "auto" (donor when the donor file is installed)."""
     from faceanon.models import load_generator
 
     if not generators_installed(directory):
@@ -122,4 +235,12 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         G, G_s = load_generator(g_blob), load_generator(s_blob)
     except (KeyError, RuntimeError, TypeError, ValueError) as e:
         raise WeightsError(f"generator weights do not fit their architecture: {e}") from None
-    return Synthesizer(G, G_s, input_size=size, device=device, seed=seed)
+    if parts == "auto":
+        parts = "donor" if donors_installed(directory) else "own"
+    if parts not in PARTS_MODES:
+        raise WeightsError(f"unknown parts mode '{parts}' (choose from auto, {', '.join(PARTS_MODES)})")
+    if parts == "donor" and not donors_installed(directory):
+        raise WeightsError(f"--parts donor needs {DONORS_FILE} in the weights folder "
+                           "(make it with `faceanon data donors`), or use --parts own")
+    donors = load_donors(directory) if parts == "donor" else None
+    return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors)

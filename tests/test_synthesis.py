@@ -173,3 +173,126 @@ def test_weights_dir_also_locates_the_detector(wdir, tmp_path):
     (bad / "centerface.onnx").write_bytes(bytes(data))
     with pytest.raises(WeightsError, match="sha256"):
         load_anonymizer("blur", weights_dir=bad, device="cpu")
+
+
+# ---------------------------------------------------------------- donor parts
+
+L = {name: i for i, name in enumerate(PART_LABELS)}
+
+
+def face_map(s=S, face=(6, 4, 26, 30), eyes_y=12, eye_dx=5, nose=(14, 20), mouth_y=24, hair=True):
+    """A drawn part map: hair band on top, a face ellipse of skin, eyes, brows, a nose and lips."""
+    import cv2
+
+    m = np.zeros((s, s), np.uint8)
+    x1, y1, x2, y2 = face
+    cx = (x1 + x2) // 2
+    if hair:
+        m[max(0, y1 - 3): y1 + 3, x1:x2] = L["hair"]
+    cv2.ellipse(m, (cx, (y1 + y2) // 2), ((x2 - x1) // 2, (y2 - y1) // 2), 0, 0, 360, L["skin"], -1)
+    for sx in (-1, 1):
+        m[eyes_y: eyes_y + 2, cx + sx * eye_dx - 1: cx + sx * eye_dx + 2] = L["eyes"]
+        m[eyes_y - 3: eyes_y - 2, cx + sx * eye_dx - 2: cx + sx * eye_dx + 3] = L["eyebrows"]
+    m[nose[0]: nose[1], cx - 1: cx + 2] = L["nose"]
+    m[mouth_y: mouth_y + 2, cx - 3: cx + 4] = L["lip"]
+    return m
+
+
+def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor():
+    own = face_map()
+    donor = face_map(face=(2, 2, 30, 31), eyes_y=9, eye_dx=8, nose=(11, 22), mouth_y=26, hair=False)
+    out = synthesis.transplant_parts(own, donor)
+    hull = synthesis.face_hull(own)
+    assert np.array_equal(out[~hull], own[~hull])  # background, hair: G's map of the face itself
+    assert set(np.unique(out[hull])) <= {L["skin"], *synthesis.INNER}
+    for part in ("eyes", "eyebrows", "nose", "lip"):
+        assert (out == L[part]).sum() > 0
+    # the donor's layout scaled into the own face box: eyes further apart than the own ones
+    ex = np.nonzero(out == L["eyes"])[1]
+    own_ex = np.nonzero(own == L["eyes"])[1]
+    assert ex.max() - ex.min() > own_ex.max() - own_ex.min()
+    assert not np.array_equal(out == L["eyes"], own == L["eyes"])
+    # G's map may have no face at all: the donor's map is used whole
+    assert np.array_equal(synthesis.transplant_parts(np.zeros_like(own), donor), donor)
+    with pytest.raises(ValueError):
+        synthesis.transplant_parts(own, np.zeros_like(own))
+
+
+def test_face_hull_ignores_scattered_pixels():
+    m = face_map(hair=False)
+    dotted = m.copy()
+    dotted[10:22:2, 10:22:2] = L["hair"]  # G's dot pattern over the skin
+    assert np.array_equal(synthesis.face_hull(dotted), synthesis.face_hull(m))
+    assert synthesis.face_hull(np.zeros_like(m)) is None
+
+
+def donors_in(directory: Path, maps) -> Path:
+    synthesis.save_donors(directory / synthesis.DONORS_FILE, np.stack(maps), licence="test", source="drawn")
+    return directory
+
+
+def test_donor_parts_through_the_synthesizer(tmp_path):
+    wdir = donors_in(tiny_weights(tmp_path / "w"), [face_map(eye_dx=4), face_map(eye_dx=7, mouth_y=22)])
+    crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    own = synthesis.load_synthesizer(wdir, parts="own")
+    donor = synthesis.load_synthesizer(wdir)  # auto: donor when installed
+    assert own.donors is None and donor.donors is not None and len(donor.donors) == 2
+    _, own_parts = own(crops, keys=[0, 1])
+    _, parts = donor(crops, keys=[0, 1])
+    donors = donor.donors
+    for p, o, k in zip(parts, own_parts, (0, 1), strict=True):
+        assert np.array_equal(p, synthesis.transplant_parts(o, donors[k]))
+    _, again = donor(crops, keys=[2, 3])  # key % K: the same donors again
+    assert np.array_equal(again, parts)
+    # the pipeline: auto picks donor parts and the measured smaller minimum size for them
+    anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
+    assert anon.synthesizer.donors is not None and anon.composite.min_synth_px == 32
+    assert load_anonymizer("synth", weights_dir=wdir, parts="own", tracking=False).composite.min_synth_px == 64
+
+
+def test_donor_file_errors(tmp_path):
+    wdir = tiny_weights(tmp_path / "w")
+    with pytest.raises(WeightsError, match="donor"):
+        synthesis.load_synthesizer(wdir, parts="donor")  # not installed
+    assert synthesis.load_synthesizer(wdir).donors is None  # auto without the file: own parts
+    donors_in(wdir, [face_map()])
+    path = wdir / synthesis.DONORS_FILE
+    path.write_bytes(path.read_bytes() + b"x")
+    with pytest.raises(WeightsError, match="sha256"):
+        synthesis.load_synthesizer(wdir)
+    donors_in(wdir, [np.zeros((S, S), np.uint8)])  # no face in it
+    with pytest.raises(WeightsError, match="no face region"):
+        synthesis.load_synthesizer(wdir)
+    donors_in(wdir, [face_map(s=16, face=(2, 2, 14, 14), eyes_y=6, eye_dx=3, nose=(7, 10), mouth_y=11)])
+    with pytest.raises(WeightsError, match="work at"):
+        synthesis.load_synthesizer(wdir)
+
+
+def test_cli_data_donors_and_parts_option(tmp_path):
+    import cv2
+    from click.testing import CliRunner
+
+    from faceanon.cli import main
+
+    root = tmp_path / "ds"
+    (root / "images").mkdir(parents=True)
+    (root / "parts").mkdir()
+    maps = [face_map(eye_dx=4 + i) for i in range(3)] + [face_map(hair=False) * 0]  # the last has no face
+    for i, m in enumerate(maps):
+        cv2.imwrite(str(root / "images" / f"d{i}.png"), np.full((S, S, 3), 120, np.uint8))
+        cv2.imwrite(str(root / "parts" / f"d{i}.png"), m)
+    (root / "meta.jsonl").write_text("".join(json.dumps({"id": f"d{i}"}) + "\n" for i in range(len(maps))))
+    (root / "dataset.json").write_text(json.dumps({"format": "faceanon.parts/1", "size": S, "n": len(maps),
+                                                   "labels": list(PART_LABELS), "source": "drawn maps"}))
+    wdir = tiny_weights(tmp_path / "w")
+    runner = CliRunner()
+    res = runner.invoke(main, ["data", "donors", str(root), "--n", "3", "--out", str(wdir)])
+    assert res.exit_code == 0, res.output
+    entry = weights.read_manifest(wdir)[synthesis.DONORS_FILE]
+    assert entry["sample_ids"] == ["d0", "d1", "d2"] and "faceanon data donors" in entry["source"]
+    assert np.array_equal(synthesis.load_donors(wdir), np.stack(maps[:3]))
+    again = tmp_path / "again"
+    assert runner.invoke(main, ["data", "donors", str(root), "--n", "3", "--out", str(again)]).exit_code == 0
+    assert weights.read_manifest(again)[synthesis.DONORS_FILE]["sha256"] == entry["sha256"]  # reproducible
+    res = runner.invoke(main, ["data", "donors", str(root), "--n", "4", "--out", str(tmp_path / "x")])
+    assert res.exit_code == 2 and "only 3 complete faces" in res.output

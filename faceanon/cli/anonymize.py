@@ -164,9 +164,13 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
 @click.option("--tile", type=click.Choice(("auto", "on", "off")), default="auto", show_default=True,
               help="Small (distant) faces: auto rechecks weak small candidates upscaled (~20 px at 1080p); "
                    "on adds 2x tiles (~16 px, ~7x slower); off is one plain pass (~30 px).")
+@click.option("--parts", type=click.Choice(("auto", "donor", "own")), default="auto", show_default=True,
+              help="synth mode: eyes, brows, nose and mouth of the new face from a synthetic donor fitted into "
+                   "the face's outline (donor; auto when installed) or from G's map of the face itself (own, "
+                   "the paper; keeps more of the identity).")
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
-              help="synth mode: faces shorter than this are blurred, not synthesized (default 64: smaller "
-                   "synthesized faces stay too recognizable, see weights/README.md).")
+              help="synth mode: faces shorter than this are blurred, not synthesized (default 32 with donor "
+                   "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")
@@ -183,8 +187,8 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
 @click.option("--overwrite", is_flag=True, help="Replace outputs that already exist.")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
-def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, min_synth, r_thr, device, draw, seed,
-              no_audio, crf, codec, size, fps, input_format, output_format, overwrite, quiet):
+def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, r_thr, device, draw,
+              seed, no_audio, crf, codec, size, fps, input_format, output_format, overwrite, quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
     (cam:0, /dev/video0), stream URLs (rtsp://, http://) or '-' for frames on stdin."""
     from faceanon.pipeline import load_anonymizer
@@ -192,7 +196,7 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, mi
     opts = {"size": _parse_size(size), "fps": fps, "input_format": input_format, "no_audio": no_audio,
             "crf": crf, "codec": codec, "output_format": output_format}
     jobs = plan_jobs(inputs, output, overwrite)
-    kw = {} if r_thr is None else {"r_thr": r_thr}
+    kw = {"parts": parts} if r_thr is None else {"r_thr": r_thr, "parts": parts}
     if min_synth is not None:
         kw["min_synth_px"] = min_synth
     video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,

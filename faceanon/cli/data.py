@@ -48,3 +48,50 @@ def synth(n: int, out: str, seed: int, size: str, min_score: float, batch: int, 
         bar.refresh()
     click.echo(f"wrote {stats.written} samples ({stats.skipped} already there), dropped {stats.dropped} "
                f"untrusted, {stats.per_second:.1f} samples/s -> {out} (n={head['n']})", err=True)
+
+
+@data.command("donors")
+@click.argument("dataset", type=click.Path(exists=True, file_okay=False))
+@click.option("--n", "n", type=click.IntRange(min=1), default=32, show_default=True, help="Donor maps to keep.")
+@click.option("--out", "out", type=click.Path(file_okay=False), default=None,
+              help="Weights folder to write donor_parts.npz into (default: weights/).")
+@user_errors
+def donors(dataset: str, n: int, out: str | None) -> None:
+    """Write the part maps of the first N complete faces of DATASET (eyes, brows, nose and lips all
+    labelled) as the donors of `--parts donor`, with a manifest entry saying where they came from.
+
+    \b
+    faceanon data donors data/synth64_s1_heldout --n 32
+    """
+    from pathlib import Path
+
+    import numpy as np
+
+    from faceanon import synthesis, weights
+    from faceanon.errors import InputError
+    from faceanon.training.data import PartsDataset
+    from faceanon.types import PART_LABELS
+
+    ds = PartsDataset(dataset)
+    need = {PART_LABELS.index(name): px for name, px in (("eyes", 4), ("eyebrows", 4), ("nose", 10), ("lip", 4))}
+    chosen, ids = [], []
+    for i in range(len(ds)):
+        labels = ds.load(i)[1]
+        if all(int((labels == c).sum()) >= px for c, px in need.items()) and synthesis.face_hull(labels) is not None:
+            chosen.append(labels)
+            ids.append(ds.ids[i])
+        if len(chosen) == n:
+            break
+    if len(chosen) < n:
+        raise InputError(f"{dataset} has only {len(chosen)} complete faces, {n} asked for")
+    folder = Path(out) if out else weights.weights_dir()
+    folder.mkdir(parents=True, exist_ok=True)
+    command = f"faceanon data donors {shlex.quote(dataset)} --n {n}" + (f" --out {shlex.quote(out)}" if out else "")
+    path = synthesis.save_donors(
+        folder / synthesis.DONORS_FILE, np.stack(chosen),
+        source=f"made by `{command}` from the part maps of samples {ids[0]}..{ids[-1]} ({len(ids)} kept) of "
+               f"{ds.root} ({ds.info.get('command', '?')}; {ds.source})",
+        licence="synthetic faces' FaceMesh labels; the DCGAN's training data (DigiFace-1M) is for research use",
+        sample_ids=ids,
+    )
+    click.echo(f"faceanon: wrote {path} ({len(chosen)} donor part maps, {ds.size}x{ds.size})", err=True)
