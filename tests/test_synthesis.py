@@ -277,7 +277,10 @@ def test_cli_data_donors_and_parts_option(tmp_path):
     root = tmp_path / "ds"
     (root / "images").mkdir(parents=True)
     (root / "parts").mkdir()
-    maps = [face_map(eye_dx=4 + i) for i in range(3)] + [face_map(hair=False) * 0]  # the last has no face
+    turned = face_map()
+    turned[turned == L["nose"]] = L["skin"]
+    turned[14:20, 21:24] = L["nose"]  # nose far to one side: a turned head, not a donor
+    maps = [face_map(eye_dx=4 + i) for i in range(2)] + [turned, face_map(eye_dx=6), face_map(hair=False) * 0]
     for i, m in enumerate(maps):
         cv2.imwrite(str(root / "images" / f"d{i}.png"), np.full((S, S, 3), 120, np.uint8))
         cv2.imwrite(str(root / "parts" / f"d{i}.png"), m)
@@ -289,10 +292,10 @@ def test_cli_data_donors_and_parts_option(tmp_path):
     res = runner.invoke(main, ["data", "donors", str(root), "--n", "3", "--out", str(wdir)])
     assert res.exit_code == 0, res.output
     entry = weights.read_manifest(wdir)[synthesis.DONORS_FILE]
-    assert entry["sample_ids"] == ["d0", "d1", "d2"] and "faceanon data donors" in entry["source"]
-    assert np.array_equal(synthesis.load_donors(wdir), np.stack(maps[:3]))
+    assert entry["sample_ids"] == ["d0", "d1", "d3"] and "faceanon data donors" in entry["source"]
+    assert np.array_equal(synthesis.load_donors(wdir), np.stack([maps[0], maps[1], maps[3]]))
     again = tmp_path / "again"
     assert runner.invoke(main, ["data", "donors", str(root), "--n", "3", "--out", str(again)]).exit_code == 0
     assert weights.read_manifest(again)[synthesis.DONORS_FILE]["sha256"] == entry["sha256"]  # reproducible
     res = runner.invoke(main, ["data", "donors", str(root), "--n", "4", "--out", str(tmp_path / "x")])
-    assert res.exit_code == 2 and "only 3 complete faces" in res.output
+    assert res.exit_code == 2 and "only 3 complete frontal faces" in res.output

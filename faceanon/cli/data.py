@@ -57,8 +57,10 @@ def synth(n: int, out: str, seed: int, size: str, min_score: float, batch: int, 
               help="Weights folder to write donor_parts.npz into (default: weights/).")
 @user_errors
 def donors(dataset: str, n: int, out: str | None) -> None:
-    """Write the part maps of the first N complete faces of DATASET (eyes, brows, nose and lips all
-    labelled) as the donors of `--parts donor`, with a manifest entry saying where they came from.
+    """Write the part maps of the first N complete, frontal faces of DATASET (eyes, brows, nose and
+    lips all labelled; nose within 8 % of the face width of its centre, eyes balanced) as the donors
+    of `--parts donor`, with a manifest entry saying where they came from. Donors are fitted into
+    faces of any pose, and a turned donor's layout in a frontal outline no longer reads as a face.
 
     \b
     faceanon data donors data/synth64_s1_heldout --n 32
@@ -77,13 +79,13 @@ def donors(dataset: str, n: int, out: str | None) -> None:
     chosen, ids = [], []
     for i in range(len(ds)):
         labels = ds.load(i)[1]
-        if all(int((labels == c).sum()) >= px for c, px in need.items()) and synthesis.face_hull(labels) is not None:
+        if all(int((labels == c).sum()) >= px for c, px in need.items()) and _frontal(labels):
             chosen.append(labels)
             ids.append(ds.ids[i])
         if len(chosen) == n:
             break
     if len(chosen) < n:
-        raise InputError(f"{dataset} has only {len(chosen)} complete faces, {n} asked for")
+        raise InputError(f"{dataset} has only {len(chosen)} complete frontal faces, {n} asked for")
     folder = Path(out) if out else weights.weights_dir()
     folder.mkdir(parents=True, exist_ok=True)
     command = f"faceanon data donors {shlex.quote(dataset)} --n {n}" + (f" --out {shlex.quote(out)}" if out else "")
@@ -95,3 +97,24 @@ def donors(dataset: str, n: int, out: str | None) -> None:
         sample_ids=ids,
     )
     click.echo(f"faceanon: wrote {path} ({len(chosen)} donor part maps, {ds.size}x{ds.size})", err=True)
+
+
+def _frontal(labels, max_yaw: float = 0.08, max_eye_ratio: float = 1.6) -> bool:
+    """Whether a part map shows a roughly frontal face: the nose's centre within ``max_yaw`` face
+    widths of the face's centre, and as many eye pixels left as right (within ``max_eye_ratio``)."""
+    import numpy as np
+
+    from faceanon import synthesis
+    from faceanon.types import PART_LABELS
+
+    hull = synthesis.face_hull(labels)
+    if hull is None:
+        return False
+    xs = np.nonzero(hull)[1]
+    cx, width = (xs.min() + xs.max()) / 2, xs.max() - xs.min() + 1
+    nose_x = np.nonzero(labels == PART_LABELS.index("nose"))[1]
+    eye_x = np.nonzero(labels == PART_LABELS.index("eyes"))[1]
+    left, right = int((eye_x < cx).sum()), int((eye_x >= cx).sum())
+    if len(nose_x) == 0 or min(left, right) == 0:
+        return False
+    return abs(nose_x.mean() - cx) <= max_yaw * width and max(left, right) / min(left, right) <= max_eye_ratio
