@@ -163,6 +163,32 @@ def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], 
     return out
 
 
+def identity_per_donor(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
+    """Every real face anonymized once with each donor of ``anon`` (donor parts): K x faces results
+    instead of one per face, so the "every face >= 0.6" and "still a face" shares rest on more
+    than five samples. Native resolution, same box for both embeddings."""
+    synth = anon.synthesizer
+    call = type(synth).__call__
+    rows = []
+    try:
+        for d in range(len(synth.donors)):
+            type(synth).__call__ = lambda self, crops, keys=None, d=d: call(self, crops, [d] * len(crops))
+            for name, img in imgs.items():
+                res = anon.process(img)
+                if len(res.faces) == 0:
+                    rows.append({"donor": d, "image": name, "distance": 0.0, "found": False})
+                    continue
+                box = res.faces.boxes[int(np.argmax(res.faces.scores))]
+                dist, found = _distance_and_found(recognizer, img, res.frame, box)
+                rows.append({"donor": d, "image": name, "distance": dist, "found": found})
+    finally:
+        type(synth).__call__ = call
+    ds = [r["distance"] for r in rows]
+    return {"n": len(rows), "donors": len(synth.donors), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
+            "share_ge_0.6": float(np.mean([d >= 0.6 for d in ds])),
+            "hog_found": float(np.mean([r["found"] for r in rows])), "rows": rows}
+
+
 def identity_on_clip(wdir, recognizer, clip: Path, every: int = 3) -> dict:
     """The shipped example clip through the default video pipeline (tracking on), every ``every``-th
     frame measured: per face, dlib distance to the original and whether HOG still finds it."""
@@ -325,6 +351,10 @@ def main() -> int:
             variants["donor"] = every_size("donor")
         variants["blur"] = load_anonymizer("blur", device="cpu", tracking=False, weights_dir=wdir)
         res["by_height"] = identity_by_height(variants, recognizer, real_images(args.sdist), HEIGHTS)
+        if "donor" in variants:
+            res["per_donor"] = identity_per_donor(load_anonymizer("synth", device="cpu", tracking=False,
+                                                                  weights_dir=wdir, seed=0, parts="donor"),
+                                                  recognizer, real_images(args.sdist))
         res["clip"] = identity_on_clip(wdir, recognizer, Path(args.clip), every=args.clip_every)
 
     # ---- speed: G^s(G(x)) per face, batch 1, on the CPU
@@ -361,6 +391,10 @@ def main() -> int:
             cells = "".join(f"{row[n]['mean']:>10.3f}{row[n]['min']:>6.3f}{row[n]['share_ge_0.6']:>6.2f}"
                             f"{row[n]['hog_found']:>6.2f}" for n in names)
             print(f"{h + ' px':<8}{cells}")
+        if "per_donor" in res:
+            pd = res["per_donor"]
+            print(f"every donor x every real face (n {pd['n']}): mean {pd['mean']:.3f} min {pd['min']:.3f} "
+                  f">=0.6 {pd['share_ge_0.6']:.3f} HOG still finds {pd['hog_found']:.3f}")
         clip = res["clip"]
         for k, v in clip.items():
             if isinstance(v, dict):
