@@ -47,7 +47,7 @@ def sha256_file(path: Path) -> str:
 
 def read_manifest(directory: Path | None = None) -> dict[str, dict[str, Any]]:
     """The manifest's ``files`` table (empty when there is no manifest)."""
-    path = (directory or weights_dir()) / MANIFEST
+    path = Path(directory or weights_dir()) / MANIFEST
     if not path.exists():
         return {}
     try:
@@ -58,7 +58,7 @@ def read_manifest(directory: Path | None = None) -> dict[str, dict[str, Any]]:
 
 def has(name: str, directory: Path | None = None) -> bool:
     """Whether ``name`` is listed in the manifest and present on disk (not yet verified)."""
-    directory = directory or weights_dir()
+    directory = Path(directory or weights_dir())
     return name in read_manifest(directory) and (directory / name).is_file()
 
 
@@ -79,7 +79,7 @@ def verify(path: Path, expected_sha256: str) -> None:
 
 def resolve(name: str, directory: Path | None = None) -> Path:
     """Path of the manifest entry ``name``, verified against its sha256."""
-    directory = directory or weights_dir()
+    directory = Path(directory or weights_dir())
     entry = read_manifest(directory).get(name)
     if entry is None:
         raise WeightsError(f"{name} is not listed in {directory / MANIFEST}")

@@ -248,6 +248,7 @@ def test_donor_parts_through_the_synthesizer(tmp_path):
     anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
     assert anon.synthesizer.donors is not None and anon.composite.min_synth_px == 32
     assert load_anonymizer("synth", weights_dir=wdir, parts="own", tracking=False).composite.min_synth_px == 64
+    assert load_anonymizer("synth", weights_dir=str(wdir), tracking=False).mode == "synth"  # a str path works too
 
 
 def test_donor_file_errors(tmp_path):
