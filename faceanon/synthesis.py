@@ -63,10 +63,19 @@ def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
     return hull.astype(bool)
 
 
+def majority(labels: np.ndarray, k: int) -> np.ndarray:
+    """k x k majority (mode) filter of a part map."""
+    import cv2
+
+    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
+    return np.argmax(cv2.blur(onehot, (k, k), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
+
+
 def transplant_parts(own: np.ndarray, donor: np.ndarray) -> np.ndarray:
     """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
-    ears and neck and its face outline, with the eyes, brows, nose and mouth of ``donor`` (a
-    synthetic face's map), scaled from the donor's face box into the own face's box.
+    ears and neck (5x5 majority-filtered against G's dot pattern) and its face outline, with the
+    eyes, brows, nose and mouth of ``donor`` (a synthetic face's map), scaled from the donor's face
+    box into the own face's box.
 
     The inner geometry is what a recognizer keys on beyond texture; taking it from a donor keeps
     nothing of it from the original. When G's map has no face region the donor map is used whole
@@ -85,7 +94,7 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray) -> np.ndarray:
     m = np.array([[sx, 0, xs.min() - sx * xd.min()], [0, sy, ys.min() - sy * yd.min()]], np.float32)
     size = (own.shape[1], own.shape[0])
     moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
-    out = own.copy()
+    out = majority(own, 5)  # outside the face: G's map without its scattered dots
     out[h_own] = SKIN
     put = h_own & np.isin(moved, INNER)
     out[put] = moved[put]

@@ -200,10 +200,13 @@ def face_map(s=S, face=(6, 4, 26, 30), eyes_y=12, eye_dx=5, nose=(14, 20), mouth
 
 def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor():
     own = face_map()
+    own[28, 2] = L["hair"]  # an isolated dot of G's outside the face
     donor = face_map(face=(2, 2, 30, 31), eyes_y=9, eye_dx=8, nose=(11, 22), mouth_y=26, hair=False)
     out = synthesis.transplant_parts(own, donor)
     hull = synthesis.face_hull(own)
-    assert np.array_equal(out[~hull], own[~hull])  # background, hair: G's map of the face itself
+    # background, hair: G's map of the face itself, without its scattered dots
+    assert np.array_equal(out[~hull], synthesis.majority(own, 5)[~hull]) and out[28, 2] == L["background"]
+    assert (out[~hull] == L["hair"]).sum() > 0.8 * (own[~hull] == L["hair"]).sum()
     assert set(np.unique(out[hull])) <= {L["skin"], *synthesis.INNER}
     for part in ("eyes", "eyebrows", "nose", "lip"):
         assert (out == L[part]).sum() > 0
