@@ -234,7 +234,8 @@ def main() -> int:
     from faceanon.pipeline import load_anonymizer
 
     wdir = Path(args.weights)
-    synth = synthesis.load_synthesizer(wdir, device="cpu", seed=0)
+    synth = synthesis.load_synthesizer(wdir, device="cpu", seed=0, parts="own")  # G's own maps: mIoU, grids
+    synth_used = synthesis.load_synthesizer(wdir, device="cpu", seed=0)  # what the pipeline runs (donor parts)
     s = synth.input_size
     labeller = Labeller()
     res: dict = {"weights": str(wdir)}
@@ -257,15 +258,23 @@ def main() -> int:
         cm += confusion(pred[0], gt)
         cm_f += confusion(majority3(pred[0]), gt)
         if i < args.n_grid:
-            rows.append(np.concatenate([img, parts.colorize(gt), parts.colorize(pred[0]), face[0]], 1))
+            row = [img, parts.colorize(gt), parts.colorize(pred[0]), face[0]]
+            if synth_used.donors is not None:
+                face_d, map_d = synth_used(img[None], [i])
+                row += [parts.colorize(map_d[0]), face_d[0]]
+            rows.append(np.concatenate(row, 1))
     res["heldout"] = {"n": n, **iou_table(cm), "mIoU_majority3": iou_table(cm_f)["mIoU"]}
     if args.samples and rows:
         grid = up(np.concatenate(rows, 0))
-        grid = np.concatenate([header(grid.shape[1], ["original", "FaceMesh", "G(x)", "G^s(G(x))"], 2 * s), grid])
+        names = ["original", "FaceMesh", "G(x)", "G^s(G(x))"]
+        if synth_used.donors is not None:
+            names += ["donor parts", "G^s(donor)"]
+        grid = np.concatenate([header(grid.shape[1], names, 2 * s), grid])
         save(Path(args.samples) / "heldout_synthetic.png", grid)
 
     # ---- real faces through the full pipeline
     anon = load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0)
+    anon_own = load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0, parts="own")
     try:
         from faceanon.evaluation.identity import dlib_available, load_recognizer
 
@@ -292,7 +301,10 @@ def main() -> int:
         cm_real += confusion(pred[0], gt)
         cm_real_f += confusion(majority3(pred[0]), gt)
         out_crop = cv2.resize(compositing.cut(result.frame, region), (s, s), interpolation=cv2.INTER_AREA)
-        rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], out_crop], 1))
+        result_own = anon_own.process(frame)
+        own_crop = cv2.resize(compositing.cut(result_own.frame, region), (s, s), interpolation=cv2.INTER_AREA)
+        rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], own_crop, out_crop],
+                                   1))
         rec = {"image": name, "found": True, "box": [round(float(v), 1) for v in box],
                "facemesh_score_orig": mesh_score}
         anon_crop = compositing.cut(result.frame, region)
@@ -307,6 +319,8 @@ def main() -> int:
             rec["dlib_hog_found_anon"] = bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
             dets0 = recognizer.detect(frame, upsample=1)
             rec["dlib_hog_found_orig"] = bool(len(dets0) and float(np.max(iou(box[None], dets0.boxes))) > 0.3)
+            d_own, found_own = _distance_and_found(recognizer, frame, result_own.frame, box)
+            rec["identity_distance_own_parts"], rec["dlib_hog_found_anon_own_parts"] = d_own, found_own
         re_det = anon.detector.detect(result.frame)
         from faceanon.geometry import iou as _iou
 
@@ -320,7 +334,7 @@ def main() -> int:
     res["real"] = {"n": len(rows), **iou_table(cm_real), "mIoU_majority3": iou_table(cm_real_f)["mIoU"]}
     if args.samples and rows:
         grid = up(np.concatenate(rows, 0))
-        names = ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline"]
+        names = ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline own", "pipeline donor"]
         grid = np.concatenate([header(grid.shape[1], names, 2 * s), grid])
         save(Path(args.samples) / "real_faces.png", grid)
     if recognizer is not None:
@@ -337,6 +351,10 @@ def main() -> int:
                            "orig_vs_anon_mean": statistics.mean(anon_d) if anon_d else None,
                            "orig_vs_anon_min": min(anon_d) if anon_d else None,
                            "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
+        own_d = [r["identity_distance_own_parts"] for r in faces_out if "identity_distance_own_parts" in r]
+        if own_d:
+            res["identity"].update({"orig_vs_anon_own_parts_mean": statistics.mean(own_d),
+                                    "orig_vs_anon_own_parts_min": min(own_d)})
     res["faces"] = faces_out
     if recognizer is not None:
         # synthesis at every size (min_synth_px at its floor), own and donor parts, against blur
@@ -365,8 +383,10 @@ def main() -> int:
         t = time.perf_counter()
         cv2.GaussianBlur(crop, (0, 0), s / 8)
         blur_ms.append(1000 * (time.perf_counter() - t))
-    res["speed"] = {"ms_per_face_1thread": time_per_face(synth, s, 1),
-                    "ms_per_face_2threads": time_per_face(synth, s, 2),
+    res["speed"] = {"ms_per_face_1thread": time_per_face(synth_used, s, 1),
+                    "ms_per_face_2threads": time_per_face(synth_used, s, 2),
+                    "ms_per_face_own_parts_1thread": time_per_face(synth, s, 1),
+                    "parts": "donor" if synth_used.donors is not None else "own",
                     "blur_baseline_ms": statistics.median(blur_ms), "loadavg_1min_at_start": load,
                     "cpu": os.cpu_count()}
     text = json.dumps(res, indent=2)
