@@ -143,6 +143,15 @@ def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], 
     out = {}
     for h in heights:
         row = {}
+        found0 = []  # reference: does HOG find the unchanged original at this height?
+        for k, img in imgs.items():
+            if len(ref[k]):
+                box = ref[k].boxes[int(np.argmax(ref[k].scores))]
+                f = h / float(box[3] - box[1])
+                small = np.ascontiguousarray(cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA))
+                found0.append(_distance_and_found(recognizer, small, small, (box * f).astype(np.float32))[1])
+        row["original"] = {"n": len(found0), "mean": 0.0, "min": 0.0, "share_ge_0.6": 0.0,
+                           "hog_found": float(np.mean(found0))}
         for label, a in variants.items():
             ds, found, missed = [], [], 0
             for k, img in imgs.items():
