@@ -144,7 +144,8 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
         raise InputError(f"{job.label}: no frames could be read")
     if not quiet and job.target != "-":
         extra = f", {progress.held} held by the tracker" if progress.held else ""
-        extra += f", {progress.fallbacks} blurred (synthesis not possible)" if progress.fallbacks else ""
+        why = "too small, at the frame edge or failed for synthesis"
+        extra += f", {progress.fallbacks} blurred ({why})" if progress.fallbacks else ""
         click.echo(f"faceanon: {job.label} -> {job.target}: {n} frames, {progress.faces} faces{extra}, "
                    f"{fps:.1f} fps", err=True)
 
