@@ -235,3 +235,11 @@ def test_ctrl_c_leaves_no_output(tmp_path):
 def test_min_synth_size_below_the_floor_is_one_line(clip, tmp_path):
     line = one_error_line(run_cli(clip, "-o", tmp_path / "m.mp4", "--min-synth-size", "4"))
     assert "--min-synth-size" in line and not (tmp_path / "m.mp4").exists()
+
+
+def test_own_parts_warn_and_donor_parts_do_not(clip, tmp_path):
+    own = run_cli(clip, "-o", tmp_path / "own.mp4", "--parts", "own", "-q")
+    assert own.returncode == 0 and "warning: synthesizing from G's own part maps" in own.stderr.decode()
+    donor = run_cli(clip, "-o", tmp_path / "donor.mp4", "-q")  # the default: donor parts
+    assert donor.returncode == 0 and "warning" not in donor.stderr.decode()
+    assert (tmp_path / "own.mp4").stat().st_size > 0 and (tmp_path / "donor.mp4").stat().st_size > 0

@@ -202,6 +202,9 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         kw["min_synth_px"] = min_synth
     video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,
                                  detect_size=detect_size, tile=tile, seed=seed, draw=draw, **kw)
+    if video_anon.mode == "synth" and getattr(video_anon.synthesizer, "donors", None) is None:
+        click.echo("faceanon: warning: synthesizing from G's own part maps (--parts own, or no donor_parts.npz): "
+                   "these keep more of each face's identity, see weights/README.md", err=True)
     image_anon = None
     failures = 0
     for job in jobs:
