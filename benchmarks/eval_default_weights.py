@@ -27,6 +27,7 @@ import cv2
 import numpy as np
 import torch
 
+from faceanon import synthesis
 from faceanon.datagen import parts
 from faceanon.datagen.synth import Labeller
 from faceanon.training.data import PartsDataset as PartDataset
@@ -53,9 +54,8 @@ def iou_table(cm: np.ndarray) -> dict[str, float]:
 
 
 def majority3(labels: np.ndarray) -> np.ndarray:
-    """3x3 majority (mode) filter of a label map: what a denoised G(x) would give (not in the pipeline)."""
-    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
-    return np.argmax(cv2.blur(onehot, (3, 3), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
+    """3x3 majority filter of a label map: what a denoised G(x) would give (not in the pipeline)."""
+    return synthesis.majority(labels, 3)
 
 
 def real_images(sdist: str | None) -> dict[str, np.ndarray]:
@@ -239,7 +239,6 @@ def main() -> int:
     args = ap.parse_args()
     torch.set_num_threads(1)
 
-    from faceanon import synthesis
     from faceanon.pipeline import load_anonymizer
 
     wdir = Path(args.weights)

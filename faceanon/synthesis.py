@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from faceanon import weights
-from faceanon.errors import DeviceError, WeightsError
+from faceanon.errors import DeviceError, OutputError, WeightsError
 from faceanon.types import N_PARTS, PART_LABELS
 
 G_FILE = "G.pt"
@@ -131,10 +131,14 @@ def save_donors(path: Path, parts: np.ndarray, **provenance) -> Path:
     buf = io.BytesIO()
     np.lib.format.write_array(buf, parts, allow_pickle=False)
     # an .npz numpy reads, written with a fixed timestamp so the same maps give the same sha256
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr(zipfile.ZipInfo("parts.npy", date_time=(1980, 1, 1, 0, 0, 0)), buf.getvalue(),
-                   compress_type=zipfile.ZIP_DEFLATED)
-    tmp.replace(path)
+    try:
+        with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr(zipfile.ZipInfo("parts.npy", date_time=(1980, 1, 1, 0, 0, 0)), buf.getvalue(),
+                       compress_type=zipfile.ZIP_DEFLATED)
+        tmp.replace(path)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        raise OutputError(f"cannot write {path}: {e.strerror}") from None
     weights.add_to_manifest(path, role="donor part maps", shape=list(parts.shape), **provenance)
     return path
 
@@ -170,8 +174,8 @@ class Synthesizer:
     def __call__(self, crops: np.ndarray, keys=None) -> tuple[np.ndarray, np.ndarray]:
         """(N, S, S, 3) uint8 crops -> ((N, S, S, 3) uint8 new faces, (N, S, S) uint8 part maps).
 
-        ``keys``: N ints (track ids) that fix each face's noise z; None draws z from the running
-        generator."""
+        ``keys``: N ints (track ids) that fix each face's noise z and donor; None draws z from the
+        running generator and takes donors in turn."""
         import torch
 
         crops = np.asarray(crops)
@@ -183,23 +187,23 @@ class Synthesizer:
         with torch.inference_mode():
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
             labels = self.G(x).argmax(1)
-            onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.smooth_parts:
                 # 3x3 majority vote against the isolated pixels (a dotted pattern) in G's maps.
                 # Off by default: with the shipped weights it raised identity distance but cut the
                 # share of results dlib's HOG still finds as faces from 5/5 to 2/5 (weights/README.md).
-                pooled = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1, count_include_pad=False)
-                labels = pooled.argmax(1)
                 onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
+                labels = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1,
+                                                        count_include_pad=False).argmax(1)
             if self.donors is not None:
-                if keys is None:
-                    keys = range(self._count, self._count + n)
+                donor_keys = keys
+                if donor_keys is None:
+                    donor_keys = range(self._count, self._count + n)
                     self._count += n
                 own = labels.cpu().numpy().astype(np.uint8)
                 mixed = np.stack([transplant_parts(o, self.donors[int(k) % len(self.donors)])
-                                  for o, k in zip(own, keys, strict=True)])
+                                  for o, k in zip(own, donor_keys, strict=True)])
                 labels = torch.from_numpy(mixed).long().to(self.device)
-                onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
+            onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.z_dim:
                 z = self._noise(n, keys).to(self.device)
                 fake = self.G_s(onehot, z=z)

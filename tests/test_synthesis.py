@@ -303,3 +303,9 @@ def test_cli_data_donors_and_parts_option(tmp_path):
     assert weights.read_manifest(again)[synthesis.DONORS_FILE]["sha256"] == entry["sha256"]  # reproducible
     res = runner.invoke(main, ["data", "donors", str(root), "--n", "4", "--out", str(tmp_path / "x")])
     assert res.exit_code == 2 and "only 3 complete frontal faces" in res.output
+    res = runner.invoke(main, ["data", "donors", str(tmp_path / "missing")])
+    assert res.exit_code == 2 and "not a faceanon.parts/1 dataset" in res.output
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    res = runner.invoke(main, ["data", "donors", str(root), "--n", "3", "--out", str(blocker / "sub")])
+    assert res.exit_code == 3 and "cannot create" in res.output

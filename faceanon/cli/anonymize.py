@@ -197,9 +197,8 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
     opts = {"size": _parse_size(size), "fps": fps, "input_format": input_format, "no_audio": no_audio,
             "crf": crf, "codec": codec, "output_format": output_format}
     jobs = plan_jobs(inputs, output, overwrite)
-    kw = {"parts": parts} if r_thr is None else {"r_thr": r_thr, "parts": parts}
-    if min_synth is not None:
-        kw["min_synth_px"] = min_synth
+    kw = {"parts": parts, **({} if r_thr is None else {"r_thr": r_thr}),
+          **({} if min_synth is None else {"min_synth_px": min_synth})}
     video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,
                                  detect_size=detect_size, tile=tile, seed=seed, draw=draw, **kw)
     if video_anon.mode == "synth" and getattr(video_anon.synthesizer, "donors", None) is None:

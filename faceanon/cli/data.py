@@ -51,7 +51,7 @@ def synth(n: int, out: str, seed: int, size: str, min_score: float, batch: int, 
 
 
 @data.command("donors")
-@click.argument("dataset", type=click.Path(exists=True, file_okay=False))
+@click.argument("dataset", type=click.Path())  # PartsDataset says in one line what is wrong with it
 @click.option("--n", "n", type=click.IntRange(min=1), default=32, show_default=True, help="Donor maps to keep.")
 @click.option("--out", "out", type=click.Path(file_okay=False), default=None,
               help="Weights folder to write donor_parts.npz into (default: weights/).")
@@ -70,7 +70,7 @@ def donors(dataset: str, n: int, out: str | None) -> None:
     import numpy as np
 
     from faceanon import synthesis, weights
-    from faceanon.errors import InputError
+    from faceanon.errors import InputError, OutputError
     from faceanon.training.data import PartsDataset
     from faceanon.types import PART_LABELS
 
@@ -87,7 +87,10 @@ def donors(dataset: str, n: int, out: str | None) -> None:
     if len(chosen) < n:
         raise InputError(f"{dataset} has only {len(chosen)} complete frontal faces, {n} asked for")
     folder = Path(out) if out else weights.weights_dir()
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"cannot create {folder}: {e.strerror}") from None
     command = f"faceanon data donors {shlex.quote(dataset)} --n {n}" + (f" --out {shlex.quote(out)}" if out else "")
     path = synthesis.save_donors(
         folder / synthesis.DONORS_FILE, np.stack(chosen),

@@ -335,7 +335,10 @@ def export(run_dir: str | Path, out_dir: str | Path, *, checkpoint: str | Path |
         info = json.loads((run_dir / "config.json").read_text())
     data = state.get("data_source") or info.get("data_source", "unknown data")
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"cannot create {out_dir}: {e.strerror}") from None
     meta = {"input_size": cfg.size, "labels": list(PART_LABELS), "steps": int(state["step"]),
             "config": cfg.to_dict(), "data_source": data, "wall_time_s": round(float(state["wall"]), 1),
             "hardware": state.get("hardware", ""), "train_command": info.get("command", ""),
