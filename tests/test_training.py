@@ -439,6 +439,17 @@ def test_cli_train_resume_export_and_user_errors(dataset_dir, tmp_path):
     assert res.exit_code == 3 and "--resume" in res.output
     res = runner.invoke(main, ["train", *common, "--steps", "1", "--set", "s_xi=[\"beard\"]"])
     assert res.exit_code == 2
+    # missing folders/files: one line each, not click's usage block
+    none_dir, none_file = tmp_path / "none", tmp_path / "none.pt"
+    for args, line in (
+        (["train", "--data", str(none_dir), "--out", str(tmp_path / "y")], f"--data {none_dir}: no such folder"),
+        (["train", "--data", str(dataset_dir), "--out", str(tmp_path / "y"), "--config", str(none_file)],
+         f"--config {none_file}: no such file"),
+        (["export", str(none_dir)], f"RUN_DIR {none_dir}: no such folder"),
+        (["export", str(run), "--checkpoint", str(none_file)], f"--checkpoint {none_file}: no such file"),
+    ):
+        res = runner.invoke(main, args)
+        assert res.exit_code == 2 and res.output.strip().splitlines() == [f"faceanon: error: {line}"], res.output
 
 
 # ---------------------------------------------------------------- VGG16 weights

@@ -9,7 +9,7 @@ from typing import Any
 
 import click
 
-from faceanon.errors import FaceanonError
+from faceanon.errors import FaceanonError, InputError
 
 
 def fail(message: str, code: int = 1) -> None:
@@ -35,3 +35,17 @@ def user_errors(func: Callable[..., Any]) -> Callable[..., Any]:
             sys.exit(141)
 
     return wrapper
+
+
+def existing(path: str | None, kind: str, option: str) -> str | None:
+    """``path`` unchanged when it is an existing ``kind`` ("file" or "folder"), else InputError (one
+    line, instead of click's multi-line usage block for ``click.Path(exists=True)``)."""
+    import os
+
+    if path is None:
+        return None
+    ok = os.path.isdir(path) if kind == "folder" else os.path.isfile(path)
+    if not ok:
+        what = f"no such {kind}" if not os.path.exists(path) else f"not a {kind}"
+        raise InputError(f"{option} {path}: {what}")
+    return path

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import click
 
-from faceanon.cli.common import user_errors
+from faceanon.cli.common import existing, user_errors
 
 _FLAGS = ("size", "steps", "batch_size", "seed", "ngf", "n_blocks", "nf", "z_dim", "spade_hidden", "ndf", "ndf_s",
           "vgg", "gan_mode_seg", "gan_mode_syn", "log_every", "image_every", "checkpoint_every")
@@ -35,10 +35,10 @@ def _parse_set(items: tuple[str, ...]) -> dict:
 
 
 @click.command("train")
-@click.option("--data", "data", required=True, type=click.Path(exists=True, file_okay=False),
+@click.option("--data", "data", required=True, type=click.Path(),
               help="faceanon.parts/1 dataset folder, or a CelebAMask-HQ folder (converted once into the cache).")
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Run folder (RUN_DIR).")
-@click.option("--config", "config_file", type=click.Path(exists=True, dir_okay=False),
+@click.option("--config", "config_file", type=click.Path(),
               help="JSON file of TrainConfig fields.")
 @click.option("--set", "sets", multiple=True, metavar="KEY=VALUE", help="Any TrainConfig field (JSON value).")
 @click.option("--size", type=int, help="S, the square input size (64, 128, 256).")
@@ -81,6 +81,8 @@ def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **
     from faceanon.training.loop import load_state
     from faceanon.training.loop import train as run_train
 
+    existing(data, "folder", "--data")
+    existing(config_file, "file", "--config")
     if threads:
         torch.set_num_threads(threads)
     from faceanon.errors import ConfigError
@@ -128,9 +130,9 @@ def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **
 
 
 @click.command("export")
-@click.argument("run_dir", type=click.Path(exists=True, file_okay=False))
+@click.argument("run_dir", type=click.Path())
 @click.option("--out", "out", type=click.Path(file_okay=False), help="Weights folder (default: weights/).")
-@click.option("--checkpoint", type=click.Path(exists=True, dir_okay=False),
+@click.option("--checkpoint", type=click.Path(),
               help="A training checkpoint other than RUN_DIR/checkpoints/last.pt.")
 @click.option("--fp32", is_flag=True, help="Store float32 tensors (default float16, half the size).")
 @click.option("--no-manifest", "no_manifest", is_flag=True, help="Do not record the files in the folder's manifest.")
@@ -140,6 +142,8 @@ def export(run_dir, out, checkpoint, fp32, no_manifest):
     from faceanon import weights
     from faceanon.training.loop import export as run_export
 
+    existing(run_dir, "folder", "RUN_DIR")
+    existing(checkpoint, "file", "--checkpoint")
     target = Path(out) if out else weights.weights_dir()
     command = shlex.join(["faceanon", *sys.argv[1:]])
     paths = run_export(run_dir, target, checkpoint=checkpoint, fp16=not fp32, command=command,
