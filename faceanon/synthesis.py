@@ -71,27 +71,39 @@ def majority(labels: np.ndarray, k: int) -> np.ndarray:
     return np.argmax(cv2.blur(onehot, (k, k), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
 
 
-def transplant_parts(own: np.ndarray, donor: np.ndarray) -> np.ndarray:
+def hull_box(hull: np.ndarray) -> tuple[int, int, int, int]:
+    """(x0, y0, x1, y1), inclusive, of a face hull's pixels."""
+    ys, xs = np.nonzero(hull)
+    return int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())
+
+
+def donor_box(donor: np.ndarray) -> tuple[int, int, int, int]:
+    """The face box (:func:`hull_box`) of a donor part map; ValueError when it has no face."""
+    h = face_hull(donor)
+    if h is None:
+        raise ValueError("donor part map has no face region")
+    return hull_box(h)
+
+
+def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None) -> np.ndarray:
     """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
     ears and neck (5x5 majority-filtered against G's dot pattern) and its face outline, with the
     eyes, brows, nose and mouth of ``donor`` (a synthetic face's map), scaled from the donor's face
-    box into the own face's box.
+    box (``box``, :func:`donor_box`; computed when not given) into the own face's box.
 
     The inner geometry is what a recognizer keys on beyond texture; taking it from a donor keeps
     nothing of it from the original. When G's map has no face region the donor map is used whole
     (the crop is centred on the detected face, so it still lands on it)."""
     import cv2
 
-    h_own, h_don = face_hull(own), face_hull(donor)
+    h_own = face_hull(own)
     if h_own is None:
         return donor.copy()
-    if h_don is None:
-        raise ValueError("donor part map has no face region")
-    ys, xs = np.nonzero(h_own)
-    yd, xd = np.nonzero(h_don)
-    sx = (xs.max() - xs.min() + 1) / (xd.max() - xd.min() + 1)
-    sy = (ys.max() - ys.min() + 1) / (yd.max() - yd.min() + 1)
-    m = np.array([[sx, 0, xs.min() - sx * xd.min()], [0, sy, ys.min() - sy * yd.min()]], np.float32)
+    xd0, yd0, xd1, yd1 = donor_box(donor) if box is None else box
+    xs0, ys0, xs1, ys1 = hull_box(h_own)
+    sx = (xs1 - xs0 + 1) / (xd1 - xd0 + 1)
+    sy = (ys1 - ys0 + 1) / (yd1 - yd0 + 1)
+    m = np.array([[sx, 0, xs0 - sx * xd0], [0, sy, ys0 - sy * yd0]], np.float32)
     size = (own.shape[1], own.shape[0])
     moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
     out = majority(own, 5)  # outside the face: G's map without its scattered dots
@@ -167,6 +179,7 @@ class Synthesizer:
         if donors is not None and tuple(donors.shape[1:]) != (self.input_size, self.input_size):
             raise WeightsError(f"donor part maps are {donors.shape[1:]}, the generators work at {self.input_size}")
         self.donors = donors
+        self._donor_boxes = [donor_box(d) for d in donors] if donors is not None else []
         self._count = 0
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
@@ -200,8 +213,9 @@ class Synthesizer:
                     donor_keys = range(self._count, self._count + n)
                     self._count += n
                 own = labels.cpu().numpy().astype(np.uint8)
-                mixed = np.stack([transplant_parts(o, self.donors[int(k) % len(self.donors)])
-                                  for o, k in zip(own, donor_keys, strict=True)])
+                picks = [int(k) % len(self.donors) for k in donor_keys]
+                mixed = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d])
+                                  for o, d in zip(own, picks, strict=True)])
                 labels = torch.from_numpy(mixed).long().to(self.device)
             onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
             if self.z_dim:

@@ -219,6 +219,10 @@ def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor()
     assert np.array_equal(synthesis.transplant_parts(np.zeros_like(own), donor), donor)
     with pytest.raises(ValueError):
         synthesis.transplant_parts(own, np.zeros_like(own))
+    # the donor's box, computed once when the donors are loaded, gives the same map
+    box = synthesis.donor_box(donor)
+    assert box == (2, 2, 30, 30)  # the drawn ellipse: centre (16, 16), semi-axes 14
+    assert np.array_equal(synthesis.transplant_parts(own, donor, box), out)
 
 
 def test_face_hull_ignores_scattered_pixels():
