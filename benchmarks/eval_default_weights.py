@@ -175,13 +175,14 @@ def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], 
 def identity_per_donor(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
     """Every real face anonymized once with each donor of ``anon`` (donor parts): K x faces results
     instead of one per face, so the "every face >= 0.6" and "still a face" shares rest on more
-    than five samples. Native resolution, same box for both embeddings."""
+    than five samples. Native resolution, same box for both embeddings. Also the mean over faces of
+    each face's best donor, picked by the recognizer itself: an upper bound of any donor-choice rule."""
     synth = anon.synthesizer
-    call = type(synth).__call__
+    every = synth.donors
     rows = []
     try:
-        for d in range(len(synth.donors)):
-            type(synth).__call__ = lambda self, crops, keys=None, d=d: call(self, crops, [d] * len(crops))
+        for d in range(len(every)):
+            synth.donors = every[d: d + 1]  # this donor for every face
             for name, img in imgs.items():
                 res = anon.process(img)
                 if len(res.faces) == 0:
@@ -191,10 +192,46 @@ def identity_per_donor(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
                 dist, found = _distance_and_found(recognizer, img, res.frame, box)
                 rows.append({"donor": d, "image": name, "distance": dist, "found": found})
     finally:
-        type(synth).__call__ = call
+        synth.donors = every
     ds = [r["distance"] for r in rows]
-    return {"n": len(rows), "donors": len(synth.donors), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
+    best = [max(r["distance"] for r in rows if r["image"] == name) for name in imgs]
+    return {"n": len(rows), "donors": len(every), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
             "share_ge_0.6": float(np.mean([d >= 0.6 for d in ds])),
+            "hog_found": float(np.mean([r["found"] for r in rows])),
+            "best_donor_per_face_mean": float(np.mean(best)), "rows": rows}
+
+
+def identity_stranger_ceiling(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
+    """What the best possible synthesizer could reach in this measurement: each face replaced by a
+    *real* other person's face (every ordered pair of different people), cut from that person's photo
+    with the pipeline's crop, colour-matched (over the matte) and pasted with the matte the pipeline used for the
+    face. Distance to the original, and to the stranger (small: the result is that stranger)."""
+    from faceanon import compositing
+
+    done = {name: anon.process(img) for name, img in imgs.items()}
+    box = {name: r.faces.boxes[int(np.argmax(r.faces.scores))] for name, r in done.items() if len(r.faces)}
+    rows = []
+    for a in box:
+        k = int(np.argmax(done[a].faces.scores))
+        region, alpha = done[a].masks[k]
+        size = (region[2] - region[0], region[3] - region[1])
+        original = compositing.cut(imgs[a], region)
+        skin = cv2.resize(alpha, size) > 0.5
+        for b in box:
+            if a.rstrip("0123456789") == b.rstrip("0123456789"):
+                continue
+            stranger = cv2.resize(compositing.cut(imgs[b], compositing.face_region(box[b], anon.composite.mask_scale)),
+                                  size, interpolation=cv2.INTER_AREA)
+            out = imgs[a].copy()
+            compositing.paste(out, region, compositing.color_match(stranger, original, skin.astype(np.uint8)), alpha)
+            dist, found = _distance_and_found(recognizer, imgs[a], out, box[a])
+            e_b = recognizer.embed(imgs[b], box[b][None])[0]
+            e_out = recognizer.embed(out, box[a][None])[0]
+            rows.append({"face": a, "stranger": b, "distance": dist, "found": found,
+                         "distance_to_stranger": float(np.linalg.norm(e_b - e_out))})
+    ds = [r["distance"] for r in rows]
+    return {"n": len(rows), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
+            "mean_distance_to_stranger": float(np.mean([r["distance_to_stranger"] for r in rows])),
             "hog_found": float(np.mean([r["found"] for r in rows])), "rows": rows}
 
 
@@ -381,6 +418,7 @@ def main() -> int:
             res["per_donor"] = identity_per_donor(load_anonymizer("synth", device="cpu", tracking=False,
                                                                   weights_dir=wdir, seed=0, parts="donor"),
                                                   recognizer, real_images(args.sdist))
+        res["stranger_ceiling"] = identity_stranger_ceiling(anon, recognizer, real_images(args.sdist))
         res["clip"] = identity_on_clip(wdir, recognizer, Path(args.clip), every=args.clip_every)
 
     # ---- speed: G^s(G(x)) per face, batch 1, on the CPU
@@ -423,6 +461,11 @@ def main() -> int:
             pd = res["per_donor"]
             print(f"every donor x every real face (n {pd['n']}): mean {pd['mean']:.3f} min {pd['min']:.3f} "
                   f">=0.6 {pd['share_ge_0.6']:.3f} HOG still finds {pd['hog_found']:.3f}")
+            print("best donor per face, chosen by the recognizer (upper bound): "
+                  f"mean {pd['best_donor_per_face_mean']:.3f}")
+        sc = res["stranger_ceiling"]
+        print(f"a real stranger's face, same matte and colour match (n {sc['n']}): mean {sc['mean']:.3f} "
+              f"min {sc['min']:.3f}, to the stranger {sc['mean_distance_to_stranger']:.3f}, HOG {sc['hog_found']:.2f}")
         clip = res["clip"]
         for k, v in clip.items():
             if isinstance(v, dict):

@@ -176,13 +176,22 @@ class Synthesizer:
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
         self.smooth_parts = smooth_parts
-        if donors is not None and tuple(donors.shape[1:]) != (self.input_size, self.input_size):
-            raise WeightsError(f"donor part maps are {donors.shape[1:]}, the generators work at {self.input_size}")
         self.donors = donors
-        self._donor_boxes = [donor_box(d) for d in donors] if donors is not None else []
         self._count = 0
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
+
+    @property
+    def donors(self) -> np.ndarray | None:
+        """(K, S, S) donor part maps, or None (G's own maps). Settable: e.g. one donor for all faces."""
+        return self._donors
+
+    @donors.setter
+    def donors(self, donors: np.ndarray | None) -> None:
+        if donors is not None and tuple(donors.shape[1:]) != (self.input_size, self.input_size):
+            raise WeightsError(f"donor part maps are {donors.shape[1:]}, the generators work at {self.input_size}")
+        self._donor_boxes = [donor_box(d) for d in donors] if donors is not None else []
+        self._donors = donors
 
     def __call__(self, crops: np.ndarray, keys=None) -> tuple[np.ndarray, np.ndarray]:
         """(N, S, S, 3) uint8 crops -> ((N, S, S, 3) uint8 new faces, (N, S, S) uint8 part maps).

@@ -251,6 +251,11 @@ def test_donor_parts_through_the_synthesizer(tmp_path):
         assert np.array_equal(p, synthesis.transplant_parts(o, donors[k]))
     _, again = donor(crops, keys=[2, 3])  # key % K: the same donors again
     assert np.array_equal(again, parts)
+    donor.donors = donors[1:]  # one donor for every face
+    _, single = donor(crops, keys=[0, 1])
+    assert np.array_equal(single[0], synthesis.transplant_parts(own_parts[0], donors[1]))
+    with pytest.raises(WeightsError, match="donor part maps"):
+        donor.donors = np.zeros((1, S + 1, S + 1), np.uint8)
     # the pipeline: auto picks donor parts and the measured smaller minimum size for them
     anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
     assert anon.synthesizer.donors is not None and anon.composite.min_synth_px == 32
