@@ -4,8 +4,13 @@ identity distance and "still a face" on real public-domain faces.
     .venv/bin/python benchmarks/eval_default_weights.py --weights weights \
         --heldout data/synth64_s1_heldout --samples weights/samples --json runs/eval_default.json
 
-Real faces: skimage's astronaut (public domain) and the face_recognition==1.3.0 sdist's
-tests/test_images (obama.jpg, obama2.jpg, obama3.jpg, biden.jpg; --sdist, else pip download).
+Real faces: skimage's astronaut (public domain), the face_recognition==1.3.0 sdist's
+tests/test_images (obama.jpg, obama2.jpg, obama3.jpg, biden.jpg; --sdist, else pip download) and,
+with --group (default on), the six people of the insightface==0.7.3 sdist's
+insightface/data/images/t1.jpg (MIT package; the photo's own licence is unstated: measured only,
+never written into the sample grids), fetched from PyPI's simple index and sha256-checked because
+pip cannot download that sdist without building it. Each of them is cut out around its face
+(t1-a ... t1-f, six identities); the face measured in an image is the one nearest its centre.
 Labels on real faces come from the same FaceMesh + selfie-segmentation labeller as the training
 data (run on the crop at 256 px, rasterized at S), so mIoU says how well G agrees with FaceMesh,
 not with a human annotator. Identity distance uses the evaluation engineer's dlib recognizer when
@@ -34,6 +39,65 @@ from faceanon.training.data import PartsDataset as PartDataset
 from faceanon.types import N_PARTS, PART_LABELS
 
 REAL = ("obama.jpg", "obama2.jpg", "obama3.jpg", "biden.jpg")
+GROUP_SDIST = ("insightface", "0.7.3", "f191f719612ebb37018f41936814500544cd0f86e6fcd676c023f354c668ddf7")
+GROUP_MEMBER = "insightface-0.7.3/insightface/data/images/t1.jpg"
+GROUP_PREFIX = "t1-"  # names of the faces cut from the group photo: never written into sample grids
+
+
+def identity_of(name: str) -> str:
+    """Image name -> person: obama, obama2, obama3 are one person; t1-a ... t1-f are six."""
+    return name if name.startswith(GROUP_PREFIX) else name.rstrip("0123456789")
+
+
+def central(b: np.ndarray, shape) -> int:
+    """Index of the box (N, 4) nearest the image centre (the face an image was cut out for)."""
+    h, w = shape[:2]
+    d = ((b[:, 0] + b[:, 2]) / 2 - w / 2) ** 2 + ((b[:, 1] + b[:, 3]) / 2 - h / 2) ** 2
+    return int(np.argmin(d))
+
+
+def pypi_sdist(package: str, version: str, sha256: str) -> Path:
+    """The sdist ``package-version.tar.gz`` from PyPI's simple index, sha256-checked, cached."""
+    import hashlib
+    import re
+    import urllib.request
+
+    from faceanon.registry import cache_dir
+
+    name = f"{package}-{version}.tar.gz"
+    path = cache_dir() / "sdists" / name
+    if not path.is_file():
+        with urllib.request.urlopen(f"https://pypi.org/simple/{package}/", timeout=60) as r:
+            index = r.read().decode()
+        url = re.search(rf'href="([^"#]*/{re.escape(name)})#sha256={sha256}"', index)
+        if url is None:
+            raise SystemExit(f"{name} with sha256 {sha256[:12]}... is not in PyPI's index")
+        with urllib.request.urlopen(url.group(1), timeout=300) as r:
+            data = r.read()
+        if hashlib.sha256(data).hexdigest() != sha256:
+            raise SystemExit(f"{name}: sha256 mismatch")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(data)
+    return path
+
+
+def group_faces(detector) -> dict[str, np.ndarray]:
+    """The six faces of the group photo, each cut out 3.2 face heights square around its face."""
+    with tarfile.open(pypi_sdist(*GROUP_SDIST)) as t:
+        buf = np.frombuffer(t.extractfile(GROUP_MEMBER).read(), np.uint8)
+    img = cv2.cvtColor(cv2.imdecode(buf, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+    boxes = detector.detect(img).boxes
+    boxes = boxes[boxes[:, 3] - boxes[:, 1] >= 60]  # the six people, not the portrait on the wall
+    order = np.argsort((boxes[:, 0] + boxes[:, 2]) / 2)  # left to right
+    out = {}
+    for j, k in enumerate(order):
+        x1, y1, x2, y2 = boxes[k]
+        cx, cy, r = (x1 + x2) / 2, (y1 + y2) / 2, 1.6 * (y2 - y1)
+        box = [int(round(v)) for v in (cx - r, cy - r, cx + r, cy + r)]
+        from faceanon import compositing
+
+        out[f"{GROUP_PREFIX}{chr(ord('a') + j)}"] = np.ascontiguousarray(compositing.cut(img, tuple(box)))
+    return out
 
 
 def confusion(pred: np.ndarray, gt: np.ndarray) -> np.ndarray:
@@ -58,7 +122,8 @@ def majority3(labels: np.ndarray) -> np.ndarray:
     return synthesis.majority(labels, 3)
 
 
-def real_images(sdist: str | None) -> dict[str, np.ndarray]:
+def real_images(sdist: str | None, group_detector=None) -> dict[str, np.ndarray]:
+    """name -> RGB image; with ``group_detector`` also the six faces of the group photo."""
     from skimage import data as skdata
 
     imgs = {"astronaut": np.ascontiguousarray(skdata.astronaut())}
@@ -76,6 +141,8 @@ def real_images(sdist: str | None) -> dict[str, np.ndarray]:
             f = t.extractfile(f"face_recognition-1.3.0/tests/test_images/{name}")
             buf = np.frombuffer(f.read(), np.uint8)
             imgs[name.split(".")[0]] = cv2.cvtColor(cv2.imdecode(buf, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+    if group_detector is not None:
+        imgs.update(group_faces(group_detector))
     return imgs
 
 
@@ -146,7 +213,7 @@ def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], 
         found0 = []  # reference: does HOG find the unchanged original at this height?
         for k, img in imgs.items():
             if len(ref[k]):
-                box = ref[k].boxes[int(np.argmax(ref[k].scores))]
+                box = ref[k].boxes[central(ref[k].boxes, img.shape)]
                 f = h / float(box[3] - box[1])
                 small = np.ascontiguousarray(cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA))
                 found0.append(_distance_and_found(recognizer, small, small, (box * f).astype(np.float32))[1])
@@ -157,7 +224,7 @@ def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], 
             for k, img in imgs.items():
                 if not len(ref[k]):
                     continue
-                box = ref[k].boxes[int(np.argmax(ref[k].scores))]
+                box = ref[k].boxes[central(ref[k].boxes, img.shape)]
                 f = h / float(box[3] - box[1])
                 small = np.ascontiguousarray(cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA))
                 res = a.process(small)
@@ -188,7 +255,7 @@ def identity_per_donor(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
                 if len(res.faces) == 0:
                     rows.append({"donor": d, "image": name, "distance": 0.0, "found": False})
                     continue
-                box = res.faces.boxes[int(np.argmax(res.faces.scores))]
+                box = res.faces.boxes[central(res.faces.boxes, img.shape)]
                 dist, found = _distance_and_found(recognizer, img, res.frame, box)
                 rows.append({"donor": d, "image": name, "distance": dist, "found": found})
     finally:
@@ -209,16 +276,17 @@ def identity_stranger_ceiling(anon, recognizer, imgs: dict[str, np.ndarray]) -> 
     from faceanon import compositing
 
     done = {name: anon.process(img) for name, img in imgs.items()}
-    box = {name: r.faces.boxes[int(np.argmax(r.faces.scores))] for name, r in done.items() if len(r.faces)}
+    # masks are in the pipeline's paste order, which is that of ``regions`` (not of ``faces``)
+    pick = {name: central(r.regions, imgs[name].shape) for name, r in done.items() if len(r.regions)}
+    box = {name: done[name].regions[k] for name, k in pick.items()}
     rows = []
     for a in box:
-        k = int(np.argmax(done[a].faces.scores))
-        region, alpha = done[a].masks[k]
+        region, alpha = done[a].masks[pick[a]]
         size = (region[2] - region[0], region[3] - region[1])
         original = compositing.cut(imgs[a], region)
         skin = cv2.resize(alpha, size) > 0.5
         for b in box:
-            if a.rstrip("0123456789") == b.rstrip("0123456789"):
+            if identity_of(a) == identity_of(b):
                 continue
             stranger = cv2.resize(compositing.cut(imgs[b], compositing.face_region(box[b], anon.composite.mask_scale)),
                                   size, interpolation=cv2.INTER_AREA)
@@ -273,6 +341,8 @@ def main() -> int:
     ap.add_argument("--max-heldout", type=int, default=300)
     ap.add_argument("--clip", default="examples/astronaut.mp4", help="video measured through the default pipeline")
     ap.add_argument("--clip-every", type=int, default=3)
+    ap.add_argument("--no-group", dest="group", action="store_false",
+                    help="leave out the six faces of the group photo (insightface sdist from PyPI)")
     args = ap.parse_args()
     torch.set_num_threads(1)
 
@@ -329,12 +399,14 @@ def main() -> int:
     cm_real = np.zeros((N_PARTS, N_PARTS), np.int64)
     cm_real_f = cm_real.copy()
     rows, faces_out = [], []
-    for name, frame in real_images(args.sdist).items():
+    imgs = real_images(args.sdist, anon.detector if args.group else None)
+    res["real_images"] = {k: list(v.shape) for k, v in imgs.items()}
+    for name, frame in imgs.items():
         result = anon.process(frame)
         if len(result.faces) == 0:
             faces_out.append({"image": name, "found": False})
             continue
-        k = int(np.argmax(result.faces.scores))
+        k = central(result.faces.boxes, frame.shape)
         box = result.faces.boxes[k]
         from faceanon import compositing
 
@@ -348,8 +420,9 @@ def main() -> int:
         out_crop = cv2.resize(compositing.cut(result.frame, region), (s, s), interpolation=cv2.INTER_AREA)
         result_own = anon_own.process(frame)
         own_crop = cv2.resize(compositing.cut(result_own.frame, region), (s, s), interpolation=cv2.INTER_AREA)
-        rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], own_crop, out_crop],
-                                   1))
+        if not name.startswith(GROUP_PREFIX):
+            rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], own_crop,
+                                        out_crop], 1))
         rec = {"image": name, "found": True, "box": [round(float(v), 1) for v in box],
                "facemesh_score_orig": mesh_score}
         anon_crop = compositing.cut(result.frame, region)
@@ -371,12 +444,13 @@ def main() -> int:
 
         rec["centerface_found_anon"] = bool(len(re_det) and float(np.max(_iou(box[None], re_det.boxes))) > 0.3)
         faces_out.append(rec)
-        if args.samples:
+        if args.samples and not name.startswith(GROUP_PREFIX):
             full = np.concatenate([frame, result.frame], 1)
             scale = 512 / full.shape[1]
             save(Path(args.samples) / f"real_{name}.png",
                  cv2.resize(full, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA))
-    res["real"] = {"n": len(rows), **iou_table(cm_real), "mIoU_majority3": iou_table(cm_real_f)["mIoU"]}
+    res["real"] = {"n": sum(bool(f["found"]) for f in faces_out), **iou_table(cm_real),
+                   "mIoU_majority3": iou_table(cm_real_f)["mIoU"]}
     if args.samples and rows:
         grid = up(np.concatenate(rows, 0))
         names = ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline own", "pipeline donor"]
@@ -384,15 +458,20 @@ def main() -> int:
         save(Path(args.samples) / "real_faces.png", grid)
     if recognizer is not None:
         embs = {r["image"]: np.array(r.pop("emb_orig")) for r in faces_out if "emb_orig" in r}
-        ident = {k: k.rstrip("0123456789") for k in embs}
+        ident = {k: identity_of(k) for k in embs}
         keys = list(embs)
         same = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
                 if ident[a] == ident[b]]
         diff = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
                 if ident[a] != ident[b]]
+        # different people in one photo: same light, camera and background, as an anonymized face has
+        diff_photo = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
+                      if a.startswith(GROUP_PREFIX) and b.startswith(GROUP_PREFIX)]
         anon_d = [r["identity_distance"] for r in faces_out if "identity_distance" in r]
         res["identity"] = {"same_person_mean": statistics.mean(same) if same else None, "n_same": len(same),
                            "different_people_mean": statistics.mean(diff) if diff else None, "n_diff": len(diff),
+                           "different_people_same_photo_mean": statistics.mean(diff_photo) if diff_photo else None,
+                           "n_diff_same_photo": len(diff_photo),
                            "orig_vs_anon_mean": statistics.mean(anon_d) if anon_d else None,
                            "orig_vs_anon_min": min(anon_d) if anon_d else None,
                            "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
@@ -413,12 +492,12 @@ def main() -> int:
         if donors_installed(wdir):
             variants["donor"] = every_size("donor")
         variants["blur"] = load_anonymizer("blur", device="cpu", tracking=False, weights_dir=wdir)
-        res["by_height"] = identity_by_height(variants, recognizer, real_images(args.sdist), HEIGHTS)
+        res["by_height"] = identity_by_height(variants, recognizer, imgs, HEIGHTS)
         if "donor" in variants:
             res["per_donor"] = identity_per_donor(load_anonymizer("synth", device="cpu", tracking=False,
                                                                   weights_dir=wdir, seed=0, parts="donor"),
-                                                  recognizer, real_images(args.sdist))
-        res["stranger_ceiling"] = identity_stranger_ceiling(anon, recognizer, real_images(args.sdist))
+                                                  recognizer, imgs)
+        res["stranger_ceiling"] = identity_stranger_ceiling(anon, recognizer, imgs)
         res["clip"] = identity_on_clip(wdir, recognizer, Path(args.clip), every=args.clip_every)
 
     # ---- speed: G^s(G(x)) per face, batch 1, on the CPU

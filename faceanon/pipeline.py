@@ -31,9 +31,10 @@ SKIN = 1
 MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothing to work with
 # Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
 # weights/README.md "identity by face height"): with G's own map the shipped G^s keeps too much of
-# faces under 64 px; with donor parts synthesized faces stay >= 0.6 from their original down to 32 px.
+# faces under 64 px; with donor parts every one of 11 real faces stayed >= 0.6 from its original at
+# 48 px and above, while at 24 and 32 px one of them did not (blur kept all 11 >= 0.6 there).
 MIN_SYNTH_OWN = 64
-MIN_SYNTH_DONOR = 32
+MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
 
 

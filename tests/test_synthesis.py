@@ -258,7 +258,7 @@ def test_donor_parts_through_the_synthesizer(tmp_path):
         donor.donors = np.zeros((1, S + 1, S + 1), np.uint8)
     # the pipeline: auto picks donor parts and the measured smaller minimum size for them
     anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
-    assert anon.synthesizer.donors is not None and anon.composite.min_synth_px == 32
+    assert anon.synthesizer.donors is not None and anon.composite.min_synth_px == 48
     assert load_anonymizer("synth", weights_dir=wdir, parts="own", tracking=False).composite.min_synth_px == 64
     assert load_anonymizer("synth", weights_dir=str(wdir), tracking=False).mode == "synth"  # a str path works too
 
