@@ -213,9 +213,8 @@ class Synthesizer:
                 # 3x3 majority vote against the isolated pixels (a dotted pattern) in G's maps.
                 # Off by default: with the shipped weights it raised identity distance but cut the
                 # share of results dlib's HOG still finds as faces from 5/5 to 2/5 (weights/README.md).
-                onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
-                labels = torch.nn.functional.avg_pool2d(onehot, 3, stride=1, padding=1,
-                                                        count_include_pad=False).argmax(1)
+                voted = np.stack([majority(m, 3) for m in labels.byte().cpu().numpy()])
+                labels = torch.from_numpy(voted).long().to(self.device)
             if self.donors is not None:
                 donor_keys = keys
                 if donor_keys is None:
