@@ -77,12 +77,16 @@ def pypi_sdist(package: str, version: str, sha256: str) -> Path:
         if hashlib.sha256(data).hexdigest() != sha256:
             raise SystemExit(f"{name}: sha256 mismatch")
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_bytes(data)
+        tmp = path.with_name(path.name + ".tmp")  # never a half-written file under the cached name
+        tmp.write_bytes(data)
+        tmp.replace(path)
     return path
 
 
 def group_faces(detector) -> dict[str, np.ndarray]:
     """The six faces of the group photo, each cut out 3.2 face heights square around its face."""
+    from faceanon import compositing
+
     with tarfile.open(pypi_sdist(*GROUP_SDIST)) as t:
         buf = np.frombuffer(t.extractfile(GROUP_MEMBER).read(), np.uint8)
     img = cv2.cvtColor(cv2.imdecode(buf, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
@@ -94,8 +98,6 @@ def group_faces(detector) -> dict[str, np.ndarray]:
         x1, y1, x2, y2 = boxes[k]
         cx, cy, r = (x1 + x2) / 2, (y1 + y2) / 2, 1.6 * (y2 - y1)
         box = [int(round(v)) for v in (cx - r, cy - r, cx + r, cy + r)]
-        from faceanon import compositing
-
         out[f"{GROUP_PREFIX}{chr(ord('a') + j)}"] = np.ascontiguousarray(compositing.cut(img, tuple(box)))
     return out
 
@@ -187,17 +189,21 @@ def time_per_face(synth, s: int, threads: int, reps: int = 20) -> float:
 HEIGHTS = (24, 32, 48, 64, 96, 128, 256)
 
 
-def _distance_and_found(recognizer, frame, anonymized, box) -> tuple[float, bool]:
-    """dlib distance original <-> anonymized at ``box``, and whether dlib's HOG still finds a face
-    there (upsampled so its 80 px window reaches faces down to ~20 px)."""
+def _hog_finds(recognizer, frame, box) -> bool:
+    """Whether dlib's HOG finds a face at ``box`` (upsampled so its 80 px window reaches faces down
+    to ~20 px)."""
     from faceanon.geometry import iou
 
+    h = float(box[3] - box[1])
+    dets = recognizer.detect(frame, upsample=0 if h >= 80 else 1 if h >= 40 else 2)
+    return bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
+
+
+def _distance_and_found(recognizer, frame, anonymized, box) -> tuple[float, bool]:
+    """dlib distance original <-> anonymized at ``box``, and whether HOG still finds a face there."""
     e0 = recognizer.embed(frame, box[None])[0]
     e1 = recognizer.embed(anonymized, box[None])[0]
-    h = float(box[3] - box[1])
-    dets = recognizer.detect(anonymized, upsample=0 if h >= 80 else 1 if h >= 40 else 2)
-    found = bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
-    return float(np.linalg.norm(e0 - e1)), found
+    return float(np.linalg.norm(e0 - e1)), _hog_finds(recognizer, anonymized, box)
 
 
 def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], heights) -> dict:
@@ -270,33 +276,34 @@ def identity_per_donor(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
 
 def identity_stranger_ceiling(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
     """What the best possible synthesizer could reach in this measurement: each face replaced by a
-    *real* other person's face (every ordered pair of different people), cut from that person's photo
-    with the pipeline's crop, colour-matched (over the matte) and pasted with the matte the pipeline used for the
-    face. Distance to the original, and to the stranger (small: the result is that stranger)."""
+    *real* other person's face (every ordered pair of different people), cut from that person's
+    photo with the pipeline's crop, colour-matched (over the matte) and pasted with the matte the
+    pipeline used for the face. Distance to the original, and to the stranger (small: the result
+    is that stranger)."""
     from faceanon import compositing
 
     done = {name: anon.process(img) for name, img in imgs.items()}
     # masks are in the pipeline's paste order, which is that of ``regions`` (not of ``faces``)
     pick = {name: central(r.regions, imgs[name].shape) for name, r in done.items() if len(r.regions)}
     box = {name: done[name].regions[k] for name, k in pick.items()}
+    emb = {name: recognizer.embed(imgs[name], b[None])[0] for name, b in box.items()}
     rows = []
     for a in box:
         region, alpha = done[a].masks[pick[a]]
         size = (region[2] - region[0], region[3] - region[1])
         original = compositing.cut(imgs[a], region)
-        skin = cv2.resize(alpha, size) > 0.5
+        skin = (alpha > 0.5).astype(np.uint8)
         for b in box:
             if identity_of(a) == identity_of(b):
                 continue
             stranger = cv2.resize(compositing.cut(imgs[b], compositing.face_region(box[b], anon.composite.mask_scale)),
                                   size, interpolation=cv2.INTER_AREA)
             out = imgs[a].copy()
-            compositing.paste(out, region, compositing.color_match(stranger, original, skin.astype(np.uint8)), alpha)
-            dist, found = _distance_and_found(recognizer, imgs[a], out, box[a])
-            e_b = recognizer.embed(imgs[b], box[b][None])[0]
+            compositing.paste(out, region, compositing.color_match(stranger, original, skin), alpha)
             e_out = recognizer.embed(out, box[a][None])[0]
-            rows.append({"face": a, "stranger": b, "distance": dist, "found": found,
-                         "distance_to_stranger": float(np.linalg.norm(e_b - e_out))})
+            rows.append({"face": a, "stranger": b, "distance": float(np.linalg.norm(emb[a] - e_out)),
+                         "found": _hog_finds(recognizer, out, box[a]),
+                         "distance_to_stranger": float(np.linalg.norm(emb[b] - e_out))})
     ds = [r["distance"] for r in rows]
     return {"n": len(rows), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
             "mean_distance_to_stranger": float(np.mean([r["distance_to_stranger"] for r in rows])),

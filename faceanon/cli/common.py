@@ -37,15 +37,12 @@ def user_errors(func: Callable[..., Any]) -> Callable[..., Any]:
     return wrapper
 
 
-def existing(path: str | None, kind: str, option: str) -> str | None:
-    """``path`` unchanged when it is an existing ``kind`` ("file" or "folder"), else InputError (one
-    line, instead of click's multi-line usage block for ``click.Path(exists=True)``)."""
+def existing(path: str | None, kind: str, option: str) -> None:
+    """InputError unless ``path`` (when given) is an existing ``kind`` ("file" or "folder"): one
+    line, instead of click's multi-line usage block for ``click.Path(exists=True)``."""
     import os
 
-    if path is None:
-        return None
-    ok = os.path.isdir(path) if kind == "folder" else os.path.isfile(path)
-    if not ok:
-        what = f"no such {kind}" if not os.path.exists(path) else f"not a {kind}"
-        raise InputError(f"{option} {path}: {what}")
-    return path
+    if path is None or (os.path.isdir(path) if kind == "folder" else os.path.isfile(path)):
+        return
+    what = f"no such {kind}" if not os.path.exists(path) else f"not a {kind}"
+    raise InputError(f"{option} {path}: {what}")

@@ -73,6 +73,8 @@ def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **
     faceanon train --data data/faces64 --out runs/a --size 64 --steps 20000 --batch-size 4
     faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
     """
+    existing(data, "folder", "--data")  # before the seconds torch takes to import
+    existing(config_file, "file", "--config")
     import torch
     from tqdm import tqdm
 
@@ -81,8 +83,6 @@ def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **
     from faceanon.training.loop import load_state
     from faceanon.training.loop import train as run_train
 
-    existing(data, "folder", "--data")
-    existing(config_file, "file", "--config")
     if threads:
         torch.set_num_threads(threads)
     from faceanon.errors import ConfigError
