@@ -161,3 +161,44 @@ def paste(frame: np.ndarray, region: IntBox, content: np.ndarray, alpha: np.ndar
     src = content[sl].astype(np.float32)
     mixed = np.rint(a * src + (1.0 - a) * dst.astype(np.float32)).astype(np.uint8)
     frame[fy1:fy2, fx1:fx2] = np.where(a > 0, mixed, dst)
+
+
+def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
+    """Robust noise level of the grey image: the median absolute high-pass value (grey minus a
+    σ = 1 px blur) / 0.6745, so edges and texture (eyes, beard) do not count as noise."""
+    grey = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    hp = grey - cv2.GaussianBlur(grey, (0, 0), sigmaX=1.0)
+    return float(np.median(np.abs(hp[where])) / 0.6745) if where.any() else 0.0
+
+
+def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: np.random.Generator,
+                upscale: float = 1.0) -> np.ndarray:
+    """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and noise
+    inside ``mask`` (> 0.5): an unsharp mask when it was upscaled (``upscale`` > 1), then grey grain
+    so that its high-pass level (grey minus a σ = 1 px blur) matches ``original``'s. A 64-128 px
+    synthesized face on a sharp, noisy frame otherwise looks pasted on."""
+    where = mask > 0.5
+    if where.sum() < 16:
+        return face
+    out = face.astype(np.float32)
+    if upscale > 1.25:
+        soft = cv2.GaussianBlur(out, (0, 0), sigmaX=0.5 * upscale)
+        out = out + min(0.8, 0.3 * (upscale - 1)) * (out - soft)
+    target = _noise_level(original, where)
+    have = _noise_level(np.clip(out, 0, 255).astype(np.uint8), where)
+    if target > have:
+        # white noise keeps ~0.77 of its std through the σ = 1 high-pass
+        sigma = np.sqrt(target ** 2 - have ** 2) / 0.77
+        noise = rng.normal(0.0, sigma, face.shape[:2]).astype(np.float32)
+        out += (noise * np.clip(mask, 0, 1))[..., None]
+    return np.clip(np.rint(out), 0, 255).astype(np.uint8)
+
+
+def grow_alpha(mask: np.ndarray, feather_px: float) -> np.ndarray:
+    """A matte that is ``mask`` (soft, [0, 1]) where it is, falling smoothly to 0 over
+    ``feather_px`` outside it (never below ``mask``: feathering only extends outward)."""
+    if feather_px < 1:
+        return mask.astype(np.float32)
+    k = int(feather_px) | 1
+    grown = cv2.dilate(mask.astype(np.float32), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+    return np.maximum(mask, cv2.GaussianBlur(grown, (0, 0), sigmaX=feather_px / 2)).astype(np.float32)

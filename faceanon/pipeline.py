@@ -88,6 +88,7 @@ class Anonymizer:
         self.tracker = tracker
         self.synthesizer = synthesizer
         self.draw = draw
+        self._frames = 0  # frames processed: the grain of a synthesized face is drawn anew each frame
 
     @property
     def mode(self) -> str:
@@ -103,6 +104,7 @@ class Anonymizer:
 
     def process(self, frame: Frame) -> FrameResult:
         frame = check_frame(frame)
+        self._frames += 1
         h, w = frame.shape[:2]
         timings: dict[str, float] = {}
         t = time.perf_counter()
@@ -194,24 +196,37 @@ class Anonymizer:
         """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background. ``keys``
         (track ids) fix each face's noise z, so a tracked face keeps its new identity."""
         cfg = self.composite
-        s = self.synthesizer.input_size
+        synth = self.synthesizer
+        s = synth.input_size
         regions = [compositing.face_region(b, cfg.mask_scale) for b in boxes]
         crops = [compositing.cut(frame, r) for r in regions]
         small = np.stack([_resize(c, (s, s)) for c in crops])
-        faces, parts = self.synthesizer(small, keys)
+        # the detected boxes in crop pixels at S: the redrawn region always covers their oval
+        boxes_s = np.stack([(np.asarray(b, np.float32) - [r[0], r[1], r[0], r[1]]) * (s / (r[2] - r[0]))
+                            for b, r in zip(boxes, regions)])
+        faces, parts, masks = synth(small, keys, boxes_s)
         jobs = []
-        for box, region, crop, face, part in zip(boxes, regions, crops, faces, parts):
+        for box, region, crop, face, part, mask, key in zip(boxes, regions, crops, faces, parts, masks, keys):
             size = (region[2] - region[0], region[3] - region[1])
             f_a = _resize(face, size)
+            feather = cfg.feather * size[0]
+            oval = compositing.ellipse_alpha(region, box)
+            if synth.context:
+                # G^s drew only the face region, lit and coloured by the kept background: paste its
+                # mask (feathered outward), with the frame's own grain and sharpness.
+                m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
+                rng = np.random.default_rng([synth.seed, int(key), self._frames])
+                f_a = compositing.match_grain(f_a, crop, m, rng, upscale=size[0] / s)
+                alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
+                jobs.append((region, f_a, alpha))
+                continue
             if cfg.color_match:
                 skin = cv2.resize((part == SKIN).astype(np.uint8), size, interpolation=cv2.INTER_NEAREST)
                 f_a = compositing.color_match(f_a, crop, skin)
-            feather = cfg.feather * size[0]
             # B(G(f_D)) keeps the original background, faded out towards the region's border so
             # no seam shows; the face oval inside the detected box is always replaced.
             soft = compositing.part_alpha(part, size, feather) * compositing.edge_ramp(size, feather)
-            alpha = np.maximum(soft, compositing.ellipse_alpha(region, box))
-            jobs.append((region, f_a, alpha))
+            jobs.append((region, f_a, np.maximum(soft, oval)))
         return jobs
 
 

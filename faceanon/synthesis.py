@@ -13,18 +13,13 @@ import numpy as np
 
 from faceanon import weights
 from faceanon.errors import DeviceError, OutputError, WeightsError
-from faceanon.types import N_PARTS, PART_LABELS
+from faceanon.partmaps import donor_box, face_hull, face_mask, transplant_parts
+from faceanon.types import N_PARTS
 
 G_FILE = "G.pt"
 G_S_FILE = "G_s.pt"
 DONORS_FILE = "donor_parts.npz"
 PARTS_MODES = ("donor", "own")
-
-SKIN = PART_LABELS.index("skin")
-# The face proper (its outline is kept from G's map) and the parts inside it that carry identity.
-INNER = tuple(PART_LABELS.index(n) for n in ("nose", "eyes", "eyebrows", "mouth", "lip", "eyeglass"))
-FACE = (SKIN, *INNER)
-
 
 def resolve_device(device: str = "auto") -> str:
     """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA -> DeviceError."""
@@ -42,75 +37,6 @@ def resolve_device(device: str = "auto") -> str:
 def generators_installed(directory: Path | None = None) -> bool:
     """Whether G and G^s weight files are listed in the manifest and present."""
     return weights.has(G_FILE, directory) and weights.has(G_S_FILE, directory)
-
-
-def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
-    """(S, S) bool: convex hull of the largest connected face region (skin and inner parts) of a
-    part map, or None when there is none covering ``min_share`` of the map. The hull ignores the
-    isolated hair/neck pixels G scatters over the skin."""
-    import cv2
-
-    mask = np.isin(labels, FACE).astype(np.uint8)
-    n, cc, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-    if n < 2:
-        return None
-    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
-    if stats[k, cv2.CC_STAT_AREA] < min_share * labels.size:
-        return None
-    pts = np.argwhere(cc == k)[:, ::-1].astype(np.int32)
-    hull = np.zeros_like(mask)
-    cv2.fillConvexPoly(hull, cv2.convexHull(pts), 1)
-    return hull.astype(bool)
-
-
-def majority(labels: np.ndarray, k: int) -> np.ndarray:
-    """k x k majority (mode) filter of a part map."""
-    import cv2
-
-    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
-    return np.argmax(cv2.blur(onehot, (k, k), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
-
-
-def hull_box(hull: np.ndarray) -> tuple[int, int, int, int]:
-    """(x0, y0, x1, y1), inclusive, of a face hull's pixels."""
-    ys, xs = np.nonzero(hull)
-    return int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())
-
-
-def donor_box(donor: np.ndarray) -> tuple[int, int, int, int]:
-    """The face box (:func:`hull_box`) of a donor part map; ValueError when it has no face."""
-    h = face_hull(donor)
-    if h is None:
-        raise ValueError("donor part map has no face region")
-    return hull_box(h)
-
-
-def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None) -> np.ndarray:
-    """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
-    ears and neck (5x5 majority-filtered against G's dot pattern) and its face outline, with the
-    eyes, brows, nose and mouth of ``donor`` (a synthetic face's map), scaled from the donor's face
-    box (``box``, :func:`donor_box`; computed when not given) into the own face's box.
-
-    The inner geometry is what a recognizer keys on beyond texture; taking it from a donor keeps
-    nothing of it from the original. When G's map has no face region the donor map is used whole
-    (the crop is centred on the detected face, so it still lands on it)."""
-    import cv2
-
-    h_own = face_hull(own)
-    if h_own is None:
-        return donor.copy()
-    xd0, yd0, xd1, yd1 = donor_box(donor) if box is None else box
-    xs0, ys0, xs1, ys1 = hull_box(h_own)
-    sx = (xs1 - xs0 + 1) / (xd1 - xd0 + 1)
-    sy = (ys1 - ys0 + 1) / (yd1 - yd0 + 1)
-    m = np.array([[sx, 0, xs0 - sx * xd0], [0, sy, ys0 - sy * yd0]], np.float32)
-    size = (own.shape[1], own.shape[0])
-    moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
-    out = majority(own, 5)  # outside the face: G's map without its scattered dots
-    out[h_own] = SKIN
-    put = h_own & np.isin(moved, INNER)
-    out[put] = moved[put]
-    return out
 
 
 def donors_installed(directory: Path | None = None) -> bool:
@@ -161,21 +87,21 @@ class Synthesizer:
     ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise z G^s draws
     (when it takes any), so a run is reproducible; with ``keys`` (the tracker's ids) each face's z
     depends only on (seed, key), so a tracked face keeps one new identity from frame to frame.
-    ``smooth_parts`` applies a 3x3 majority vote to G's part map before G^s. ``donors``: (K, S, S)
-    part maps; when given, each face's eyes, brows, nose and mouth come from donor ``key % K``
-    (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
+    ``donors``: (K, s, s) part maps (any s); when given, each face's eyes, brows, nose and mouth
+    come from donor ``key % K`` (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
     """
 
-    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0, smooth_parts: bool = False,
-                 donors: np.ndarray | None = None):
+    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0,
+                 donors: np.ndarray | None = None, bf16: bool = True):
         import torch
 
-        self.G = G.to(device).eval()
-        self.G_s = G_s.to(device).eval()
+        self.G = G.to(device).eval().to(memory_format=torch.channels_last)
+        self.G_s = G_s.to(device).eval().to(memory_format=torch.channels_last)
+        self.context = bool(getattr(G_s, "takes_context", False))
+        self.bf16 = bf16
         self.input_size = int(input_size)
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
-        self.smooth_parts = smooth_parts
         self.donors = donors
         self._count = 0
         self.seed = int(seed)
@@ -193,11 +119,15 @@ class Synthesizer:
         self._donor_boxes = [donor_box(d) for d in donors] if donors is not None else []
         self._donors = donors
 
-    def __call__(self, crops: np.ndarray, keys=None) -> tuple[np.ndarray, np.ndarray]:
-        """(N, S, S, 3) uint8 crops -> ((N, S, S, 3) uint8 new faces, (N, S, S) uint8 part maps).
+    def __call__(self, crops: np.ndarray, keys=None, boxes=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(N, S, S, 3) uint8 crops -> ((N, S, S, 3) uint8 new faces, (N, S, S) uint8 part maps,
+        (N, S, S) float32 masks of what was redrawn).
 
         ``keys``: N ints (track ids) that fix each face's noise z and donor; None draws z from the
-        running generator and takes donors in turn."""
+        running generator and takes donors in turn. ``boxes``: (N, 4) the detected face boxes in
+        crop pixels, used by a context G^s (the redrawn region always covers their oval; default: the
+        crop's centre 1/1.3). A context G^s returns the crop with only the face region redrawn and
+        its mask; the paper's G^s returns a whole new crop and an all-ones mask."""
         import torch
 
         crops = np.asarray(crops)
@@ -205,34 +135,43 @@ class Synthesizer:
         if crops.shape[1:] != (s, s, 3) or crops.dtype != np.uint8:
             raise ValueError(f"expected (N, {s}, {s}, 3) uint8 crops, got {crops.shape} {crops.dtype}")
         if n == 0:
-            return np.zeros((0, s, s, 3), np.uint8), np.zeros((0, s, s), np.uint8)
-        with torch.inference_mode():
+            return np.zeros((0, s, s, 3), np.uint8), np.zeros((0, s, s), np.uint8), np.zeros((0, s, s), np.float32)
+        with torch.inference_mode(), self._autocast():
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
-            labels = self.G(x).argmax(1)
-            if self.smooth_parts:
-                # 3x3 majority vote against the isolated pixels (a dotted pattern) in G's maps.
-                # Off by default: with the shipped weights it raised identity distance but cut the
-                # share of results dlib's HOG still finds as faces from 5/5 to 2/5 (weights/README.md).
-                voted = np.stack([majority(m, 3) for m in labels.byte().cpu().numpy()])
-                labels = torch.from_numpy(voted).long().to(self.device)
+            own = self.G(x.contiguous(memory_format=torch.channels_last)).argmax(1).byte().cpu().numpy()
+            labels = own
             if self.donors is not None:
                 donor_keys = keys
                 if donor_keys is None:
                     donor_keys = range(self._count, self._count + n)
                     self._count += n
-                own = labels.cpu().numpy().astype(np.uint8)
                 picks = [int(k) % len(self.donors) for k in donor_keys]
-                mixed = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d])
-                                  for o, d in zip(own, picks, strict=True)])
-                labels = torch.from_numpy(mixed).long().to(self.device)
-            onehot = torch.nn.functional.one_hot(labels, N_PARTS).permute(0, 3, 1, 2).float()
-            if self.z_dim:
-                z = self._noise(n, keys).to(self.device)
-                fake = self.G_s(onehot, z=z)
+                labels = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d])
+                                   for o, d in zip(own, picks, strict=True)])
+            onehot = torch.nn.functional.one_hot(torch.from_numpy(labels).long().to(self.device), N_PARTS)
+            onehot = onehot.permute(0, 3, 1, 2).float()
+            if self.context:
+                if boxes is None:
+                    boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (n, 1))
+                masks = np.stack([face_mask(o, b) for o, b in zip(own, boxes, strict=True)]).astype(np.float32)
+                m = torch.from_numpy(masks).to(self.device)[:, None]
+                fake = self.G_s(onehot, x * (1 - m), m).float()
+                fake = m * fake + (1 - m) * x
             else:
-                fake = self.G_s(onehot)
+                masks = np.ones((n, s, s), np.float32)
+                fake = (self.G_s(onehot, z=self._noise(n, keys).to(self.device)) if self.z_dim
+                        else self.G_s(onehot)).float()
             faces = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
-        return faces, labels.byte().cpu().numpy()
+        return faces, labels, masks
+
+    def _autocast(self):
+        import contextlib
+
+        import torch
+
+        if self.bf16 and self.device == "cpu":
+            return torch.autocast("cpu", dtype=torch.bfloat16)
+        return contextlib.nullcontext()
 
     def _noise(self, n: int, keys):
         """(n, z_dim) float32 CPU noise: from the running generator, or one fixed z per key."""

@@ -278,7 +278,7 @@ def test_shipped_generators_label_a_real_face_and_draw_one():
     crop = skdata.astronaut()[30:210, 140:320]  # the astronaut's face, ~1.3x the face box
     synth = synthesis.load_synthesizer()
     s = synth.input_size
-    faces, labels = synth(cv2.resize(crop, (s, s), interpolation=cv2.INTER_AREA)[None])
+    faces, labels, _ = synth(cv2.resize(crop, (s, s), interpolation=cv2.INTER_AREA)[None])
     assert faces.shape == (1, s, s, 3) and labels.shape == (1, s, s)
     centre = labels[0, s // 4: 3 * s // 4, s // 4: 3 * s // 4]
     face_parts = np.isin(centre, [L["skin"], L["nose"], L["eyes"], L["eyebrows"], L["mouth"], L["lip"]])

@@ -34,19 +34,23 @@ class FixedDetector:
 class FlatSynth:
     """G^s∘G stand-in: a flat new 'face' and a part map that marks a centred disc as skin."""
 
+    context = False  # the paper's G^s: a whole new crop
+    seed = 0
+
     def __init__(self, size=32, fail=False):
         self.input_size = size
         self.fail = fail
         self.calls = 0
 
-    def __call__(self, crops, keys=None):
+    def __call__(self, crops, keys=None, boxes=None):
         self.calls += 1
         if self.fail:
             raise RuntimeError("synthesis exploded")
         n, s = len(crops), self.input_size
         yy, xx = np.mgrid[:s, :s]
         disc = ((yy - s / 2) ** 2 + (xx - s / 2) ** 2 <= (s / 3) ** 2).astype(np.uint8)
-        return np.full((n, s, s, 3), (10, 200, 30), np.uint8), np.repeat(disc[None], n, 0)
+        return (np.full((n, s, s, 3), (10, 200, 30), np.uint8), np.repeat(disc[None], n, 0),
+                np.ones((n, s, s), np.float32))
 
 
 def textured(h=240, w=320, seed=1):

@@ -11,7 +11,7 @@ import pytest
 import torch
 from skimage import data as skdata
 
-from faceanon import models, synthesis, weights
+from faceanon import models, partmaps, synthesis, weights
 from faceanon.config import CompositeConfig, RefineConfig
 from faceanon.errors import DeviceError, WeightsError
 from faceanon.pipeline import Anonymizer, load_anonymizer
@@ -48,10 +48,10 @@ def wdir(tmp_path_factory):
 def test_synthesizer_shapes_and_dtypes(wdir):
     synth = synthesis.load_synthesizer(wdir, device="cpu", seed=1)
     crops = np.random.default_rng(0).integers(0, 256, (3, S, S, 3), dtype=np.uint8)
-    faces, parts = synth(crops)
+    faces, parts, masks = synth(crops)
     assert faces.shape == (3, S, S, 3) and faces.dtype == np.uint8
     assert parts.shape == (3, S, S) and parts.dtype == np.uint8 and parts.max() < N_PARTS
-    empty_faces, empty_parts = synth(crops[:0])
+    empty_faces, empty_parts, _ = synth(crops[:0])
     assert empty_faces.shape == (0, S, S, 3)
 
 
@@ -156,15 +156,6 @@ class EchoGs(torch.nn.Module):
         return seg[:, :3] * 2 - 1
 
 
-def test_majority_vote_removes_isolated_label_pixels_but_keeps_parts():
-    zeros = np.zeros((1, S, S, 3), np.uint8)
-    assert synthesis.Synthesizer(LabelsG(), EchoGs(), input_size=S)(zeros)[1][0, 24, 24] == 2  # default: as G says
-    synth = synthesis.Synthesizer(LabelsG(), EchoGs(), input_size=S, smooth_parts=True)
-    _, parts = synth(zeros)
-    assert (parts[0, 9:15, 9:15] == 2).all()
-    assert parts[0, 20, 20] == 1 and parts[0, 24, 24] == 1  # lone dots voted away
-
-
 def test_weights_dir_also_locates_the_detector(wdir, tmp_path):
     bad = tmp_path / "bad_detector"
     shutil.copytree(wdir, bad)
@@ -202,12 +193,12 @@ def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor()
     own = face_map()
     own[28, 2] = L["hair"]  # an isolated dot of G's outside the face
     donor = face_map(face=(2, 2, 30, 31), eyes_y=9, eye_dx=8, nose=(11, 22), mouth_y=26, hair=False)
-    out = synthesis.transplant_parts(own, donor)
-    hull = synthesis.face_hull(own)
+    out = partmaps.transplant_parts(own, donor)
+    hull = partmaps.face_hull(own)
     # background, hair: G's map of the face itself, without its scattered dots
-    assert np.array_equal(out[~hull], synthesis.majority(own, 5)[~hull]) and out[28, 2] == L["background"]
+    assert np.array_equal(out[~hull], partmaps.majority(own, 5)[~hull]) and out[28, 2] == L["background"]
     assert (out[~hull] == L["hair"]).sum() > 0.8 * (own[~hull] == L["hair"]).sum()
-    assert set(np.unique(out[hull])) <= {L["skin"], *synthesis.INNER}
+    assert set(np.unique(out[hull])) <= {L["skin"], *partmaps.INNER}
     for part in ("eyes", "eyebrows", "nose", "lip"):
         assert (out == L[part]).sum() > 0
     # the donor's layout scaled into the own face box: eyes further apart than the own ones
@@ -216,21 +207,21 @@ def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor()
     assert ex.max() - ex.min() > own_ex.max() - own_ex.min()
     assert not np.array_equal(out == L["eyes"], own == L["eyes"])
     # G's map may have no face at all: the donor's map is used whole
-    assert np.array_equal(synthesis.transplant_parts(np.zeros_like(own), donor), donor)
+    assert np.array_equal(partmaps.transplant_parts(np.zeros_like(own), donor), donor)
     with pytest.raises(ValueError):
-        synthesis.transplant_parts(own, np.zeros_like(own))
+        partmaps.transplant_parts(own, np.zeros_like(own))
     # the donor's box, computed once when the donors are loaded, gives the same map
-    box = synthesis.donor_box(donor)
+    box = partmaps.donor_box(donor)
     assert box == (2, 2, 30, 30)  # the drawn ellipse: centre (16, 16), semi-axes 14
-    assert np.array_equal(synthesis.transplant_parts(own, donor, box), out)
+    assert np.array_equal(partmaps.transplant_parts(own, donor, box), out)
 
 
 def test_face_hull_ignores_scattered_pixels():
     m = face_map(hair=False)
     dotted = m.copy()
     dotted[10:22:2, 10:22:2] = L["hair"]  # G's dot pattern over the skin
-    assert np.array_equal(synthesis.face_hull(dotted), synthesis.face_hull(m))
-    assert synthesis.face_hull(np.zeros_like(m)) is None
+    assert np.array_equal(partmaps.face_hull(dotted), partmaps.face_hull(m))
+    assert partmaps.face_hull(np.zeros_like(m)) is None
 
 
 def donors_in(directory: Path, maps) -> Path:
@@ -244,16 +235,16 @@ def test_donor_parts_through_the_synthesizer(tmp_path):
     own = synthesis.load_synthesizer(wdir, parts="own")
     donor = synthesis.load_synthesizer(wdir)  # auto: donor when installed
     assert own.donors is None and donor.donors is not None and len(donor.donors) == 2
-    _, own_parts = own(crops, keys=[0, 1])
-    _, parts = donor(crops, keys=[0, 1])
+    _, own_parts, _ = own(crops, keys=[0, 1])
+    _, parts, _ = donor(crops, keys=[0, 1])
     donors = donor.donors
     for p, o, k in zip(parts, own_parts, (0, 1), strict=True):
-        assert np.array_equal(p, synthesis.transplant_parts(o, donors[k]))
-    _, again = donor(crops, keys=[2, 3])  # key % K: the same donors again
+        assert np.array_equal(p, partmaps.transplant_parts(o, donors[k]))
+    _, again, _ = donor(crops, keys=[2, 3])  # key % K: the same donors again
     assert np.array_equal(again, parts)
     donor.donors = donors[1:]  # one donor for every face
-    _, single = donor(crops, keys=[0, 1])
-    assert np.array_equal(single[0], synthesis.transplant_parts(own_parts[0], donors[1]))
+    _, single, _ = donor(crops, keys=[0, 1])
+    assert np.array_equal(single[0], partmaps.transplant_parts(own_parts[0], donors[1]))
     with pytest.raises(WeightsError, match="donor part maps"):
         donor.donors = np.zeros((1, S + 1, S + 1), np.uint8)
     # the pipeline: auto picks donor parts and the measured smaller minimum size for them

@@ -107,10 +107,10 @@ def _frontal(labels, max_yaw: float = 0.08, max_eye_ratio: float = 1.6) -> bool:
     widths of the face's centre, and as many eye pixels left as right (within ``max_eye_ratio``)."""
     import numpy as np
 
-    from faceanon import synthesis
+    from faceanon.partmaps import face_hull
     from faceanon.types import PART_LABELS
 
-    hull = synthesis.face_hull(labels)
+    hull = face_hull(labels)
     if hull is None:
         return False
     xs = np.nonzero(hull)[1]

@@ -9,6 +9,8 @@ labels = ``faceanon.types.PART_LABELS``, L = 11):
 * F  ``resnet_generator`` (in L, out 3, "tanh"): part map (N, L, S, S) probabilities → photo.
 * D_X, D_Y ``patchgan``: (N, C, S, S) → (N, 1, h, w) raw patch scores.
 * G^s ``spade_generator``: one-hot part map (N, L, S, S) (+ z (N, z_dim)) → photo (N, 3, S, S) tanh.
+* G^s ``context_spade_generator`` (the default weights): part map + the crop with its face zeroed +
+  the face mask → photo; see :mod:`faceanon.models.context`.
 * D^s_X,k ``multiscale_discriminator``: image → M lists of per-layer features.
 * ψ ``vgg16_features``: image → 5 VGG16 feature maps.
 """
@@ -21,6 +23,7 @@ import torch
 from torch import nn
 
 from faceanon.errors import ConfigError, WeightsError
+from faceanon.models.context import ContextSPADEGenerator
 from faceanon.models.cyclegan import PatchGAN, ResnetGenerator
 from faceanon.models.spade import MultiscaleDiscriminator, SPADEGenerator, remove_spectral_norm
 from faceanon.models.vgg import VGG16Features
@@ -29,12 +32,13 @@ ARCHS: dict[str, type[nn.Module]] = {
     "resnet_generator": ResnetGenerator,
     "patchgan": PatchGAN,
     "spade_generator": SPADEGenerator,
+    "context_spade_generator": ContextSPADEGenerator,
     "multiscale_discriminator": MultiscaleDiscriminator,
     "vgg16_features": VGG16Features,
 }
 
 __all__ = ["ARCHS", "build", "load_generator", "remove_spectral_norm", "ResnetGenerator", "PatchGAN",
-           "SPADEGenerator", "MultiscaleDiscriminator", "VGG16Features"]
+           "SPADEGenerator", "ContextSPADEGenerator", "MultiscaleDiscriminator", "VGG16Features"]
 
 
 def build(arch: str, **arch_args: Any) -> nn.Module:

@@ -1,0 +1,175 @@
+"""Natural new faces, measured on held-out real photos (CelebA 000900-000999, never trained on).
+
+    python benchmarks/bench_natural.py --weights weights --weights runs/old_weights --n 100
+
+For each weights folder (and two references) every held-out photo is anonymized by the default
+pipeline (no tracking) and compared with the original, on the face box the detector found in the
+original:
+
+* realism: KID(anonymized crops, original crops) / KID(blurred originals, originals); crops 128 px
+  square at 1.25x the face box, ImageNet AlexNet relu3-5 features (faceanon.evaluation.realism);
+  blur sigma 8 px on the 128 px crop. 0 = indistinguishable, 1 = as unreal as a blur.
+* found: share of anonymized faces dlib's HOG detector (independent of ours) still finds, and the
+  median of its score ratio anonymized / original;
+* detail: median of Laplacian variance in the face box, anonymized / original;
+* identity (with dlib): distance to the original (mean, min, share >= 0.6) and to the nearest
+  training photo (CelebA 000001-000899; min, share >= 0.6);
+* ms/face of G + G^s + blending (the pipeline's "replace" stage per synthesized face).
+
+References: "stranger (crude)" pastes another held-out person's face (box x1.3, Lab colour match,
+feathered ellipse); "blur" is the pipeline's blur mode.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from faceanon import compositing, geometry, registry
+from faceanon.datagen.real import HELDOUT_FROM
+from faceanon.evaluation import realism
+from faceanon.pipeline import load_anonymizer
+
+
+def heldout_frames(n: int, scale: float) -> list[np.ndarray]:
+    root = registry.fetch_collection("celeba_999")
+    paths = sorted(p for p in root.glob("*.jpg") if int(p.stem) >= HELDOUT_FROM)[:n]
+    out = []
+    for p in paths:
+        f = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
+        if scale != 1.0:
+            f = cv2.resize(f, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
+        out.append(f)
+    return out
+
+
+def stranger_paste(frame, box, donor_frame, donor_box):
+    region = compositing.face_region(box, 1.3)
+    size = (region[2] - region[0], region[3] - region[1])
+    src = compositing.cut(donor_frame, compositing.face_region(donor_box, 1.3))
+    src = cv2.resize(src, size, interpolation=cv2.INTER_AREA)
+    crop = compositing.cut(frame, region)
+    oval = compositing.ellipse_alpha(region, box)
+    src = compositing.color_match(src, crop, oval)
+    alpha = cv2.GaussianBlur(oval, (0, 0), sigmaX=0.05 * size[0])
+    out = frame.copy()
+    compositing.paste(out, region, src, np.maximum(alpha, oval * 0))
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--weights", action="append", default=[], help="weights folder (repeatable)")
+    ap.add_argument("--parts", default="auto")
+    ap.add_argument("--n", type=int, default=100)
+    ap.add_argument("--scale", type=float, default=1.0, help="downscale the photos (smaller faces)")
+    ap.add_argument("--no-identity", action="store_true")
+    ap.add_argument("--save", type=Path, help="folder for crop grids")
+    ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's choice)")
+    args = ap.parse_args()
+    if args.threads:
+        import torch
+
+        torch.set_num_threads(args.threads)
+
+    frames = heldout_frames(args.n, args.scale)
+    finder = load_anonymizer("blur", tracking=False, device="cpu")
+    boxes = []
+    for f in frames:
+        faces = finder.process(f).faces
+        boxes.append(faces.boxes[int(np.argmax(geometry.area(faces.boxes)))] if len(faces) else None)
+    keep = [i for i, b in enumerate(boxes) if b is not None]
+    frames, boxes = [frames[i] for i in keep], [boxes[i] for i in keep]
+    print(f"{len(frames)} held-out photos with a face, median face height "
+          f"{np.median([b[3] - b[1] for b in boxes]):.0f} px", file=sys.stderr)
+
+    net = realism.load_alexnet()
+    orig = np.stack([realism.face_crop(f, b) for f, b in zip(frames, boxes)])
+    f_orig = realism.alexnet_features(net, orig)
+    f_blur = realism.alexnet_features(net, np.stack([realism.blurred_crop(c) for c in orig]))
+    kid_blur = realism.kid(f_blur, f_orig)
+    rec = None
+    if not args.no_identity:
+        try:
+            from faceanon.evaluation.identity import load_recognizer
+            rec = load_recognizer()
+        except Exception as e:  # noqa: BLE001 - report and go on without identity
+            print(f"identity skipped: {e}", file=sys.stderr)
+    e_orig = np.stack([rec.embed(f, [b])[0] for f, b in zip(frames, boxes)]) if rec else None
+    e_train = None
+    if rec:
+        root = registry.fetch_collection("celeba_999")
+        train = []
+        for p in sorted(p for p in root.glob("*.jpg") if int(p.stem) < HELDOUT_FROM):
+            img = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
+            faces = finder.process(img).faces
+            if len(faces):
+                train.append(rec.embed(img, [faces.boxes[int(np.argmax(faces.scores))]])[0])
+        e_train = np.stack(train)
+    hog_orig = [_hog(rec, f, b) for f, b in zip(frames, boxes)] if rec else None
+
+    rows = []
+    configs = [("blur", None)] + [("stranger (crude)", "stranger")] + [(str(w), w) for w in args.weights]
+    for name, w in configs:
+        outs, t_face, n_face = [], 0.0, 0
+        if w == "stranger":
+            outs = [stranger_paste(f, b, frames[(i + 7) % len(frames)], boxes[(i + 7) % len(frames)])
+                    for i, (f, b) in enumerate(zip(frames, boxes))]
+        else:
+            anon = load_anonymizer("blur" if w is None else "synth", tracking=False, device="cpu",
+                                   weights_dir=None if w is None else Path(w),
+                                   parts=args.parts, min_synth_px=24 if w else None)
+            for f in frames:
+                r = anon.process(f)
+                outs.append(r.frame)
+                t_face += r.timings["replace"]
+                n_face += len(r.regions)
+        crops = np.stack([realism.face_crop(o, b) for o, b in zip(outs, boxes)])
+        ratio = realism.kid(realism.alexnet_features(net, crops), f_orig) / kid_blur
+        lap = np.median([realism.laplacian_variance(o, b) / max(1e-6, realism.laplacian_variance(f, b))
+                         for o, f, b in zip(outs, frames, boxes)])
+        row = {"name": name, "kid_ratio": ratio, "detail": lap, "ms_face": 1000 * t_face / max(1, n_face)}
+        if rec:
+            e = np.stack([rec.embed(o, [b])[0] for o, b in zip(outs, boxes)])
+            d = np.linalg.norm(e - e_orig, axis=1)
+            near = np.min(np.linalg.norm(e[:, None] - e_train[None], axis=2), axis=1)
+            hog = [_hog(rec, o, b) for o, b in zip(outs, boxes)]
+            found = [h for h in hog if h is not None]
+            ratios = [h / o for h, o in zip(hog, hog_orig) if h is not None and o]
+            row.update(id_mean=d.mean(), id_min=d.min(), id_ok=(d >= 0.6).mean(), near_min=near.min(),
+                       near_ok=(near >= 0.6).mean(), found=len(found) / len(hog),
+                       score_ratio=float(np.median(ratios)) if ratios else 0.0)
+        rows.append(row)
+        if args.save:
+            args.save.mkdir(parents=True, exist_ok=True)
+            grid = np.concatenate([np.concatenate(list(orig[:12]), 1), np.concatenate(list(crops[:12]), 1)], 0)
+            safe = name.replace("/", "_").replace(" ", "_")
+            cv2.imwrite(str(args.save / f"{safe}.png"), cv2.cvtColor(grid, cv2.COLOR_RGB2BGR))
+        print(f"done {name}", file=sys.stderr)
+
+    cols = ["name", "kid_ratio", "detail", "ms_face"] + (["found", "score_ratio", "id_mean", "id_min", "id_ok",
+                                                          "near_min", "near_ok"] if rec else [])
+    print("| " + " | ".join(cols) + " |")
+    print("|" + "---|" * len(cols))
+    for r in rows:
+        print("| " + " | ".join(r[c] if c == "name" else f"{r.get(c, float('nan')):.3f}" for c in cols) + " |")
+    print(f"\nKID(blur, original) = {kid_blur:.4f}; n = {len(frames)}; scale {args.scale}")
+    return 0
+
+
+def _hog(rec, frame, box):
+    """dlib HOG score of the detection overlapping ``box`` most (None when none overlaps)."""
+    dets = rec.detect(frame, upsample=1 if box[3] - box[1] < 100 else 0)
+    if not len(dets):
+        return None
+    iou = geometry.iou(geometry.as_boxes(box), dets.boxes)[0]
+    j = int(np.argmax(iou))
+    return float(dets.scores[j]) if iou[j] > 0.3 else None
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,70 @@
+"""G^s with context: part map + what Algorithm 2 keeps of the crop → a new face.
+
+The paper's G^s draws the whole crop from the part map alone and Algorithm 2 then throws away
+everything outside the face (f_D · B⁻¹ keeps the original background). This variant is given that
+kept background as input, so the face it draws is lit, coloured, posed and blurred like its
+surroundings and meets them without a seam:
+
+    forward(seg, context, mask, z=None)
+      seg      (N, L, S, S) one-hot part map (the face's outline, a donor's eyes/brows/nose/mouth)
+      context  (N, 3, S, S) the crop in [-1, 1] with the face region zeroed (x · (1 − mask))
+      mask     (N, 1, S, S) 1 where the face is replaced (the face hull ∪ the detected box's oval)
+      → (N, 3, S, S) in [-1, 1] (tanh); callers composite ``mask · out + (1 − mask) · x``.
+
+Shape: a U-Net. Encoder Conv3 (nf) then 4× [Conv4 s2 · IN · LReLU] (nf → 2 → 4 → 8 → 8·nf, S/16);
+decoder at each scale: SPADE residual block (modulated by cat(seg, mask)), ×2 nearest upsampling,
+1×1 fusion with the encoder's skip; full resolution ends in Conv3 · LReLU · Conv3 · tanh. No face
+pixel of the original is visible to it: the face region of ``context`` is zero.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from faceanon.models.spade import SPADEResBlock, _sn
+
+
+class ContextSPADEGenerator(nn.Module):
+    takes_context = True  # the Synthesizer passes (seg, context, mask)
+
+    def __init__(self, size: int = 128, label_channels: int = 11, nf: int = 32, z_dim: int = 0,
+                 spade_hidden: int = 32, spectral_norm: bool = False) -> None:
+        super().__init__()
+        if size % 16:
+            raise ValueError(f"ContextSPADEGenerator needs size % 16 == 0, got {size}")
+        sn = spectral_norm
+        self.size, self.label_channels, self.z_dim = size, label_channels, z_dim
+        cond = label_channels + 1
+        widths = (nf, 2 * nf, 4 * nf, 8 * nf, 8 * nf)  # S, S/2, S/4, S/8, S/16
+        self.stem = nn.Sequential(_sn(nn.Conv2d(3 + 1 + label_channels, widths[0], 3, padding=1), sn),
+                                  nn.LeakyReLU(0.2))
+        self.down = nn.ModuleList(
+            nn.Sequential(_sn(nn.Conv2d(a, b, 4, stride=2, padding=1), sn), nn.InstanceNorm2d(b),
+                          nn.LeakyReLU(0.2))
+            for a, b in zip(widths[:-1], widths[1:]))
+        self.z_fc = _sn(nn.Linear(z_dim, widths[-1]), sn) if z_dim > 0 else None
+        # decoder: a SPADE block at S/16, S/8, S/4, S/2; fusion after each upsampling
+        self.blocks = nn.ModuleList(SPADEResBlock(w, w, cond, spade_hidden, sn) for w in widths[:0:-1])
+        self.fuse = nn.ModuleList(_sn(nn.Conv2d(a + b, b, 1), sn) for a, b in zip(widths[:0:-1], widths[-2::-1]))
+        self.out = nn.Sequential(_sn(nn.Conv2d(widths[0], widths[0], 3, padding=1), sn), nn.LeakyReLU(0.2),
+                                 _sn(nn.Conv2d(widths[0], 3, 3, padding=1), sn))
+
+    def forward(self, seg: torch.Tensor, context: torch.Tensor, mask: torch.Tensor,
+                z: torch.Tensor | None = None) -> torch.Tensor:
+        want = (self.label_channels, self.size, self.size)
+        if seg.dim() != 4 or tuple(seg.shape[1:]) != want:
+            raise ValueError(f"expected seg (N, {', '.join(map(str, want))}), got {tuple(seg.shape)}")
+        cond = torch.cat([seg, mask], 1)
+        skips = [self.stem(torch.cat([context, mask, seg], 1))]
+        for down in self.down:
+            skips.append(down(skips[-1]))
+        x = skips.pop()
+        if self.z_fc is not None and z is not None:
+            x = x + self.z_fc(z)[:, :, None, None]
+        for block, fuse in zip(self.blocks, self.fuse):
+            x = block(x, cond)
+            x = F.interpolate(x, scale_factor=2, mode="nearest")
+            x = F.leaky_relu(fuse(torch.cat([x, skips.pop()], 1)), 0.2)
+        return torch.tanh(self.out(x))

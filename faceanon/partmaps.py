@@ -1,0 +1,104 @@
+"""Pure functions over part maps: (S, S) uint8 labels of ``faceanon.types.PART_LABELS``.
+
+The face hull and its box, the majority filter against G's dotted pattern, donor parts
+(:func:`transplant_parts`) and the face mask G^s redraws (:func:`face_mask`). numpy + cv2 only.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from faceanon.types import N_PARTS, PART_LABELS
+
+SKIN = PART_LABELS.index("skin")
+# The face proper (its outline is kept from G's map) and the parts inside it that carry identity.
+INNER = tuple(PART_LABELS.index(n) for n in ("nose", "eyes", "eyebrows", "mouth", "lip", "eyeglass"))
+FACE = (SKIN, *INNER)
+
+
+def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
+    """(S, S) bool: convex hull of the largest connected face region (skin and inner parts) of a
+    part map, or None when there is none covering ``min_share`` of the map. The hull ignores the
+    isolated hair/neck pixels G scatters over the skin."""
+    mask = np.isin(labels, FACE).astype(np.uint8)
+    n, cc, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    if n < 2:
+        return None
+    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    if stats[k, cv2.CC_STAT_AREA] < min_share * labels.size:
+        return None
+    pts = np.argwhere(cc == k)[:, ::-1].astype(np.int32)
+    hull = np.zeros_like(mask)
+    cv2.fillConvexPoly(hull, cv2.convexHull(pts), 1)
+    return hull.astype(bool)
+
+
+def majority(labels: np.ndarray, k: int) -> np.ndarray:
+    """k x k majority (mode) filter of a part map."""
+    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
+    return np.argmax(cv2.blur(onehot, (k, k), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
+
+
+def hull_box(hull: np.ndarray) -> tuple[int, int, int, int]:
+    """(x0, y0, x1, y1), inclusive, of a face hull's pixels."""
+    ys, xs = np.nonzero(hull)
+    return int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())
+
+
+def donor_box(donor: np.ndarray) -> tuple[int, int, int, int]:
+    """The face box (:func:`hull_box`) of a donor part map; ValueError when it has no face."""
+    h = face_hull(donor)
+    if h is None:
+        raise ValueError("donor part map has no face region")
+    return hull_box(h)
+
+
+def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None) -> np.ndarray:
+    """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
+    ears and neck (majority-filtered against G's dot pattern) and its face outline, with the eyes,
+    brows, nose and mouth of ``donor`` (a synthetic face's map, any size), scaled from the donor's
+    face box (``box``, :func:`donor_box`; computed when not given) into the own face's box.
+
+    The inner geometry is what a recognizer keys on beyond texture; taking it from a donor keeps
+    nothing of it from the original. When G's map has no face region the donor map is used whole
+    (the crop is centred on the detected face, so it still lands on it)."""
+    size = (own.shape[1], own.shape[0])
+    h_own = face_hull(own)
+    if h_own is None:
+        return cv2.resize(donor, size, interpolation=cv2.INTER_NEAREST)
+    xd0, yd0, xd1, yd1 = donor_box(donor) if box is None else box
+    xs0, ys0, xs1, ys1 = hull_box(h_own)
+    sx = (xs1 - xs0 + 1) / (xd1 - xd0 + 1)
+    sy = (ys1 - ys0 + 1) / (yd1 - yd0 + 1)
+    m = np.array([[sx, 0, xs0 - sx * xd0], [0, sy, ys0 - sy * yd0]], np.float32)
+    moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
+    out = majority(own, max(5, own.shape[0] // 16) | 1)  # outside the face: G's map without its dots
+    out[h_own] = SKIN
+    put = h_own & np.isin(moved, INNER)
+    out[put] = moved[put]
+    return out
+
+
+def oval(size: int, box, scale: float = 1.0) -> np.ndarray:
+    """(S, S) bool ellipse inscribed in ``box`` (crop pixels, x1, y1, x2, y2), its axes x ``scale``."""
+    x1, y1, x2, y2 = (float(v) for v in box)
+    cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
+    rx, ry = max((x2 - x1) / 2 * scale, 1e-3), max((y2 - y1) / 2 * scale, 1e-3)
+    yy, xx = np.mgrid[0:size, 0:size].astype(np.float32) + 0.5
+    return ((xx - cx) / rx) ** 2 + ((yy - cy) / ry) ** 2 <= 1.0
+
+
+def face_mask(labels: np.ndarray, box, grow: float = 0.03, oval_scale: float = 1.0) -> np.ndarray:
+    """(S, S) bool: the region the context G^s redraws — the face hull of ``labels`` united with the
+    oval of the detected ``box`` (crop pixels), grown by ``grow`` x S. Hair, ears, neck and background
+    outside it are kept from the original. Always covers the detected oval (fail closed)."""
+    s = labels.shape[0]
+    m = oval(s, box, oval_scale)
+    hull = face_hull(labels)
+    if hull is not None:
+        m |= hull
+    r = int(round(grow * s))
+    if r > 0:
+        m = cv2.dilate(m.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))) > 0
+    return m
