@@ -226,6 +226,13 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
         assert torch.equal(v, resumed["nets"]["G_s"][k]), k
     out = tmp_path / "w"
     shutil.copytree(context_weights(tmp_path / "base"), out, dirs_exist_ok=True)
-    natural.export(tmp_path / "run", out, command="test", data_source="test data")
+    from click.testing import CliRunner
+
+    from faceanon.cli import main
+
+    r = CliRunner().invoke(main, ["export", str(tmp_path / "run"), "--out", str(out)])
+    assert r.exit_code == 0, r.output
     synth = synthesis.load_synthesizer(out, parts="own")
     assert synth.context and synth.input_size == S
+    entry = weights.read_manifest(out)["G_s.pt"]
+    assert entry["steps"] == 3 and "research use" in entry["licence"] and entry["sha256"] == weights.sha256_file(out / "G_s.pt")

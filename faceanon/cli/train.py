@@ -35,8 +35,12 @@ def _parse_set(items: tuple[str, ...]) -> dict:
 
 
 @click.command("train")
-@click.option("--data", "data", required=True, type=click.Path(),
-              help="faceanon.parts/1 dataset folder, or a CelebAMask-HQ folder (converted once into the cache).")
+@click.option("--recipe", type=click.Choice(["paper", "natural"]), default="paper", show_default=True,
+              help="paper: Algorithm 1 (G, F, D_X, D_Y, G^s, D^s). natural: the context G^s (sees the kept "
+                   "background) and a supervised G, on real photos (`faceanon data real`); the default weights.")
+@click.option("--data", "data", required=True, type=click.Path(), multiple=True,
+              help="faceanon.parts/1 dataset folder, or a CelebAMask-HQ folder (converted once into the cache). "
+                   "natural: repeat to train on several.")
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Run folder (RUN_DIR).")
 @click.option("--config", "config_file", type=click.Path(),
               help="JSON file of TrainConfig fields.")
@@ -66,17 +70,30 @@ def _parse_set(items: tuple[str, ...]) -> dict:
 @click.option("--celeba-crop", "celeba_crop", type=click.Choice(["detector", "center"]), default="detector",
               show_default=True, help="CelebAMask-HQ only: face-detector crops, or centred crops (aligned photos).")
 @user_errors
-def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **flags):
+def train(recipe, data, out, config_file, sets, device, threads, resume, celeba_crop, **flags):
     """Train G, F, D_X, D_Y, G^s and D^s_X,k with the paper's Algorithm 1.
 
     \b
     faceanon train --data data/faces64 --out runs/a --size 64 --steps 20000 --batch-size 4
     faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
+    faceanon train --recipe natural --data data/real128 --out runs/nat64 --size 64 --nf 32 --steps 20000
     """
-    existing(data, "folder", "--data")  # before the seconds torch takes to import
+    for d in data:
+        existing(d, "folder", "--data")  # before the seconds torch takes to import
     existing(config_file, "file", "--config")
     import torch
     from tqdm import tqdm
+
+    if recipe == "natural":
+        if threads:
+            torch.set_num_threads(threads)
+        _train_natural(data, out, sets, resume, flags)
+        return
+    if len(data) > 1:
+        from faceanon.errors import ConfigError
+
+        raise ConfigError("the paper recipe trains on one --data folder")
+    data = data[0]
 
     from faceanon.training.config import TrainConfig
     from faceanon.training.data import open_dataset
@@ -129,6 +146,30 @@ def train(data, out, config_file, sets, device, threads, resume, celeba_crop, **
                f"export with: faceanon export {out}", err=True)
 
 
+def _train_natural(data, out, sets, resume, flags) -> None:
+    from tqdm import tqdm
+
+    from faceanon.training import natural
+
+    names = {"size": "size", "steps": "steps", "batch_size": "batch_size", "seed": "seed", "nf": "nf",
+             "spade_hidden": "spade_hidden", "ndf_s": "ndf", "ngf": "ngf_G", "n_blocks": "n_blocks_G",
+             "log_every": "log_every", "image_every": "image_every", "checkpoint_every": "checkpoint_every"}
+    values = {"datasets": list(data), **_parse_set(sets)}
+    values.update({names[k]: v for k, v in flags.items() if v is not None and k in names})
+    cfg = natural.NaturalConfig.from_dict(values)
+    command = shlex.join(["faceanon", *sys.argv[1:]])
+    with tqdm(total=cfg.steps, desc="train (natural)", unit="step", file=sys.stderr) as bar:
+        def on_step(step: int, logs: dict[str, float]) -> None:
+            bar.n = step
+            if step % cfg.log_every == 0:
+                bar.set_postfix({k: f"{v:.3f}" for k, v in logs.items() if k in ("G_s/l1", "G_s/vgg", "G/ce")})
+            bar.refresh()
+
+        tr = natural.train(cfg, out, resume=resume, command=command, on_step=on_step)
+    click.echo(f"faceanon: {tr.step} steps done; checkpoint {Path(out) / 'checkpoints' / 'last.pt'}; "
+               f"export with: faceanon export {out}", err=True)
+
+
 @click.command("export")
 @click.argument("run_dir", type=click.Path())
 @click.option("--out", "out", type=click.Path(file_okay=False), help="Weights folder (default: weights/).")
@@ -146,6 +187,13 @@ def export(run_dir, out, checkpoint, fp32, no_manifest):
     existing(checkpoint, "file", "--checkpoint")
     target = Path(out) if out else weights.weights_dir()
     command = shlex.join(["faceanon", *sys.argv[1:]])
+    from faceanon.training import natural
+
+    if natural.is_natural_run(run_dir):
+        paths = natural.export(run_dir, target, checkpoint=checkpoint, command=command, register=not no_manifest)
+        for p in paths:
+            click.echo(f"faceanon: wrote {p} ({p.stat().st_size / 1e6:.2f} MB)", err=True)
+        return
     paths = run_export(run_dir, target, checkpoint=checkpoint, fp16=not fp32, command=command,
                        register=not no_manifest)
     for p in paths:

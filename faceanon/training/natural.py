@@ -31,7 +31,7 @@ import torch
 import torch.nn.functional as F
 
 from faceanon import partmaps, weights
-from faceanon.errors import ConfigError
+from faceanon.errors import ConfigError, InputError
 from faceanon.models import build
 from faceanon.models.vgg import VGG16Features
 from faceanon.training.data import PartsDataset
@@ -264,7 +264,7 @@ class NaturalTrainer:
         return np.concatenate(rows, 0)
 
     def state_dict(self) -> dict[str, Any]:
-        return {"format": "faceanon.natural-train/1", "config": asdict(self.cfg), "step": self.step, "wall": self.wall,
+        return {"format": STATE_FORMAT, "config": asdict(self.cfg), "step": self.step, "wall": self.wall,
                 "nets": {"G_s": self.G_s.state_dict(), "D_s": self.D_s.state_dict(), "G": self.G.state_dict()},
                 "opts": {"g": self.opt_g.state_dict(), "d": self.opt_d.state_dict(), "seg": self.opt_seg.state_dict()},
                 "rng": self.rng.bit_generator.state, "torch_rng": torch.get_rng_state()}
@@ -292,7 +292,7 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, comm
     (out / "checkpoints").mkdir(parents=True, exist_ok=True)
     (out / "samples").mkdir(exist_ok=True)
     last = out / "checkpoints" / "last.pt"
-    state = torch.load(last, map_location="cpu", weights_only=True) if resume else None
+    state = load_state(last) if resume else None
     if state is not None:
         steps = cfg.steps
         cfg = NaturalConfig.from_dict({**state["config"], "steps": steps})
@@ -301,7 +301,9 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, comm
     if state is not None:
         tr.load_state_dict(state)
     else:
-        (out / "config.json").write_text(json.dumps({**asdict(cfg), "command": command, "n_samples": len(samples),
+        sources = [_source_of(d) for d in cfg.datasets]
+        (out / "config.json").write_text(json.dumps({"recipe": "natural", **asdict(cfg), "command": command,
+                                                    "n_samples": len(samples), "data_sources": sources,
                                                     "labels": list(PART_LABELS)}, indent=2) + "\n")
     log = open(out / "losses.jsonl", "a")
     try:
@@ -327,13 +329,44 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, comm
     return tr
 
 
-def export(run_dir: str | Path, out_dir: str | Path, *, command: str = "", register: bool = True,
-           data_source: str = "") -> list[Path]:
+STATE_FORMAT = "faceanon.natural-train/1"
+
+
+def is_natural_run(run_dir: str | Path) -> bool:
+    """Whether ``run_dir`` holds a natural-recipe run (its config.json names the recipe)."""
+    cfg = Path(run_dir) / "config.json"
+    try:
+        return json.loads(cfg.read_text()).get("recipe") == "natural"
+    except (OSError, ValueError):
+        return False
+
+
+def load_state(path: Path) -> dict[str, Any]:
+    """A natural-recipe training checkpoint (``weights_only=True``)."""
+    try:
+        st = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # missing, truncated or foreign file
+        raise InputError(f"{path} cannot be read as a training checkpoint: {type(e).__name__}: {e}") from None
+    if not isinstance(st, dict) or st.get("format") != STATE_FORMAT:
+        raise InputError(f"{path} is not a {STATE_FORMAT} training checkpoint")
+    return st
+
+
+def _source_of(dataset: str) -> str:
+    try:
+        return json.loads((Path(dataset) / "dataset.json").read_text()).get("source", dataset)
+    except (OSError, ValueError):
+        return dataset
+
+
+def export(run_dir: str | Path, out_dir: str | Path, *, checkpoint: str | Path | None = None, command: str = "",
+           register: bool = True) -> list[Path]:
     """Write G.pt (segmentation) and G_s.pt (context G^s) in fp16 from a natural run."""
     run_dir, out_dir = Path(run_dir), Path(out_dir)
-    st = torch.load(run_dir / "checkpoints" / "last.pt", map_location="cpu", weights_only=True)
+    st = load_state(Path(checkpoint) if checkpoint else run_dir / "checkpoints" / "last.pt")
     cfg = NaturalConfig.from_dict(st["config"])
     info = json.loads((run_dir / "config.json").read_text()) if (run_dir / "config.json").is_file() else {}
+    data_source = "; ".join(info.get("data_sources", [])) or ", ".join(cfg.datasets)
     meta = {"input_size": cfg.size, "labels": list(PART_LABELS), "steps": int(st["step"]),
             "recipe": "natural", "config": st["config"], "wall_time_s": round(float(st["wall"]), 1),
             "train_command": info.get("command", ""), "data_source": data_source}
