@@ -234,7 +234,7 @@ class NaturalTrainer:
         self.opt_d.zero_grad(set_to_none=True)
         d_total.backward()
         self.opt_d.step()
-        logs.update({f"D_s/{k}": float(v) for k, v in d_terms.items()})
+        logs.update({f"D_s/{k}": float(v.detach()) for k, v in d_terms.items()})
         if cfg.train_G:
             with self._autocast():
                 logits = self.G(x)
@@ -242,7 +242,7 @@ class NaturalTrainer:
             self.opt_seg.zero_grad(set_to_none=True)
             ce.backward()
             self.opt_seg.step()
-            logs["G/ce"] = float(ce)
+            logs["G/ce"] = float(ce.detach())
         self.step += 1
         return logs
 
