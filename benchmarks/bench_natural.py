@@ -70,6 +70,8 @@ def main() -> int:
     ap.add_argument("--no-identity", action="store_true")
     ap.add_argument("--save", type=Path, help="folder for crop grids")
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's choice)")
+    ap.add_argument("--stability", type=int, default=10, metavar="K",
+                    help="also measure flicker on K still-camera clips (0: skip)")
     args = ap.parse_args()
     if args.threads:
         import torch
@@ -158,7 +160,33 @@ def main() -> int:
     for r in rows:
         print("| " + " | ".join(r[c] if c == "name" else f"{r.get(c, float('nan')):.3f}" for c in cols) + " |")
     print(f"\nKID(blur, original) = {kid_blur:.4f}; n = {len(frames)}; scale {args.scale}")
+    if args.stability:
+        print("\n| weights | flicker in the face box, output / input (still camera, 24 frames) |\n|---|---|")
+        for w in args.weights:
+            print(f"| {w} | {stability(frames[:args.stability], boxes[:args.stability], w, args.parts):.3f} |")
     return 0
+
+
+def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: float = 2.0) -> float:
+    """Mean |frame t - frame t-1| inside the face box of the anonymized clip over the same of the
+    input clip: each clip is one photo held still with fresh sensor noise (sigma ``noise``) per frame,
+    through the tracking pipeline. 1 = the replaced face flickers exactly as much as the original."""
+    anon = load_anonymizer("synth", device="cpu", weights_dir=Path(weights_dir), parts=parts, min_synth_px=24)
+    num = den = 0.0
+    for k, (f, b) in enumerate(zip(frames, boxes)):
+        anon.reset()
+        rng = np.random.default_rng(k)
+        x1, y1, x2, y2 = geometry.to_int(b)
+        prev_in = prev_out = None
+        for _ in range(n_frames):
+            noisy = np.clip(f + rng.normal(0, noise, f.shape), 0, 255).astype(np.uint8)
+            out = anon(noisy)
+            cur_in, cur_out = noisy[y1:y2, x1:x2].astype(np.float32), out[y1:y2, x1:x2].astype(np.float32)
+            if prev_in is not None:
+                den += np.abs(cur_in - prev_in).mean()
+                num += np.abs(cur_out - prev_out).mean()
+            prev_in, prev_out = cur_in, cur_out
+    return num / max(den, 1e-9)
 
 
 def _hog(rec, frame, box):
