@@ -36,7 +36,7 @@ from faceanon import synthesis
 from faceanon.datagen import parts
 from faceanon.datagen.synth import Labeller
 from faceanon.training.data import PartsDataset as PartDataset
-from faceanon.types import N_PARTS, PART_LABELS
+from faceanon.types import N_PARTS, PART_LABELS, colorize
 
 REAL = ("obama.jpg", "obama2.jpg", "obama3.jpg", "biden.jpg")
 GROUP_SDIST = ("insightface", "0.7.3", "f191f719612ebb37018f41936814500544cd0f86e6fcd676c023f354c668ddf7")
@@ -380,10 +380,10 @@ def main() -> int:
         cm += confusion(pred[0], gt)
         cm_f += confusion(majority3(pred[0]), gt)
         if i < args.n_grid:
-            row = [img, parts.colorize(gt), parts.colorize(pred[0]), face[0]]
+            row = [img, colorize(gt), colorize(pred[0]), face[0]]
             if synth_used.donors is not None:
                 face_d, map_d = synth_used(img[None], [i])
-                row += [parts.colorize(map_d[0]), face_d[0]]
+                row += [colorize(map_d[0]), face_d[0]]
             rows.append(np.concatenate(row, 1))
     res["heldout"] = {"n": n, **iou_table(cm), "mIoU_majority3": iou_table(cm_f)["mIoU"]}
     if args.samples and rows:
@@ -428,7 +428,7 @@ def main() -> int:
         result_own = anon_own.process(frame)
         own_crop = cv2.resize(compositing.cut(result_own.frame, region), (s, s), interpolation=cv2.INTER_AREA)
         if not name.startswith(GROUP_PREFIX):
-            rows.append(np.concatenate([small, parts.colorize(gt), parts.colorize(pred[0]), face[0], own_crop,
+            rows.append(np.concatenate([small, colorize(gt), colorize(pred[0]), face[0], own_crop,
                                         out_crop], 1))
         rec = {"image": name, "found": True, "box": [round(float(v), 1) for v in box],
                "facemesh_score_orig": mesh_score}

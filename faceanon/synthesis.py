@@ -12,31 +12,18 @@ from pathlib import Path
 import numpy as np
 
 from faceanon import weights
-from faceanon.errors import DeviceError, OutputError, WeightsError
-from faceanon.types import N_PARTS, PART_LABELS
+from faceanon.device import resolve_device  # noqa: F401 (pipeline calls synthesis.resolve_device)
+from faceanon.errors import OutputError, WeightsError
+from faceanon.types import N_PARTS, PART_LABELS, SKIN
 
 G_FILE = "G.pt"
 G_S_FILE = "G_s.pt"
 DONORS_FILE = "donor_parts.npz"
 PARTS_MODES = ("donor", "own")
 
-SKIN = PART_LABELS.index("skin")
 # The face proper (its outline is kept from G's map) and the parts inside it that carry identity.
 INNER = tuple(PART_LABELS.index(n) for n in ("nose", "eyes", "eyebrows", "mouth", "lip", "eyeglass"))
 FACE = (SKIN, *INNER)
-
-
-def resolve_device(device: str = "auto") -> str:
-    """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA -> DeviceError."""
-    import torch
-
-    if device == "auto":
-        return "cuda" if torch.cuda.is_available() else "cpu"
-    if device.startswith("cuda") and not torch.cuda.is_available():
-        raise DeviceError("--device cuda was asked for but no CUDA device is available (use --device cpu)")
-    if device != "cpu" and not device.startswith("cuda"):
-        raise DeviceError(f"unknown device '{device}' (use auto, cpu or cuda)")
-    return device
 
 
 def generators_installed(directory: Path | None = None) -> bool:

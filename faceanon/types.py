@@ -121,3 +121,13 @@ PART_LABELS: tuple[str, ...] = (
     "eyeglass",  # 10
 )
 N_PARTS = len(PART_LABELS)
+SKIN = PART_LABELS.index("skin")
+
+PALETTE = np.array([[0, 0, 0], [204, 153, 119], [255, 85, 0], [0, 0, 255], [120, 60, 0], [255, 255, 0],
+                    [150, 0, 150], [255, 0, 85], [60, 180, 60], [255, 170, 170], [0, 255, 255]], np.uint8)
+"""RGB colour per PART_LABELS entry, for pictures of part maps (sample grids, benchmarks)."""
+
+
+def colorize(labels: np.ndarray) -> np.ndarray:
+    """(..., H, W) int labels -> (..., H, W, 3) uint8 RGB picture."""
+    return PALETTE[np.clip(labels, 0, N_PARTS - 1)]

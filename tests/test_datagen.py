@@ -16,7 +16,7 @@ from faceanon.datagen.dataset import PartDatasetWriter
 from faceanon.errors import InputError, WeightsError
 from faceanon.training import augment
 from faceanon.training.data import PartsDataset as PartDataset
-from faceanon.types import PART_LABELS
+from faceanon.types import PART_LABELS, colorize
 
 L = {n: i for i, n in enumerate(PART_LABELS)}
 
@@ -123,7 +123,7 @@ def test_part_map_checks_shapes():
 
 
 def test_colorize_shape():
-    assert parts.colorize(np.array([[0, 10]], np.uint8)).shape == (1, 2, 3)
+    assert colorize(np.array([[0, 10]], np.uint8)).shape == (1, 2, 3)
 
 
 # ---------------------------------------------------------------- on-disk format

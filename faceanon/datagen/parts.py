@@ -154,13 +154,3 @@ def downsample_labels(labels: np.ndarray, factor: int) -> np.ndarray:
     onehot = np.eye(N_PARTS, dtype=np.float32)[labels[: h * factor, : w * factor]]
     votes = cv2.resize(onehot, (w, h), interpolation=cv2.INTER_AREA)  # area mean of each class
     return np.argmax(votes.reshape(h, w, N_PARTS), axis=-1).astype(np.uint8)
-
-
-PALETTE = np.array([[0, 0, 0], [204, 153, 119], [255, 85, 0], [0, 0, 255], [120, 60, 0], [255, 255, 0],
-                    [150, 0, 150], [255, 0, 85], [60, 180, 60], [255, 170, 170], [0, 255, 255]], np.uint8)
-"""RGB colour per label for pictures of part maps."""
-
-
-def colorize(labels: np.ndarray) -> np.ndarray:
-    """(H, W) labels -> (H, W, 3) uint8 RGB picture."""
-    return PALETTE[np.clip(labels, 0, N_PARTS - 1)]

@@ -24,7 +24,8 @@ import numpy as np
 import torch
 
 from faceanon import weights
-from faceanon.errors import ConfigError, DeviceError, InputError, OutputError, WeightsError
+from faceanon.device import resolve_device
+from faceanon.errors import ConfigError, InputError, OutputError, WeightsError
 from faceanon.models import build, remove_spectral_norm
 from faceanon.training import losses as L
 from faceanon.training.config import TrainConfig
@@ -32,25 +33,9 @@ from faceanon.training.data import PairSampler, PartsDataset, _to_tensors
 from faceanon.training.steps import NET_NAMES, ImagePool, Networks, algorithm1_step, make_optimizers
 from faceanon.training.vgg import LICENCE as VGG_LICENCE
 from faceanon.training.vgg import load_vgg16, tiny_vgg
-from faceanon.types import N_PARTS, PART_LABELS
+from faceanon.types import N_PARTS, PART_LABELS, colorize
 
 STATE_FORMAT = "faceanon.trainstate/1"
-PALETTE = np.array([[0, 0, 0], [230, 180, 150], [255, 90, 0], [0, 60, 255], [110, 55, 10], [255, 230, 0],
-                    [140, 0, 140], [230, 0, 80], [70, 170, 70], [255, 170, 200], [0, 230, 230]], np.uint8)
-"""RGB colour per PART_LABELS entry for the sample grids."""
-
-
-def resolve_device(device: str) -> str:
-    """"auto" → cuda when available else cpu; an unavailable or unknown device → DeviceError."""
-    if device == "auto":
-        return "cuda" if torch.cuda.is_available() else "cpu"
-    if device.startswith("cuda"):
-        if not torch.cuda.is_available():
-            raise DeviceError("--device cuda was asked for but no CUDA device is available (use --device cpu)")
-        return device
-    if device != "cpu":
-        raise DeviceError(f"unknown device {device!r} (auto, cpu or cuda)")
-    return device
 
 
 def hardware(device: str) -> str:
@@ -58,11 +43,6 @@ def hardware(device: str) -> str:
         return f"{torch.cuda.get_device_name(torch.device(device))}, torch {torch.__version__}"
     cpu = platform.processor() or platform.machine()
     return f"CPU {cpu} x{torch.get_num_threads()} threads, torch {torch.__version__}"
-
-
-def colorize(labels: np.ndarray) -> np.ndarray:
-    """(..., H, W) int labels → (..., H, W, 3) uint8 RGB."""
-    return PALETTE[np.clip(labels, 0, N_PARTS - 1)]
 
 
 def _to_uint8(x: torch.Tensor) -> np.ndarray:
