@@ -57,9 +57,9 @@ class CompositeConfig:
     feather: edge feathering as a fraction of the region size.
     input_size: S, the generator's square input size (synth mode).
     color_match: match the synthesized face's colour statistics to the original skin.
-    min_synth_px: in synth mode, faces shorter than this are blurred instead. Fail closed: below
-        it the shipped G^s keeps too much of a face's identity (weights/README.md, "identity by
-        face height"); ``load_anonymizer`` picks it by parts mode (pipeline.MIN_SYNTH_*).
+    min_synth_px: in synth mode, faces shorter than this are blurred instead (fail closed: below
+        it G^s keeps too much of a face's identity, weights/README.md). ``load_anonymizer`` always
+        sets it by parts mode (pipeline.MIN_SYNTH_DONOR / MIN_SYNTH_OWN); 64 is the own-parts floor.
     """
 
     mode: str = "blur"

@@ -255,8 +255,6 @@ def test_backoff_grows_exponentially_to_a_cap():
 def test_anonymized_frame_cannot_be_made_from_a_raw_frame():
     raw = astronaut(64)
     with pytest.raises(TypeError):
-        AnonymizedFrame(object(), pixels=raw, jpeg=b"")
-    with pytest.raises(TypeError):
         AnonymizedFrame.from_result(raw, seq=1, t_read=0, t_read_wall=0)
 
     class LookAlike:  # has every attribute of a FrameResult, but did not come out of Anonymizer
@@ -275,6 +273,21 @@ def test_anonymized_frame_cannot_be_made_from_a_raw_frame():
     assert not good.pixels.flags.writeable
     with pytest.raises(AttributeError):
         good.jpeg = b"raw"
+
+
+def test_only_the_worker_builds_anonymized_frames():
+    """AnonymizedFrame is a plain frozen dataclass: the promise rests on it being built only by
+    from_result (in frames.py) and from_result being called only by the worker."""
+    import faceanon
+
+    builders, callers = set(), set()
+    for path in Path(faceanon.__file__).parent.rglob("*.py"):
+        src = path.read_text()
+        if "AnonymizedFrame(" in src or "__new__" in src or (path.name == "frames.py" and src.count("cls(") != 1):
+            builders.add(path.name)
+        if ".from_result(" in src:
+            callers.add(path.name)
+    assert not builders and callers == {"worker.py"}
 
 
 def test_http_layer_has_no_access_to_raw_frames():

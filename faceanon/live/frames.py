@@ -1,27 +1,25 @@
 """The only frame type the live server can hold: :class:`AnonymizedFrame`, and its store.
 
-Privacy by construction: an :class:`AnonymizedFrame` can be made in exactly one way,
+Privacy by construction: an :class:`AnonymizedFrame` is a frozen dataclass built in one place,
 :meth:`AnonymizedFrame.from_result`, which takes a :class:`faceanon.pipeline.FrameResult` (what
-:meth:`faceanon.pipeline.Anonymizer.process` returns) and nothing else — not an array, not a
-FrameResult look-alike. The :class:`FrameStore` that the HTTP layer and the recorder read from
-accepts nothing but AnonymizedFrames, and the HTTP layer never sees the reader's raw frames (it
-is handed a store, not the reader). So no code path can serve or record a frame that did not come
-out of the anonymizer.
+:meth:`faceanon.pipeline.Anonymizer.process` returns) and nothing else -- not an array, not a
+FrameResult look-alike -- and only the worker calls it (a test checks that no other module
+builds one). The :class:`FrameStore` that the HTTP layer and the recorder read from accepts
+nothing but AnonymizedFrames, and the HTTP layer never sees the reader's raw frames (it is handed
+a store, not the reader). So no code path can serve or record a frame that did not come out of
+the anonymizer.
 """
 
 from __future__ import annotations
 
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
 
 from faceanon.types import check_frame
-
-# Module-private: only from_result() passes it, so AnonymizedFrame(...) from anywhere else fails.
-_MINT = object()
 
 
 @dataclass(frozen=True)
@@ -36,8 +34,9 @@ class Keypoint:
     response: float
 
 
+@dataclass(frozen=True, eq=False)
 class AnonymizedFrame:
-    """One anonymized frame, ready to serve.
+    """One anonymized frame, ready to serve. Build it only with :meth:`from_result`.
 
     ``pixels``: read-only (H, W, 3) uint8 RGB copy of ``FrameResult.frame``; ``jpeg``: the same
     frame JPEG-encoded (bytes); ``seq``: worker sequence number (1, 2, ...; strictly increasing);
@@ -47,31 +46,18 @@ class AnonymizedFrame:
     frame was anonymized and encoded; ``timings``: the pipeline's stage seconds.
     """
 
-    __slots__ = (
-        "seq",
-        "pixels",
-        "jpeg",
-        "faces",
-        "regions",
-        "held",
-        "t_read",
-        "t_read_wall",
-        "t_done",
-        "timings",
-        "_kp_lock",
-        "_keypoints",
-    )
-
-    def __init__(self, _mint: object, **fields: object) -> None:
-        if _mint is not _MINT:
-            raise TypeError("AnonymizedFrame is made only by AnonymizedFrame.from_result(FrameResult)")
-        for name, value in fields.items():
-            object.__setattr__(self, name, value)
-        object.__setattr__(self, "_kp_lock", threading.Lock())
-        object.__setattr__(self, "_keypoints", None)
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError("AnonymizedFrame is immutable")
+    seq: int
+    pixels: np.ndarray
+    jpeg: bytes
+    faces: int
+    regions: np.ndarray
+    held: int
+    t_read: float
+    t_read_wall: float
+    t_done: float
+    timings: dict
+    _kp_lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    _keypoints: dict = field(default_factory=dict, repr=False)  # n_features -> list[Keypoint]
 
     @classmethod
     def from_result(
@@ -100,19 +86,8 @@ class AnonymizedFrame:
             raise ValueError("JPEG encoding of the anonymized frame failed")
         regions = np.asarray(result.regions, np.float32).reshape(-1, 4).copy()
         regions.setflags(write=False)
-        return cls(
-            _MINT,
-            seq=int(seq),
-            pixels=pixels,
-            jpeg=buf.tobytes(),
-            faces=len(result.faces),
-            regions=regions,
-            held=int(result.held),
-            t_read=float(t_read),
-            t_read_wall=float(t_read_wall),
-            t_done=time.monotonic(),
-            timings=dict(result.timings),
-        )
+        return cls(int(seq), pixels, buf.tobytes(), len(result.faces), regions, int(result.held), float(t_read),
+                   float(t_read_wall), time.monotonic(), dict(result.timings))
 
     @property
     def width(self) -> int:
@@ -126,12 +101,11 @@ class AnonymizedFrame:
         """ORB keypoints (``cv2.ORB_create``) of THIS anonymized frame, computed once and cached
         (the ground-station's SLAM view: anonymization should leave them where they were)."""
         with self._kp_lock:
-            if self._keypoints is None:
+            if n_features not in self._keypoints:
                 gray = cv2.cvtColor(self.pixels, cv2.COLOR_RGB2GRAY)
                 kps = cv2.ORB_create(nfeatures=int(n_features)).detect(gray, None)
-                found = [Keypoint(k.pt[0], k.pt[1], k.size, k.angle, k.response) for k in kps]
-                object.__setattr__(self, "_keypoints", found)
-            return self._keypoints
+                self._keypoints[n_features] = [Keypoint(k.pt[0], k.pt[1], k.size, k.angle, k.response) for k in kps]
+            return self._keypoints[n_features]
 
 
 class FrameStore:
