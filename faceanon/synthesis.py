@@ -241,7 +241,7 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
     paper) or "auto" (donor when the donor file is installed)."""
-    from faceanon.models import load_generator
+    from faceanon.weights import load_generator
 
     if not generators_installed(directory):
         raise WeightsError(

@@ -19,7 +19,7 @@ import os
 from pathlib import Path
 from typing import Any
 
-from faceanon.errors import WeightsError
+from faceanon.errors import ConfigError, WeightsError
 
 CHECKPOINT_FORMAT = "faceanon.checkpoint/1"
 MANIFEST = "manifest.json"
@@ -146,3 +146,25 @@ def load_checkpoint(path: Path, expected_sha256: str | None = None) -> dict[str,
 def load_named(name: str, directory: Path | None = None) -> dict[str, Any]:
     """Load the manifest entry ``name`` as a checkpoint, sha256-verified."""
     return load_checkpoint(resolve(name, directory))
+
+
+def load_generator(blob: dict[str, Any]):
+    """Rebuild a network from a checkpoint dict (:func:`load_checkpoint`): build ``blob["arch"]``
+    with ``blob["arch_args"]`` (``faceanon.models.build``), load the state dict (fp16 entries cast
+    to float32), return it in eval mode on the CPU. Raises WeightsError when the state dict does
+    not fit."""
+    import torch
+
+    from faceanon.models import build
+
+    try:
+        net = build(blob["arch"], **blob["arch_args"])
+    except (ConfigError, KeyError) as e:
+        raise WeightsError(f"checkpoint describes no buildable network: {e}") from None
+    state = {k: (v.float() if torch.is_floating_point(v) else v) for k, v in blob["state_dict"].items()}
+    try:
+        net.load_state_dict(state, strict=True)
+    except RuntimeError as e:
+        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise WeightsError(f"checkpoint state does not fit arch {blob['arch']}: {first}") from None
+    return net.float().eval()

@@ -9,8 +9,9 @@ from torch import nn
 from torch.nn.utils import parametrize
 
 from faceanon.errors import ConfigError, WeightsError
-from faceanon.models import ARCHS, build, load_generator, remove_spectral_norm
+from faceanon.models import ARCHS, build, remove_spectral_norm
 from faceanon.types import N_PARTS
+from faceanon.weights import load_generator
 
 
 @pytest.fixture(autouse=True)

@@ -378,7 +378,7 @@ def test_resume_continues_identically(dataset_dir, tmp_path):
 
 def test_export_writes_self_describing_generators(dataset_dir, tmp_path):
     from faceanon import weights
-    from faceanon.models import load_generator
+    from faceanon.weights import load_generator
 
     trainer = train(tiny_config(steps=1), PartsDataset(dataset_dir), tmp_path / "run", device="cpu",
                     command="faceanon train --data X")

@@ -1,7 +1,7 @@
 """The paper's networks (nn.Module only: no file I/O, no devices, no config objects).
 
 ``build(arch, **arch_args)`` builds one from the explicit :data:`ARCHS` table; a checkpoint records
-``arch`` and ``arch_args`` so :func:`load_generator` can rebuild it. Contracts (S in {64, 128, 256};
+``arch`` and ``arch_args`` so ``faceanon.weights.load_generator`` can rebuild it. Contracts (S in {64, 128, 256};
 labels = ``faceanon.types.PART_LABELS``, L = 11):
 
 * G  ``resnet_generator`` (in 3, out L, out_activation "none"): photo (N, 3, S, S) in [-1, 1] →
@@ -17,10 +17,9 @@ from __future__ import annotations
 
 from typing import Any
 
-import torch
 from torch import nn
 
-from faceanon.errors import ConfigError, WeightsError
+from faceanon.errors import ConfigError
 from faceanon.models.cyclegan import PatchGAN, ResnetGenerator
 from faceanon.models.spade import MultiscaleDiscriminator, SPADEGenerator, remove_spectral_norm
 from faceanon.models.vgg import VGG16Features
@@ -33,7 +32,7 @@ ARCHS: dict[str, type[nn.Module]] = {
     "vgg16_features": VGG16Features,
 }
 
-__all__ = ["ARCHS", "build", "load_generator", "remove_spectral_norm", "ResnetGenerator", "PatchGAN",
+__all__ = ["ARCHS", "build", "remove_spectral_norm", "ResnetGenerator", "PatchGAN",
            "SPADEGenerator", "MultiscaleDiscriminator", "VGG16Features"]
 
 
@@ -47,20 +46,3 @@ def build(arch: str, **arch_args: Any) -> nn.Module:
         return cls(**arch_args)
     except (TypeError, ValueError) as e:
         raise ConfigError(f"cannot build {arch} with {arch_args}: {e}") from None
-
-
-def load_generator(blob: dict[str, Any]) -> nn.Module:
-    """Rebuild a network from a checkpoint dict (``faceanon.weights.load_checkpoint``): build
-    ``blob["arch"]`` with ``blob["arch_args"]``, load the state dict (fp16 entries cast to float32),
-    return it in eval mode on the CPU. Raises WeightsError when the state dict does not fit."""
-    try:
-        net = build(blob["arch"], **blob["arch_args"])
-    except (ConfigError, KeyError) as e:
-        raise WeightsError(f"checkpoint describes no buildable network: {e}") from None
-    state = {k: (v.float() if torch.is_floating_point(v) else v) for k, v in blob["state_dict"].items()}
-    try:
-        net.load_state_dict(state, strict=True)
-    except RuntimeError as e:
-        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-        raise WeightsError(f"checkpoint state does not fit arch {blob['arch']}: {first}") from None
-    return net.float().eval()
