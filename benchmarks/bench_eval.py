@@ -27,7 +27,7 @@ import cv2
 import numpy as np
 import skimage.data
 
-from faceanon.evaluation import evaluate as E
+from faceanon import evaluation as E
 from faceanon.evaluation import identity, perception, synthetic
 
 

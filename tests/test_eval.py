@@ -17,10 +17,10 @@ import pytest
 import skimage.data
 from click.testing import CliRunner
 
+from faceanon import evaluation as E
 from faceanon.cli import main
 from faceanon.errors import InputError
-from faceanon.evaluation import evaluate as E
-from faceanon.evaluation import identity, perception, plots, synthetic
+from faceanon.evaluation import frame_measure, identity, perception, plots, synthetic
 from faceanon.types import Detections
 
 DATA = Path(__file__).parent / "data" / "eval"
@@ -185,14 +185,14 @@ def test_merge_faces_prefers_hog_box_and_drops_weak_hog_only_faces():
     found = {"pipeline": Detections([[100, 100, 200, 220]], [0.9]),
              "dlib_hog": Detections([[115, 130, 185, 200], [300, 300, 340, 340], [400, 10, 460, 70]],
                                     [sig(1.2), sig(0.1), sig(0.8)])}
-    faces, dropped = E.merge_faces(found, hog_alone_min_margin=0.3)
+    faces, dropped = frame_measure.merge_faces(found, hog_alone_min_margin=0.3)
     assert dropped == 1 and len(faces) == 2
     assert sorted(faces[0].found_by) == ["dlib_hog", "pipeline"]
     np.testing.assert_array_equal(faces[0].box, [115, 130, 185, 200])  # the recognizer gets HOG's box
     np.testing.assert_array_equal(faces[0].extent, [100, 100, 200, 220])
     assert faces[1].found_by == ["dlib_hog"]
-    only_pipeline, _ = E.merge_faces({"pipeline": found["pipeline"]})
-    np.testing.assert_allclose(only_pipeline[0].box, E.to_dlib_box(found["pipeline"].boxes[0]))
+    only_pipeline, _ = frame_measure.merge_faces({"pipeline": found["pipeline"]})
+    np.testing.assert_allclose(only_pipeline[0].box, frame_measure.to_dlib_box(found["pipeline"].boxes[0]))
 
 
 # ---------------------------------------------------------------------------- input matching

@@ -162,7 +162,7 @@ def eval_cmd(paths, run_input, report_dir, output, overwrite, mode, device, thre
     Identity: dlib ResNet descriptors, Euclidean distance (same person < 0.6); with one folder per
     person, the same-person / different-people criterion of the paper's Table 1 too.
     """
-    from faceanon.evaluation import evaluate as E
+    from faceanon import evaluation as E
     from faceanon.evaluation import identity, report
 
     if run_input and len(paths) != 1:
@@ -231,8 +231,8 @@ def eval_cmd(paths, run_input, report_dir, output, overwrite, mode, device, thre
 
 def _run(pairs, input_path, output, overwrite, options, recognizer, report_path, bars, *, mode, device,
          threshold, mask_scale, seed):
+    from faceanon import evaluation as E
     from faceanon import media
-    from faceanon.evaluation import evaluate as E
     from faceanon.pipeline import load_anonymizer
 
     many = media.classify(input_path) == "dir"

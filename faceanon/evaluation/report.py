@@ -1,4 +1,5 @@
-"""Writing an evaluation report: ``report.json`` (everything, machine-readable) and ``report.md``
+"""The evaluation report: :func:`build_report` (the JSON-ready dict from finished evaluators) and
+:func:`write_report`: ``report.json`` (everything, machine-readable) and ``report.md``
 (for people: the paper's Table 1 in form, leaks with crops, perception, speed, per-file plots).
 
 The PNGs the Markdown links to live beside it: ``crops/`` and ``leaks/`` (written while
@@ -8,13 +9,16 @@ evaluating) and ``plots/`` (written here).
 from __future__ import annotations
 
 import json
+from dataclasses import asdict
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from faceanon.errors import OutputError
-from faceanon.evaluation import plots
+from faceanon.evaluation import identity, plots
+from faceanon.evaluation.frame_measure import DEFINITIONS
+from faceanon.evaluation.pairing import slug
 
 
 def _f(v, digits: int = 3, pct: bool = False) -> str:
@@ -27,10 +31,137 @@ def _f(v, digits: int = 3, pct: bool = False) -> str:
     return f"{v:.{digits}f}"
 
 
-def _save(path: Path, rgb: np.ndarray) -> None:
+def save_png(path: Path, rgb: np.ndarray) -> None:
+    """Write an RGB image as PNG, creating its folder; OutputError when it cannot be written."""
     path.parent.mkdir(parents=True, exist_ok=True)
     if not cv2.imwrite(str(path), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)):
         raise OutputError(f"cannot write {path}")
+
+
+def build_report(evaluators: list, options, *, meta: dict | None = None,
+                 criterion_per_item: int = 5) -> dict:
+    """The whole report (JSON-ready dict) from finished evaluators.
+
+    ``identity`` is the paper's Table 1 in form: ``criterion`` (mean distance same person /
+    different people, from the data when the inputs are one folder per person: up to
+    ``criterion_per_item`` evenly spaced largest-face embeddings per file), ``original_vs_anonymized``
+    over every original face, per identity group, and the re-identification rate.
+    """
+    items = [ev.summary() for ev in evaluators]
+    measured = any(ev.rec is not None for ev in evaluators)
+    dists = [d for ev in evaluators for d in ev.distances]
+    labels, embs = [], []
+    for ev in evaluators:
+        e = ev.label_embeddings
+        if ev.pair.label is None or not e:
+            continue
+        idx = np.unique(np.linspace(0, len(e) - 1, min(criterion_per_item, len(e))).round().astype(int))
+        for i in idx:
+            labels.append(ev.pair.label)
+            embs.append(e[i])
+    if len(embs) >= 2:
+        crit = identity.criterion(np.asarray(embs), labels)
+        crit["identities"] = sorted(set(labels))
+        crit["faces"] = len(embs)
+    else:
+        crit = {"same_person": identity.summarize([]), "different_people": identity.summarize([]),
+                "identities": None, "faces": len(embs),
+                "note": "identities unknown: put the originals in one folder per person"}
+    groups: dict[str, list[float]] = {}
+    for ev in evaluators:
+        groups.setdefault(ev.pair.label or "(all)", []).extend(ev.distances)
+    ident = {
+        "measured": measured,
+        "criterion": crit,
+        "original_vs_anonymized": identity.summarize(dists),
+        "per_group": {g: identity.summarize(v) for g, v in sorted(groups.items())},
+        "reid_rate": identity.reid_rate(dists, options.reid_threshold),
+        "reid_threshold": options.reid_threshold,
+    }
+    leaks = [asdict(lk) for ev in evaluators for lk in ev.leaks]
+    orb: dict = {}
+    for it in items:
+        for region, r in it["orb"].items():
+            acc = orb.setdefault(region, {"keypoints_original": 0, "keypoints_anonymized": 0, "matched": 0})
+            for key in acc:
+                acc[key] += r[key]
+    for acc in orb.values():
+        n = acc["keypoints_original"]
+        acc["matched_fraction"] = acc["matched"] / n if n else None
+    bgs = [it["background"] for it in items if it["background"]]
+    background = None
+    if bgs:
+        pix = sum(b["pixels"] for b in bgs)
+        verdicts = {b["verdict"] for b in bgs}
+        background = {
+            "pixels": pix,
+            "changed_fraction": sum(b["changed_fraction"] * b["pixels"] for b in bgs) / pix,
+            "beyond_noise_fraction": sum(b["beyond_noise_fraction"] * b["pixels"] for b in bgs) / pix,
+            "max_abs_diff": max(b["max_abs_diff"] for b in bgs),
+            "verdict": "changed" if "changed" in verdicts else
+                       ("within codec noise" if "within codec noise" in verdicts else "identical"),
+            "items_changed": [it["name"] for it in items
+                              if it["background"] and it["background"]["verdict"] == "changed"],
+        }
+    vos = [it["vo"] for it in items if it["vo"] and it["vo"]["compared"]]
+    vo = None
+    if vos:
+        def mean_of(key, stat):
+            v = [x[key][stat] for x in vos if x[key][stat] is not None]
+            return float(np.mean(v)) if v else None
+
+        vo = {"videos": len(vos), "steps_compared": sum(x["compared"] for x in vos),
+              "rotation_error_deg_mean": mean_of("rotation_error_deg", "mean"),
+              "rotation_error_deg_max": max((x["rotation_error_deg"]["max"] or 0.0) for x in vos),
+              "translation_error_deg_mean": mean_of("translation_error_deg", "mean"),
+              "translation_error_deg_median": mean_of("translation_error_deg", "median"),
+              "steps_degenerate": sum(x.get("degenerate", 0) for x in vos),
+              "lost_original": sum(x["lost_original"] for x in vos),
+              "lost_anonymized": sum(x["lost_anonymized"] for x in vos)}
+    speeds = [it["speed"] for it in items if it.get("speed")]
+    speed = None
+    if speeds:
+        stage: dict[str, float] = {}
+        for s in speeds:
+            for k, v in s["stage_seconds"].items():
+                stage[k] = stage.get(k, 0.0) + v
+        speed = speed_summary(sum(s["frames"] for s in speeds), sum(s["seconds"] for s in speeds),
+                              sum(s["regions"] for s in speeds), stage)
+    return {
+        "format": "faceanon.eval/1",
+        **(meta or {}),
+        "options": asdict(options),
+        "definitions": DEFINITIONS,
+        "summary": {
+            "items": len(items),
+            "frames": sum(it["frames"] for it in items),
+            "frames_evaluated": sum(it["frames_evaluated"] for it in items),
+            "faces": sum(it["faces"] for it in items),
+            "leaks": len(leaks) if measured else None,
+            "reid_rate": ident["reid_rate"],
+            "mean_distance": ident["original_vs_anonymized"]["mean"],
+            "orb_outside_matched": (orb.get("outside") or {}).get("matched_fraction"),
+            "orb_inside_matched": (orb.get("inside") or {}).get("matched_fraction"),
+            "orb_outside_far_matched": (orb.get("outside_far") or {}).get("matched_fraction"),
+            "background": None if background is None else background["verdict"],
+        },
+        "identity": ident,
+        "leaks": leaks,
+        "orb": orb,
+        "background": background,
+        "vo": vo,
+        "speed": speed,
+        "items": items,
+    }
+
+
+def speed_summary(frames: int, seconds: float, regions: int, stage_seconds: dict[str, float]) -> dict:
+    """fps, ms per frame (total and per stage) and ms per face of the replace stage."""
+    n = max(frames, 1)
+    return {"frames": frames, "seconds": seconds, "fps": frames / seconds if seconds > 0 else None,
+            "ms_per_frame": {"total": 1000.0 * seconds / n, **{k: 1000.0 * v / n for k, v in stage_seconds.items()}},
+            "regions": regions,
+            "replace_ms_per_face": 1000.0 * stage_seconds.get("replace", 0.0) / regions if regions else None}
 
 
 def item_plots(item: dict, out_dir: Path, slug: str) -> dict[str, str]:
@@ -54,7 +185,7 @@ def item_plots(item: dict, out_dir: Path, slug: str) -> dict[str, str]:
     img = plots.line_plot([(a, np.asarray(b, np.float64)) for a, b in series], x=x,
                           title=f"{item['name']}: faces per frame", ylabel="count")
     rel = f"plots/{slug}_faces.png"
-    _save(out_dir / rel, img)
+    save_png(out_dir / rel, img)
     out["faces"] = rel
     orb = [("ORB matched inside faces", [np.nan if f["orb"]["inside"] is None else f["orb"]["inside"]
                                          for f in frames]),
@@ -62,7 +193,7 @@ def item_plots(item: dict, out_dir: Path, slug: str) -> dict[str, str]:
     img = plots.line_plot([(a, np.asarray(b, np.float64)) for a, b in orb], x=x, step=False,
                           title=f"{item['name']}: share of original ORB keypoints matched", ylabel="share")
     rel = f"plots/{slug}_orb.png"
-    _save(out_dir / rel, img)
+    save_png(out_dir / rel, img)
     out["orb"] = rel
     vo = item.get("vo")
     if vo and vo.get("positions_original"):
@@ -70,7 +201,7 @@ def item_plots(item: dict, out_dir: Path, slug: str) -> dict[str, str]:
                                      ("anonymized", np.asarray(vo["positions_anonymized"]))],
                                     title="monocular VO, top view (unit steps)")
         rel = f"plots/{slug}_vo.png"
-        _save(out_dir / rel, img)
+        save_png(out_dir / rel, img)
         out["vo"] = rel
     return out
 
@@ -218,14 +349,12 @@ def _jsonable(o):
 
 def write_report(report: dict, out_dir: Path) -> tuple[Path, Path]:
     """Write ``report.json`` and ``report.md`` (+ plots) into ``out_dir``; returns both paths."""
-    from faceanon.evaluation.evaluate import _slug
-
     out_dir = Path(out_dir)
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise OutputError(f"cannot create report folder {out_dir}: {e.strerror}") from None
-    plot_paths = {it["name"]: item_plots(it, out_dir, _slug(it["name"])) for it in report["items"]}
+    plot_paths = {it["name"]: item_plots(it, out_dir, slug(it["name"])) for it in report["items"]}
     jpath, mpath = out_dir / "report.json", out_dir / "report.md"
     try:
         jpath.write_text(json.dumps(_jsonable(report), indent=1) + "\n")
