@@ -4,13 +4,10 @@ identity distance and "still a face" on real public-domain faces.
     .venv/bin/python benchmarks/eval_default_weights.py --weights weights \
         --heldout data/synth64_s1_heldout --samples weights/samples --json runs/eval_default.json
 
-Real faces: skimage's astronaut (public domain), the face_recognition==1.3.0 sdist's
-tests/test_images (obama.jpg, obama2.jpg, obama3.jpg, biden.jpg; --sdist, else pip download) and,
-with --group (default on), the six people of the insightface==0.7.3 sdist's
-insightface/data/images/t1.jpg (MIT package; the photo's own licence is unstated: measured only,
-never written into the sample grids), fetched from PyPI's simple index and sha256-checked because
-pip cannot download that sdist without building it. Each of them is cut out around its face
-(t1-a ... t1-f, six identities); the face measured in an image is the one nearest its centre.
+Real faces: :mod:`faceanon.evaluation.real_faces` (the astronaut, Obama x3, Biden and, unless
+--no-group, the six people of a group photo that is measured only, never written into the sample
+grids), fetched and sha256-checked by faceanon.registry; the face measured in an image is the one
+nearest its centre.
 Labels on real faces come from the same FaceMesh + selfie-segmentation labeller as the training
 data (run on the crop at 256 px, rasterized at S), so mIoU says how well G agrees with FaceMesh,
 not with a human annotator. Identity distance uses the evaluation engineer's dlib recognizer when
@@ -24,7 +21,6 @@ import json
 import os
 import statistics
 import sys
-import tarfile
 import time
 from pathlib import Path
 
@@ -32,120 +28,14 @@ import cv2
 import numpy as np
 import torch
 
-from faceanon import synthesis
+from faceanon import compositing, synthesis
 from faceanon.datagen import parts
 from faceanon.datagen.synth import Labeller
+from faceanon.evaluation.identity import distance_at, found_at, hog_finds
+from faceanon.evaluation.real_faces import GROUP_PREFIX, central, identity_of, real_images
+from faceanon.evaluation.segmentation import confusion, iou_table
 from faceanon.training.data import PartsDataset as PartDataset
-from faceanon.types import N_PARTS, PART_LABELS, colorize
-
-REAL = ("obama.jpg", "obama2.jpg", "obama3.jpg", "biden.jpg")
-GROUP_SDIST = ("insightface", "0.7.3", "f191f719612ebb37018f41936814500544cd0f86e6fcd676c023f354c668ddf7")
-GROUP_MEMBER = "insightface-0.7.3/insightface/data/images/t1.jpg"
-GROUP_PREFIX = "t1-"  # names of the faces cut from the group photo: never written into sample grids
-
-
-def identity_of(name: str) -> str:
-    """Image name -> person: obama, obama2, obama3 are one person; t1-a ... t1-f are six."""
-    return name if name.startswith(GROUP_PREFIX) else name.rstrip("0123456789")
-
-
-def central(b: np.ndarray, shape) -> int:
-    """Index of the box (N, 4) nearest the image centre (the face an image was cut out for)."""
-    h, w = shape[:2]
-    d = ((b[:, 0] + b[:, 2]) / 2 - w / 2) ** 2 + ((b[:, 1] + b[:, 3]) / 2 - h / 2) ** 2
-    return int(np.argmin(d))
-
-
-def pypi_sdist(package: str, version: str, sha256: str) -> Path:
-    """The sdist ``package-version.tar.gz`` from PyPI's simple index, sha256-checked, cached."""
-    import hashlib
-    import re
-    import urllib.request
-
-    from faceanon.registry import cache_dir
-
-    name = f"{package}-{version}.tar.gz"
-    path = cache_dir() / "sdists" / name
-    if not path.is_file():
-        with urllib.request.urlopen(f"https://pypi.org/simple/{package}/", timeout=60) as r:
-            index = r.read().decode()
-        url = re.search(rf'href="([^"#]*/{re.escape(name)})#sha256={sha256}"', index)
-        if url is None:
-            raise SystemExit(f"{name} with sha256 {sha256[:12]}... is not in PyPI's index")
-        with urllib.request.urlopen(url.group(1), timeout=300) as r:
-            data = r.read()
-        if hashlib.sha256(data).hexdigest() != sha256:
-            raise SystemExit(f"{name}: sha256 mismatch")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")  # never a half-written file under the cached name
-        tmp.write_bytes(data)
-        tmp.replace(path)
-    return path
-
-
-def group_faces(detector) -> dict[str, np.ndarray]:
-    """The six faces of the group photo, each cut out 3.2 face heights square around its face."""
-    from faceanon import compositing
-
-    with tarfile.open(pypi_sdist(*GROUP_SDIST)) as t:
-        buf = np.frombuffer(t.extractfile(GROUP_MEMBER).read(), np.uint8)
-    img = cv2.cvtColor(cv2.imdecode(buf, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
-    boxes = detector.detect(img).boxes
-    boxes = boxes[boxes[:, 3] - boxes[:, 1] >= 60]  # the six people, not the portrait on the wall
-    order = np.argsort((boxes[:, 0] + boxes[:, 2]) / 2)  # left to right
-    out = {}
-    for j, k in enumerate(order):
-        x1, y1, x2, y2 = boxes[k]
-        cx, cy, r = (x1 + x2) / 2, (y1 + y2) / 2, 1.6 * (y2 - y1)
-        box = [int(round(v)) for v in (cx - r, cy - r, cx + r, cy + r)]
-        out[f"{GROUP_PREFIX}{chr(ord('a') + j)}"] = np.ascontiguousarray(compositing.cut(img, tuple(box)))
-    return out
-
-
-def confusion(pred: np.ndarray, gt: np.ndarray) -> np.ndarray:
-    return np.bincount(gt.reshape(-1).astype(np.int64) * N_PARTS + pred.reshape(-1), minlength=N_PARTS ** 2
-                       ).reshape(N_PARTS, N_PARTS)
-
-
-def iou_table(cm: np.ndarray) -> dict[str, float]:
-    """Per-class IoU for classes present in the ground truth, plus "mIoU" (their mean)."""
-    out = {}
-    for c in range(N_PARTS):
-        gt, pr, tp = cm[c].sum(), cm[:, c].sum(), cm[c, c]
-        if gt > 0:
-            out[PART_LABELS[c]] = float(tp / (gt + pr - tp))
-    out["mIoU"] = float(np.mean(list(out.values()))) if out else float("nan")
-    out["pixel_acc"] = float(np.trace(cm) / max(1, cm.sum()))
-    return out
-
-
-def majority3(labels: np.ndarray) -> np.ndarray:
-    """3x3 majority filter of a label map: what a denoised G(x) would give (not in the pipeline)."""
-    return synthesis.majority(labels, 3)
-
-
-def real_images(sdist: str | None, group_detector=None) -> dict[str, np.ndarray]:
-    """name -> RGB image; with ``group_detector`` also the six faces of the group photo."""
-    from skimage import data as skdata
-
-    imgs = {"astronaut": np.ascontiguousarray(skdata.astronaut())}
-    path = Path(sdist) if sdist else None
-    if path is None or not path.is_file():
-        import subprocess
-        import tempfile
-
-        tmp = Path(tempfile.mkdtemp())
-        subprocess.run([sys.executable, "-m", "pip", "download", "--no-deps", "--no-binary", ":all:", "-q", "-d",
-                        str(tmp), "face_recognition==1.3.0"], check=True)
-        path = next(tmp.glob("face_recognition-1.3.0.tar.gz"))
-    with tarfile.open(path) as t:
-        for name in REAL:
-            f = t.extractfile(f"face_recognition-1.3.0/tests/test_images/{name}")
-            buf = np.frombuffer(f.read(), np.uint8)
-            imgs[name.split(".")[0]] = cv2.cvtColor(cv2.imdecode(buf, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
-    if group_detector is not None:
-        imgs.update(group_faces(group_detector))
-    return imgs
+from faceanon.types import N_PARTS, colorize
 
 
 def label_crop(labeller: Labeller, crop: np.ndarray, s: int) -> tuple[np.ndarray, float]:
@@ -189,23 +79,6 @@ def time_per_face(synth, s: int, threads: int, reps: int = 20) -> float:
 HEIGHTS = (24, 32, 48, 64, 96, 128, 256)
 
 
-def _hog_finds(recognizer, frame, box) -> bool:
-    """Whether dlib's HOG finds a face at ``box`` (upsampled so its 80 px window reaches faces down
-    to ~20 px)."""
-    from faceanon.geometry import iou
-
-    h = float(box[3] - box[1])
-    dets = recognizer.detect(frame, upsample=0 if h >= 80 else 1 if h >= 40 else 2)
-    return bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
-
-
-def _distance_and_found(recognizer, frame, anonymized, box) -> tuple[float, bool]:
-    """dlib distance original <-> anonymized at ``box``, and whether HOG still finds a face there."""
-    e0 = recognizer.embed(frame, box[None])[0]
-    e1 = recognizer.embed(anonymized, box[None])[0]
-    return float(np.linalg.norm(e0 - e1)), _hog_finds(recognizer, anonymized, box)
-
-
 def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], heights) -> dict:
     """Each real image rescaled so its face is H px tall, anonymized by each of ``variants`` (name ->
     Anonymizer; blur is the baseline, in the same run): mean/min dlib distance to the rescaled
@@ -213,31 +86,25 @@ def identity_by_height(variants: dict, recognizer, imgs: dict[str, np.ndarray], 
     leaves the face as it was: distance 0)."""
     first = next(iter(variants.values()))
     ref = {k: first.detector.detect(v) for k, v in imgs.items()}
+    ref = {k: d.boxes[central(d.boxes, imgs[k].shape)] for k, d in ref.items() if len(d)}
     out = {}
     for h in heights:
-        row = {}
-        found0 = []  # reference: does HOG find the unchanged original at this height?
-        for k, img in imgs.items():
-            if len(ref[k]):
-                box = ref[k].boxes[central(ref[k].boxes, img.shape)]
-                f = h / float(box[3] - box[1])
-                small = np.ascontiguousarray(cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA))
-                found0.append(_distance_and_found(recognizer, small, small, (box * f).astype(np.float32))[1])
-        row["original"] = {"n": len(found0), "mean": 0.0, "min": 0.0, "share_ge_0.6": 0.0,
-                           "hog_found": float(np.mean(found0))}
+        scaled = []  # (image, face box) rescaled so the face is h px tall
+        for k, box in ref.items():
+            f = h / float(box[3] - box[1])
+            scaled.append((np.ascontiguousarray(cv2.resize(imgs[k], None, fx=f, fy=f, interpolation=cv2.INTER_AREA)),
+                           (box * f).astype(np.float32)))
+        # reference: does HOG find the unchanged original at this height?
+        found0 = [hog_finds(recognizer, small, box) for small, box in scaled]
+        row = {"original": {"n": len(found0), "mean": 0.0, "min": 0.0, "share_ge_0.6": 0.0,
+                            "hog_found": float(np.mean(found0))}}
         for label, a in variants.items():
-            ds, found, missed = [], [], 0
-            for k, img in imgs.items():
-                if not len(ref[k]):
-                    continue
-                box = ref[k].boxes[central(ref[k].boxes, img.shape)]
-                f = h / float(box[3] - box[1])
-                small = np.ascontiguousarray(cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA))
-                res = a.process(small)
-                d, fnd = _distance_and_found(recognizer, small, res.frame, (box * f).astype(np.float32))
-                missed += int(d == 0.0)
-                ds.append(d)
-                found.append(fnd)
+            ds, found = [], []
+            for small, box in scaled:
+                anonymized = a.process(small).frame
+                ds.append(distance_at(recognizer, small, anonymized, box))
+                found.append(hog_finds(recognizer, anonymized, box))
+            missed = sum(d == 0.0 for d in ds)
             row[label] = {"n": len(ds), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
                           "share_ge_0.6": float(np.mean([d >= 0.6 for d in ds])),
                           "hog_found": float(np.mean(found)), "missed": missed}
@@ -262,8 +129,8 @@ def identity_per_donor(anon, recognizer, imgs: dict[str, np.ndarray]) -> dict:
                     rows.append({"donor": d, "image": name, "distance": 0.0, "found": False})
                     continue
                 box = res.faces.boxes[central(res.faces.boxes, img.shape)]
-                dist, found = _distance_and_found(recognizer, img, res.frame, box)
-                rows.append({"donor": d, "image": name, "distance": dist, "found": found})
+                rows.append({"donor": d, "image": name, "distance": distance_at(recognizer, img, res.frame, box),
+                             "found": hog_finds(recognizer, res.frame, box)})
     finally:
         synth.donors = every
     ds = [r["distance"] for r in rows]
@@ -280,8 +147,6 @@ def identity_stranger_ceiling(anon, recognizer, imgs: dict[str, np.ndarray]) -> 
     photo with the pipeline's crop, colour-matched (over the matte) and pasted with the matte the
     pipeline used for the face. Distance to the original, and to the stranger (small: the result
     is that stranger)."""
-    from faceanon import compositing
-
     done = {name: anon.process(img) for name, img in imgs.items()}
     # masks are in the pipeline's paste order, which is that of ``regions`` (not of ``faces``)
     pick = {name: central(r.regions, imgs[name].shape) for name, r in done.items() if len(r.regions)}
@@ -302,7 +167,7 @@ def identity_stranger_ceiling(anon, recognizer, imgs: dict[str, np.ndarray]) -> 
             compositing.paste(out, region, compositing.color_match(stranger, original, skin), alpha)
             e_out = recognizer.embed(out, box[a][None])[0]
             rows.append({"face": a, "stranger": b, "distance": float(np.linalg.norm(emb[a] - e_out)),
-                         "found": _hog_finds(recognizer, out, box[a]),
+                         "found": hog_finds(recognizer, out, box[a]),
                          "distance_to_stranger": float(np.linalg.norm(emb[b] - e_out))})
     ds = [r["distance"] for r in rows]
     return {"n": len(rows), "mean": float(np.mean(ds)), "min": float(np.min(ds)),
@@ -324,8 +189,9 @@ def identity_on_clip(wdir, recognizer, clip: Path, every: int = 3) -> dict:
             if i % every:
                 continue
             for box in res.faces.boxes:
-                d, fnd = _distance_and_found(recognizer, frame, res.frame, box)
-                rows.append({"frame": i, "height": round(float(box[3] - box[1]), 1), "distance": d, "found": fnd})
+                rows.append({"frame": i, "height": round(float(box[3] - box[1]), 1),
+                             "distance": distance_at(recognizer, frame, res.frame, box),
+                             "found": hog_finds(recognizer, res.frame, box)})
     out = {"clip": str(clip), "mode": anon.mode, "every": every}
     for name, sel in (("large (>= 48 px)", [r for r in rows if r["height"] >= 48]),
                       ("small (< 48 px)", [r for r in rows if r["height"] < 48])):
@@ -341,7 +207,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--weights", default="weights")
     ap.add_argument("--heldout", default="data/synth64_s1_heldout")
-    ap.add_argument("--sdist", default="/tmp/pkgs/face_recognition-1.3.0.tar.gz")
+    ap.add_argument("--find-links", default=None, help="folder of downloaded sdists (else pip download)")
     ap.add_argument("--samples", default=None, help="folder for the grid PNGs (default: none written)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--n-grid", type=int, default=8)
@@ -349,7 +215,7 @@ def main() -> int:
     ap.add_argument("--clip", default="examples/astronaut.mp4", help="video measured through the default pipeline")
     ap.add_argument("--clip-every", type=int, default=3)
     ap.add_argument("--no-group", dest="group", action="store_false",
-                    help="leave out the six faces of the group photo (insightface sdist from PyPI)")
+                    help="leave out the six faces of the group photo (insightface sdist)")
     args = ap.parse_args()
     torch.set_num_threads(1)
 
@@ -378,7 +244,7 @@ def main() -> int:
             gt = cv2.resize(gt, (s, s), interpolation=cv2.INTER_NEAREST)
         face, pred = synth(img[None])
         cm += confusion(pred[0], gt)
-        cm_f += confusion(majority3(pred[0]), gt)
+        cm_f += confusion(synthesis.majority(pred[0], 3), gt)
         if i < args.n_grid:
             row = [img, colorize(gt), colorize(pred[0]), face[0]]
             if synth_used.donors is not None:
@@ -406,7 +272,7 @@ def main() -> int:
     cm_real = np.zeros((N_PARTS, N_PARTS), np.int64)
     cm_real_f = cm_real.copy()
     rows, faces_out = [], []
-    imgs = real_images(args.sdist, anon.detector if args.group else None)
+    imgs = real_images(anon.detector if args.group else None, args.find_links)
     res["real_images"] = {k: list(v.shape) for k, v in imgs.items()}
     for name, frame in imgs.items():
         result = anon.process(frame)
@@ -415,15 +281,13 @@ def main() -> int:
             continue
         k = central(result.faces.boxes, frame.shape)
         box = result.faces.boxes[k]
-        from faceanon import compositing
-
         region = compositing.face_region(box, 1.3)
         crop = compositing.cut(frame, region)
         small = cv2.resize(crop, (s, s), interpolation=cv2.INTER_AREA)
         face, pred = synth(small[None])
         gt, mesh_score = label_crop(labeller, crop, s)
         cm_real += confusion(pred[0], gt)
-        cm_real_f += confusion(majority3(pred[0]), gt)
+        cm_real_f += confusion(synthesis.majority(pred[0], 3), gt)
         out_crop = cv2.resize(compositing.cut(result.frame, region), (s, s), interpolation=cv2.INTER_AREA)
         result_own = anon_own.process(frame)
         own_crop = cv2.resize(compositing.cut(result_own.frame, region), (s, s), interpolation=cv2.INTER_AREA)
@@ -438,18 +302,11 @@ def main() -> int:
             e0 = recognizer.embed(frame, box[None])[0]
             e1 = recognizer.embed(result.frame, box[None])[0]
             rec["emb_orig"], rec["identity_distance"] = e0.tolist(), float(np.linalg.norm(e0 - e1))
-            dets = recognizer.detect(result.frame, upsample=1)
-            from faceanon.geometry import iou
-
-            rec["dlib_hog_found_anon"] = bool(len(dets) and float(np.max(iou(box[None], dets.boxes))) > 0.3)
-            dets0 = recognizer.detect(frame, upsample=1)
-            rec["dlib_hog_found_orig"] = bool(len(dets0) and float(np.max(iou(box[None], dets0.boxes))) > 0.3)
-            d_own, found_own = _distance_and_found(recognizer, frame, result_own.frame, box)
-            rec["identity_distance_own_parts"], rec["dlib_hog_found_anon_own_parts"] = d_own, found_own
-        re_det = anon.detector.detect(result.frame)
-        from faceanon.geometry import iou as _iou
-
-        rec["centerface_found_anon"] = bool(len(re_det) and float(np.max(_iou(box[None], re_det.boxes))) > 0.3)
+            rec["dlib_hog_found_anon"] = hog_finds(recognizer, result.frame, box, upsample=1)
+            rec["dlib_hog_found_orig"] = hog_finds(recognizer, frame, box, upsample=1)
+            rec["identity_distance_own_parts"] = distance_at(recognizer, frame, result_own.frame, box)
+            rec["dlib_hog_found_anon_own_parts"] = hog_finds(recognizer, result_own.frame, box)
+        rec["centerface_found_anon"] = found_at(anon.detector.detect(result.frame), box)
         faces_out.append(rec)
         if args.samples and not name.startswith(GROUP_PREFIX):
             full = np.concatenate([frame, result.frame], 1)

@@ -11,6 +11,8 @@
   (files on disk), :func:`evaluate_run` (anonymize, then evaluate).
 * :mod:`~faceanon.evaluation.report` -- :func:`build_report`, ``report.json`` + ``report.md`` with PNG plots.
 * :mod:`~faceanon.evaluation.synthetic` -- a moving-camera clip with known motion (VO checks).
+* :mod:`~faceanon.evaluation.segmentation` -- part-map agreement (mIoU); :mod:`~faceanon.evaluation.real_faces`
+  -- the public real faces the shipped weights are measured on (benchmarks/eval_default_weights.py).
 
     >>> from faceanon.evaluation import EvalOptions, build_report, evaluate_pairs, match_inputs
 """

@@ -192,3 +192,23 @@ def reid_rate(original_vs_anonymized, threshold: float = REID_THRESHOLD) -> floa
     """Share of faces whose anonymized version is still closer than ``threshold`` to the original."""
     v = np.asarray(list(original_vs_anonymized), np.float64)
     return None if v.size == 0 else float((v < threshold).mean())
+
+
+def found_at(dets: Detections, box, min_iou: float = 0.3) -> bool:
+    """Whether one of ``dets`` overlaps ``box`` with IoU > ``min_iou``."""
+    return bool(len(dets) and float(np.max(geometry.iou(box, dets.boxes))) > min_iou)
+
+
+def hog_finds(recognizer: FaceRecognizer, frame: np.ndarray, box, upsample: int | None = None) -> bool:
+    """Whether dlib's HOG finds a face at ``box``; ``upsample`` None picks it from the box height so
+    the 80 px HOG window reaches faces down to ~20 px."""
+    if upsample is None:
+        h = float(box[3] - box[1])
+        upsample = 0 if h >= 80 else 1 if h >= 40 else 2
+    return found_at(recognizer.detect(frame, upsample=upsample), box)
+
+
+def distance_at(recognizer: FaceRecognizer, original: np.ndarray, anonymized: np.ndarray, box) -> float:
+    """dlib distance between the face at ``box`` of ``original`` and the same box of ``anonymized``."""
+    e = recognizer.embed(original, box)[0], recognizer.embed(anonymized, box)[0]
+    return float(np.linalg.norm(e[0] - e[1]))
