@@ -18,6 +18,7 @@ keeps one file's measurements, writes its crops, and runs monocular VO on both v
 
 from __future__ import annotations
 
+import contextlib
 import tempfile
 import time
 from collections.abc import Callable
@@ -234,39 +235,33 @@ def evaluate_pairs(pairs: list[Pair], *, detector, recognizer, options: EvalOpti
 
     items = []
     for pair in pairs:
-        with tempfile.TemporaryDirectory(prefix="faceanon-eval-") as tmp:
+        with tempfile.TemporaryDirectory(prefix="faceanon-eval-") as tmp, contextlib.ExitStack() as stack:
             ref_path = _codec_reference(pair, options, Path(tmp))
-            with open_source(pair.original) as so, open_source(pair.anonymized) as sa:
-                no, na = so.info.n_frames, sa.info.n_frames
-                if no is not None and na is not None and no != na:
-                    raise InputError(f"{pair.name}: the original has {no} frames but the anonymized "
-                                     f"{pair.anonymized} has {na}")
-                if (so.info.width, so.info.height) != (sa.info.width, sa.info.height):
-                    raise InputError(f"{pair.name}: the original is {so.info.width}x{so.info.height} but the "
-                                     f"anonymized is {sa.info.width}x{sa.info.height}")
-                ev = ItemEvaluator(pair, detector=detector, recognizer=recognizer, options=options,
-                                   out_dir=out_dir, n_frames=_limit(no, options))
-                sr = open_source(ref_path) if ref_path is not None else None
-                try:
-                    it_o, it_a = iter(so), iter(sa)
-                    it_r = iter(sr) if sr is not None else None
-                    total = _limit(no, options)
-                    while options.max_frames is None or ev.n < options.max_frames:
-                        fo = next(it_o, None)
-                        fa = next(it_a, None)
-                        if fo is None and fa is None:
-                            break
-                        if fo is None or fa is None:
-                            longer, shorter = ("anonymized", "original") if fo is None else ("original", "anonymized")
-                            raise InputError(f"{pair.name}: the {shorter} ends after {ev.n} frames but the "
-                                             f"{longer} has more")
-                        fr = next(it_r, None) if it_r is not None else None
-                        ev.add(fo, fa, reference=fr)
-                        if progress:
-                            progress(pair.name, ev.n, total)
-                finally:
-                    if sr is not None:
-                        sr.close()
+            so = stack.enter_context(open_source(pair.original))
+            sa = stack.enter_context(open_source(pair.anonymized))
+            no, na = so.info.n_frames, sa.info.n_frames
+            if no is not None and na is not None and no != na:
+                raise InputError(f"{pair.name}: the original has {no} frames but the anonymized "
+                                 f"{pair.anonymized} has {na}")
+            if (so.info.width, so.info.height) != (sa.info.width, sa.info.height):
+                raise InputError(f"{pair.name}: the original is {so.info.width}x{so.info.height} but the "
+                                 f"anonymized is {sa.info.width}x{sa.info.height}")
+            total = _limit(no, options)
+            ev = ItemEvaluator(pair, detector=detector, recognizer=recognizer, options=options, out_dir=out_dir,
+                               n_frames=total)
+            it_o, it_a = iter(so), iter(sa)
+            it_r = iter(stack.enter_context(open_source(ref_path))) if ref_path is not None else None
+            while options.max_frames is None or ev.n < options.max_frames:
+                fo, fa = next(it_o, None), next(it_a, None)
+                if fo is None and fa is None:
+                    break
+                if fo is None or fa is None:
+                    longer, shorter = ("anonymized", "original") if fo is None else ("original", "anonymized")
+                    raise InputError(f"{pair.name}: the {shorter} ends after {ev.n} frames but the "
+                                     f"{longer} has more")
+                ev.add(fo, fa, reference=next(it_r, None) if it_r is not None else None)
+                if progress:
+                    progress(pair.name, ev.n, total)
             items.append(ev)
     return items
 
