@@ -31,7 +31,7 @@ import torch
 from faceanon import compositing, synthesis
 from faceanon.datagen import parts
 from faceanon.datagen.synth import Labeller
-from faceanon.evaluation.identity import distance_at, found_at, hog_finds
+from faceanon.evaluation.identity import criterion, distance_at, found_at, hog_finds
 from faceanon.evaluation.real_faces import GROUP_PREFIX, central, identity_of, real_images
 from faceanon.evaluation.segmentation import confusion, iou_table
 from faceanon.training.data import PartsDataset as PartDataset
@@ -47,33 +47,35 @@ def label_crop(labeller: Labeller, crop: np.ndarray, s: int) -> tuple[np.ndarray
     return parts.part_map(small, lm[:, :2] * (s / 256.0), person), score
 
 
-def up(img: np.ndarray, k: int = 2) -> np.ndarray:
-    return cv2.resize(img, None, fx=k, fy=k, interpolation=cv2.INTER_NEAREST)
-
-
-def header(width: int, names: list[str], col: int) -> np.ndarray:
-    bar = np.full((14, width, 3), 255, np.uint8)
-    for i, n in enumerate(names):
-        cv2.putText(bar, n, (i * col + 2, 11), cv2.FONT_HERSHEY_SIMPLEX, 0.33, (0, 0, 0), 1, cv2.LINE_AA)
-    return bar
-
-
 def save(path: Path, rgb: np.ndarray) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     cv2.imwrite(str(path), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 9])
 
 
-def time_per_face(synth, s: int, threads: int, reps: int = 20) -> float:
-    torch.set_num_threads(threads)
-    crop = np.random.default_rng(0).integers(0, 256, (1, s, s, 3), dtype=np.uint8)
-    for _ in range(3):
-        synth(crop)
+def save_grid(path: Path, rows: list[np.ndarray], names: list[str], col: int) -> None:
+    """Rows of equal-width tiles, shown 2x (nearest), under a bar naming each column."""
+    grid = cv2.resize(np.concatenate(rows, 0), None, fx=2, fy=2, interpolation=cv2.INTER_NEAREST)
+    bar = np.full((14, grid.shape[1], 3), 255, np.uint8)
+    for i, n in enumerate(names):
+        cv2.putText(bar, n, (i * 2 * col + 2, 11), cv2.FONT_HERSHEY_SIMPLEX, 0.33, (0, 0, 0), 1, cv2.LINE_AA)
+    save(path, np.concatenate([bar, grid]))
+
+
+def median_ms(fn, reps: int = 20, warmup: int = 3) -> float:
+    for _ in range(warmup):
+        fn()
     ts = []
     for _ in range(reps):
         t = time.perf_counter()
-        synth(crop)
+        fn()
         ts.append(time.perf_counter() - t)
     return 1000 * statistics.median(ts)
+
+
+def time_per_face(synth, s: int, threads: int) -> float:
+    torch.set_num_threads(threads)
+    crop = np.random.default_rng(0).integers(0, 256, (1, s, s, 3), dtype=np.uint8)
+    return median_ms(lambda: synth(crop))
 
 
 HEIGHTS = (24, 32, 48, 64, 96, 128, 256)
@@ -253,12 +255,9 @@ def main() -> int:
             rows.append(np.concatenate(row, 1))
     res["heldout"] = {"n": n, **iou_table(cm), "mIoU_majority3": iou_table(cm_f)["mIoU"]}
     if args.samples and rows:
-        grid = up(np.concatenate(rows, 0))
         names = ["original", "FaceMesh", "G(x)", "G^s(G(x))"]
-        if synth_used.donors is not None:
-            names += ["donor parts", "G^s(donor)"]
-        grid = np.concatenate([header(grid.shape[1], names, 2 * s), grid])
-        save(Path(args.samples) / "heldout_synthetic.png", grid)
+        names += ["donor parts", "G^s(donor)"] if synth_used.donors is not None else []
+        save_grid(Path(args.samples) / "heldout_synthetic.png", rows, names, s)
 
     # ---- real faces through the full pipeline
     anon = load_anonymizer("synth", device="cpu", tracking=False, weights_dir=wdir, seed=0)
@@ -316,26 +315,19 @@ def main() -> int:
     res["real"] = {"n": sum(bool(f["found"]) for f in faces_out), **iou_table(cm_real),
                    "mIoU_majority3": iou_table(cm_real_f)["mIoU"]}
     if args.samples and rows:
-        grid = up(np.concatenate(rows, 0))
-        names = ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline own", "pipeline donor"]
-        grid = np.concatenate([header(grid.shape[1], names, 2 * s), grid])
-        save(Path(args.samples) / "real_faces.png", grid)
+        save_grid(Path(args.samples) / "real_faces.png", rows,
+                  ["original", "FaceMesh", "G(x)", "G^s(G(x))", "pipeline own", "pipeline donor"], s)
     if recognizer is not None:
         embs = {r["image"]: np.array(r.pop("emb_orig")) for r in faces_out if "emb_orig" in r}
-        ident = {k: identity_of(k) for k in embs}
-        keys = list(embs)
-        same = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
-                if ident[a] == ident[b]]
-        diff = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
-                if ident[a] != ident[b]]
+        crit = criterion(np.array(list(embs.values())), [identity_of(k) for k in embs])
         # different people in one photo: same light, camera and background, as an anonymized face has
-        diff_photo = [float(np.linalg.norm(embs[a] - embs[b])) for i, a in enumerate(keys) for b in keys[i + 1:]
-                      if a.startswith(GROUP_PREFIX) and b.startswith(GROUP_PREFIX)]
+        group = [k for k in embs if k.startswith(GROUP_PREFIX)]
+        photo = criterion(np.array([embs[k] for k in group]), group)["different_people"]
+        same, diff = crit["same_person"], crit["different_people"]
         anon_d = [r["identity_distance"] for r in faces_out if "identity_distance" in r]
-        res["identity"] = {"same_person_mean": statistics.mean(same) if same else None, "n_same": len(same),
-                           "different_people_mean": statistics.mean(diff) if diff else None, "n_diff": len(diff),
-                           "different_people_same_photo_mean": statistics.mean(diff_photo) if diff_photo else None,
-                           "n_diff_same_photo": len(diff_photo),
+        res["identity"] = {"same_person_mean": same["mean"], "n_same": same["n"],
+                           "different_people_mean": diff["mean"], "n_diff": diff["n"],
+                           "different_people_same_photo_mean": photo["mean"], "n_diff_same_photo": photo["n"],
                            "orig_vs_anon_mean": statistics.mean(anon_d) if anon_d else None,
                            "orig_vs_anon_min": min(anon_d) if anon_d else None,
                            "share_ge_0.6": sum(d >= 0.6 for d in anon_d) / len(anon_d) if anon_d else None}
@@ -366,17 +358,13 @@ def main() -> int:
 
     # ---- speed: G^s(G(x)) per face, batch 1, on the CPU
     load = os.getloadavg()[0]
-    blur_ms = []
     crop = np.random.default_rng(0).integers(0, 256, (s, s, 3), dtype=np.uint8)
-    for _ in range(20):
-        t = time.perf_counter()
-        cv2.GaussianBlur(crop, (0, 0), s / 8)
-        blur_ms.append(1000 * (time.perf_counter() - t))
+    blur_ms = median_ms(lambda: cv2.GaussianBlur(crop, (0, 0), s / 8), warmup=0)
     res["speed"] = {"ms_per_face_1thread": time_per_face(synth_used, s, 1),
                     "ms_per_face_2threads": time_per_face(synth_used, s, 2),
                     "ms_per_face_own_parts_1thread": time_per_face(synth, s, 1),
                     "parts": "donor" if synth_used.donors is not None else "own",
-                    "blur_baseline_ms": statistics.median(blur_ms), "loadavg_1min_at_start": load,
+                    "blur_baseline_ms": blur_ms, "loadavg_1min_at_start": load,
                     "cpu": os.cpu_count()}
     text = json.dumps(res, indent=2)
     if args.json:
