@@ -9,9 +9,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from faceanon.types import N_PARTS, PART_LABELS
+from faceanon.types import N_PARTS, PART_LABELS, SKIN
 
-SKIN = PART_LABELS.index("skin")
 # The face proper (its outline is kept from G's map) and the parts inside it that carry identity.
 INNER = tuple(PART_LABELS.index(n) for n in ("nose", "eyes", "eyebrows", "mouth", "lip", "eyeglass"))
 FACE = (SKIN, *INNER)

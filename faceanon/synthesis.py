@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 
 from faceanon import weights
-from faceanon.errors import DeviceError, OutputError, WeightsError
+from faceanon.device import resolve_device  # noqa: F401 (pipeline calls synthesis.resolve_device)
+from faceanon.errors import OutputError, WeightsError
 from faceanon.partmaps import donor_box, face_hull, face_mask, transplant_parts
 from faceanon.types import N_PARTS
 
@@ -21,17 +22,6 @@ G_S_FILE = "G_s.pt"
 DONORS_FILE = "donor_parts.npz"
 PARTS_MODES = ("donor", "own")
 
-def resolve_device(device: str = "auto") -> str:
-    """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA -> DeviceError."""
-    import torch
-
-    if device == "auto":
-        return "cuda" if torch.cuda.is_available() else "cpu"
-    if device.startswith("cuda") and not torch.cuda.is_available():
-        raise DeviceError("--device cuda was asked for but no CUDA device is available (use --device cpu)")
-    if device != "cpu" and not device.startswith("cuda"):
-        raise DeviceError(f"unknown device '{device}' (use auto, cpu or cuda)")
-    return device
 
 
 def generators_installed(directory: Path | None = None) -> bool:
@@ -193,7 +183,7 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
     paper) or "auto" (donor when the donor file is installed)."""
-    from faceanon.models import load_generator
+    from faceanon.weights import load_generator
 
     if not generators_installed(directory):
         raise WeightsError(

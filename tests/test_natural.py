@@ -235,4 +235,5 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     synth = synthesis.load_synthesizer(out, parts="own")
     assert synth.context and synth.input_size == S
     entry = weights.read_manifest(out)["G_s.pt"]
-    assert entry["steps"] == 3 and "research use" in entry["licence"] and entry["sha256"] == weights.sha256_file(out / "G_s.pt")
+    assert entry["steps"] == 3 and "research use" in entry["licence"]
+    assert entry["sha256"] == weights.sha256_file(out / "G_s.pt")
