@@ -249,7 +249,7 @@ class NaturalTrainer:
     @torch.no_grad()
     def sample_grid(self, n: int = 6) -> np.ndarray:
         """RGB grid rows: input | mask | G^s output | target (fixed samples)."""
-        from faceanon.datagen.parts import colorize
+        from faceanon.types import colorize
 
         idx = np.linspace(0, len(self.samples) - 1, n).astype(int)
         x, seg, lab, mask = make_batch(self.samples, idx, self.cfg, np.random.default_rng(0))
