@@ -1,0 +1,268 @@
+"""Crowded 720p video: faceanon against the peer (deface 1.5.0) and plain decode+encode, one run.
+
+    python benchmarks/bench_crowd.py [--frames 240] [--faces 12] [--runs copy,deface,blur,default]
+        [--faceanon-args "..."] [--keep DIR]
+
+The clip (built here, never committed): 1280x720 at 30 fps, a real photo background (scikit-image
+coffee / chelsea, enlarged, with sensor noise), ``--faces`` real faces (scikit-image astronaut,
+Obama and Biden from the face_recognition sdist test images in tests/data/, see
+bench_small_faces.py) of heights spread from 20 to 150 px, each moving inside its own cell of a grid
+and bouncing off its walls. Halfway the scene cuts: new background, the faces change cells and
+heights, so the tracker holds every old face at once (the held-faces case of issue 12).
+
+Each run is its own process, back to back: "copy" decodes and re-encodes through faceanon.media
+(the floor any tool pays), "deface" is ``deface`` 1.5.0 from a throwaway venv (made on first use in
+``~/.cache/faceanon/bench/deface-1.5.0`` with pip; its defaults: CenterFace at full resolution,
+threshold 0.2, blur), "blur" is ``faceanon --mode blur`` and "default" is ``faceanon`` with no
+mode (synth when the generator weights are installed). fps is frames / wall time of the whole
+command (start-up included, as a user sees it); peak RSS is the largest sum of the RSS of the
+command's process tree, sampled every 50 ms.
+
+Recall: a placed face counts as anonymized in a frame when at least half the pixels of its inner
+box (the central 60 %) differ by more than 12 levels (max over RGB) from the decoded input clip.
+The copy run shows what re-encoding alone scores on that test (should be ~0).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from bench_small_faces import face_sources  # noqa: E402
+
+W, H, FPS = 1280, 720, 30
+COLS, ROWS = 4, 3
+DEFACE = "deface==1.5.0"
+DEFACE_VENV = Path(os.environ.get("FACEANON_CACHE", Path.home() / ".cache" / "faceanon")) / "bench" / "deface-1.5.0"
+CHANGED = 12  # levels: a pixel this far from the input was changed by the tool, not by x264 at crf 18
+COVERED = 0.5  # fraction of changed pixels in the inner box for "anonymized"
+
+
+def _background(name: str, seed: int) -> np.ndarray:
+    import skimage.data
+
+    rng = np.random.default_rng(seed)
+    bg = cv2.resize(getattr(skimage.data, name)(), (W, H), interpolation=cv2.INTER_CUBIC).astype(np.float32)
+    bg += rng.normal(0, 4, bg.shape)
+    return np.clip(bg, 0, 255).astype(np.uint8)
+
+
+def _paste(frame: np.ndarray, src: np.ndarray, face: np.ndarray, height: float, cx: float, cy: float) -> np.ndarray:
+    """Paste ``src``'s face ``height`` px tall centred at (cx, cy) with a feathered head ellipse
+    (1.4x the face box, so neighbours' faces stay clear); returns the face box in frame px."""
+    k = height / float(face[3] - face[1])
+    fw, fh = face[2] - face[0], face[3] - face[1]
+    fcx, fcy = (face[0] + face[2]) / 2, (face[1] + face[3]) / 2
+    x1, y1 = max(0, int(fcx - 0.7 * fw)), max(0, int(fcy - 0.7 * fh))
+    x2, y2 = min(src.shape[1], int(fcx + 0.7 * fw)), min(src.shape[0], int(fcy + 0.7 * fh))
+    # Sub-pixel motion: the affine map puts the face centre exactly at (cx, cy).
+    m = np.array([[k, 0, cx - (fcx - x1) * k], [0, k, cy - (fcy - y1) * k]], np.float32)
+    ox, oy = int(np.floor(m[0, 2])), int(np.floor(m[1, 2]))
+    pw, ph = int(np.ceil((x2 - x1) * k)) + 2, int(np.ceil((y2 - y1) * k)) + 2
+    m[:, 2] -= (ox, oy)
+    patch = cv2.warpAffine(np.ascontiguousarray(src[y1:y2, x1:x2]), m, (pw, ph), flags=cv2.INTER_AREA,
+                           borderMode=cv2.BORDER_REPLICATE).astype(np.float32)
+    yy, xx = np.mgrid[0:ph, 0:pw]
+    ex, ey = (fcx - x1) * k + m[0, 2], (fcy - y1) * k + m[1, 2]
+    r = ((xx - ex) / (0.7 * fw * k)) ** 2 + ((yy - ey) / (0.7 * fh * k)) ** 2
+    alpha = np.clip((1.0 - r) / 0.35, 0, 1)[..., None]
+    sx1, sy1, sx2, sy2 = max(ox, 0), max(oy, 0), min(ox + pw, W), min(oy + ph, H)
+    sub = frame[sy1:sy2, sx1:sx2].astype(np.float32)
+    p, a = patch[sy1 - oy : sy2 - oy, sx1 - ox : sx2 - ox], alpha[sy1 - oy : sy2 - oy, sx1 - ox : sx2 - ox]
+    frame[sy1:sy2, sx1:sx2] = (a * p + (1 - a) * sub).astype(np.uint8)
+    return np.array([cx - fw * k / 2, cy - fh * k / 2, cx + fw * k / 2, cy + fh * k / 2], np.float32)
+
+
+def _scene(rng: np.random.Generator, n: int) -> list[dict]:
+    heights = np.geomspace(20, 150, n)
+    cells = rng.permutation(COLS * ROWS)[:n]
+    faces = []
+    for i, (h, c) in enumerate(zip(rng.permutation(heights), cells)):
+        cw, ch = W / COLS, H / ROWS
+        h = min(h, 0.8 * ch)
+        w = h  # the pasted boxes are about square; the margin keeps any face inside its cell
+        lo = np.array([(c % COLS) * cw + 0.6 * w, (c // COLS) * ch + 0.6 * h])
+        hi = np.array([(c % COLS + 1) * cw - 0.6 * w, (c // COLS + 1) * ch - 0.6 * h])
+        faces.append({"src": (i + int(rng.integers(3))) % 3, "h": float(h), "lo": lo, "hi": hi,
+                      "pos": rng.uniform(lo, hi), "vel": rng.uniform(1.0, 3.5, 2) * rng.choice([-1, 1], 2),
+                      "flip": bool(rng.integers(2))})
+    return faces
+
+
+def make_clip(path: Path, frames: int, n_faces: int, seed: int = 0) -> list[list[list[float]]]:
+    """Write the crowded clip to ``path`` (H.264, crf 16); returns the placed face boxes per frame."""
+    from faceanon.media import ffmpeg_exe
+
+    rng = np.random.default_rng(seed)
+    sources = face_sources()
+    flipped = [(np.ascontiguousarray(s[:, ::-1]), np.array([s.shape[1] - b[2], b[1], s.shape[1] - b[0], b[3]],
+                                                            np.float32)) for s, b in sources]
+    cmd = [ffmpeg_exe(), "-v", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{W}x{H}",
+           "-r", str(FPS), "-i", "-", "-c:v", "libx264", "-crf", "16", "-pix_fmt", "yuv420p", str(path)]
+    proc = subprocess.Popen(cmd, stdin=subprocess.PIPE)
+    truth = []
+    scenes = [("coffee", _scene(rng, n_faces)), ("chelsea", _scene(rng, n_faces))]
+    bgs = {name: _background(name, seed) for name, _ in scenes}
+    for t in range(frames):
+        name, faces = scenes[0] if t < frames // 2 else scenes[1]
+        frame = bgs[name].copy()
+        boxes = []
+        for f in sorted(faces, key=lambda f: f["h"]):
+            src, box = (flipped if f["flip"] else sources)[f["src"]]
+            boxes.append(_paste(frame, src, box, f["h"], *f["pos"]).tolist())
+            f["pos"] = f["pos"] + f["vel"]
+            for a in range(2):  # bounce inside the cell
+                if not f["lo"][a] <= f["pos"][a] <= f["hi"][a]:
+                    f["vel"][a] = -f["vel"][a]
+                    f["pos"][a] = float(np.clip(f["pos"][a], f["lo"][a], f["hi"][a]))
+        truth.append(boxes)
+        proc.stdin.write(frame.tobytes())
+    proc.stdin.close()
+    if proc.wait() != 0:
+        raise SystemExit("ffmpeg failed to write the clip")
+    return truth
+
+
+def decode(path: Path):
+    from faceanon import media
+
+    with media.open_source(str(path)) as src:
+        yield from src
+
+
+def coverage(clip: Path, out: Path, truth) -> tuple[float, dict[str, float]]:
+    """Fraction of placed faces anonymized over all frames, and per face-height band."""
+    hits, bands = [], {"20-40": [], "40-80": [], "80-150": []}
+    for boxes, a, b in zip(truth, decode(clip), decode(out)):
+        diff = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=2)
+        for x1, y1, x2, y2 in boxes:
+            dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
+            ix1, iy1 = max(int(x1 + dx), 0), max(int(y1 + dy), 0)
+            ix2, iy2 = min(int(np.ceil(x2 - dx)), W), min(int(np.ceil(y2 - dy)), H)
+            ok = float((diff[iy1:iy2, ix1:ix2] > CHANGED).mean()) >= COVERED
+            hits.append(ok)
+            h = y2 - y1
+            bands["20-40" if h < 40 else "40-80" if h < 80 else "80-150"].append(ok)
+    return float(np.mean(hits)), {k: float(np.mean(v)) if v else float("nan") for k, v in bands.items()}
+
+
+def tree_rss_mb(pid: int) -> float:
+    """RSS of ``pid`` and all its descendants (MB), read from /proc."""
+    children: dict[int, list[int]] = {}
+    rss: dict[int, int] = {}
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open(f"/proc/{d}/stat") as f:
+                parts = f.read().rsplit(")", 1)[1].split()
+            children.setdefault(int(parts[1]), []).append(int(d))
+            rss[int(d)] = int(parts[21]) * os.sysconf("SC_PAGE_SIZE")
+        except (OSError, IndexError, ValueError):
+            continue
+    total, todo = 0, [pid]
+    while todo:
+        p = todo.pop()
+        total += rss.get(p, 0)
+        todo.extend(children.get(p, []))
+    return total / 2**20
+
+
+def timed(cmd: list[str]) -> tuple[float, float, str]:
+    """Run ``cmd``; (wall seconds, peak process-tree RSS MB, stderr tail)."""
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    peak = [0.0]
+
+    def sample() -> None:
+        while proc.poll() is None:
+            peak[0] = max(peak[0], tree_rss_mb(proc.pid))
+            time.sleep(0.05)
+
+    th = threading.Thread(target=sample, daemon=True)
+    th.start()
+    err = proc.communicate()[1]
+    wall = time.perf_counter() - t0
+    th.join()
+    if proc.returncode != 0:
+        raise RuntimeError(f"{shlex.join(cmd)} failed: {err.strip().splitlines()[-3:]}")
+    return wall, peak[0], err.strip()[-300:]
+
+
+def deface_exe() -> Path:
+    exe = DEFACE_VENV / "bin" / "deface"
+    if not exe.exists():
+        subprocess.run([sys.executable, "-m", "venv", str(DEFACE_VENV)], check=True)
+        subprocess.run([str(DEFACE_VENV / "bin" / "pip"), "install", "-q", DEFACE, "onnxruntime"], check=True)
+    return exe
+
+
+def copy_worker(clip: str, out: str) -> None:
+    from faceanon import media
+
+    with media.open_source(clip) as src, media.open_sink(Path(out), src.info) as sink:
+        for frame in src:
+            sink.write(frame)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--frames", type=int, default=240)
+    ap.add_argument("--faces", type=int, default=12)
+    ap.add_argument("--runs", default="copy,deface,blur,default")
+    ap.add_argument("--faceanon-args", default="", help="extra arguments for both faceanon runs")
+    ap.add_argument("--keep", default=None, help="keep the clip and outputs in this folder")
+    ap.add_argument("--copy-worker", nargs=2, help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.copy_worker:
+        copy_worker(*args.copy_worker)
+        return
+    faceanon = str(Path(sys.executable).with_name("faceanon"))
+    extra = shlex.split(args.faceanon_args)
+    with tempfile.TemporaryDirectory() as tmp:
+        d = Path(args.keep) if args.keep else Path(tmp)
+        d.mkdir(parents=True, exist_ok=True)
+        clip = d / "crowd.mp4"
+        truth = make_clip(clip, args.frames, args.faces)
+        (d / "crowd_truth.json").write_text(json.dumps(truth))
+        cmds = {
+            "copy": [sys.executable, __file__, "--copy-worker", str(clip), str(d / "copy.mp4")],
+            "deface": [str(deface_exe()), str(clip), "-o", str(d / "deface.mp4")],
+            "blur": [faceanon, str(clip), "-o", str(d / "blur.mp4"), "--mode", "blur", "-q", "--overwrite", *extra],
+            "default": [faceanon, str(clip), "-o", str(d / "default.mp4"), "-q", "--overwrite", *extra],
+        }
+        rows = {}
+        for name in args.runs.split(","):
+            out = d / f"{name}.mp4"
+            out.unlink(missing_ok=True)
+            wall, rss, _ = timed(cmds[name])
+            rows[name] = {"fps": args.frames / wall, "rss": rss, "cov": coverage(clip, out, truth)}
+        sizes = [round(float(b[3] - b[1])) for b in truth[0]]
+        print(f"clip: {W}x{H}, {args.frames} frames, {args.faces} faces per frame ({min(sizes)}-{max(sizes)} px "
+              f"tall), a scene cut at frame {args.frames // 2}; load before: {os.getloadavg()[0]:.2f}")
+        print("| run | fps | x deface | x copy | peak RSS MB | recall | 20-40 px | 40-80 px | 80-150 px |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for name, r in rows.items():
+            ratio = [f"{r['fps'] / rows[b]['fps']:.2f}" if b in rows else "-" for b in ("deface", "copy")]
+            cov, bands = r["cov"]
+            print(f"| {name} | {r['fps']:.2f} | {ratio[0]} | {ratio[1]} | {r['rss']:.0f} | {cov:.3f} | "
+                  + " | ".join(f"{v:.3f}" for v in bands.values()) + " |")
+        if extra:
+            print(f"faceanon extra arguments: {shlex.join(extra)}")
+
+
+if __name__ == "__main__":
+    main()
