@@ -8,7 +8,7 @@ elliptical edge. A face counts as found when a detection overlaps its pasted box
 detections that match no pasted face.
 
     .venv/bin/python benchmarks/bench_small_faces.py [--heights 80,60,40,30,24,20,16,12]
-        [--frames 2] [--backend auto] [--threads 2]
+        [--frames 2] [--backend auto] [--threads 2] [--precision int8,fp32] [--only auto]
 """
 
 from __future__ import annotations
@@ -104,16 +104,17 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--threshold", type=float, default=0.5)
     ap.add_argument("--only", default="", help="run only the variants whose name contains this")
+    ap.add_argument("--precision", default="int8,fp32", help="detector files to compare (DetectionConfig.precision)")
     args = ap.parse_args()
     cv2.setNumThreads(args.threads)
     heights = [int(h) for h in args.heights.split(",")]
 
     t = args.threshold
-    variants = {
-        "single pass (tile off)": DetectionConfig(threshold=t, tile="off"),
-        "auto (+ recheck)": DetectionConfig(threshold=t, tile="auto"),
-        "on (+ tiles x2)": DetectionConfig(threshold=t, tile="on"),
-    }
+    variants = {}
+    for p in args.precision.split(","):
+        variants[f"{p} single pass (tile off)"] = DetectionConfig(threshold=t, tile="off", precision=p)
+        variants[f"{p} auto (+ recheck)"] = DetectionConfig(threshold=t, tile="auto", precision=p)
+        variants[f"{p} on (+ tiles x2)"] = DetectionConfig(threshold=t, tile="on", precision=p)
     detectors = {k: load_detector(c, backend=args.backend, threads=args.threads)
                  for k, c in variants.items() if args.only in k}
     first = next(iter(detectors.values()))

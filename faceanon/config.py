@@ -6,14 +6,22 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from faceanon.errors import ConfigError
+
 MODES = ("synth", "blur", "mosaic", "solid")
+TILE_MODES = ("auto", "on", "off")
+PRECISIONS = ("int8", "fp32")
 
 
 @dataclass(frozen=True)
 class DetectionConfig:
     """Face detection on full frames.
 
-    threshold: minimum detector score in [0, 1].
+    threshold: minimum detector score, strictly between 0 and 1 (0 would take every heatmap cell
+        for a face, 1 would find none).
+    precision: "int8" runs weights/centerface_int8.onnx (static QDQ, per channel: faster on CPUs
+        with VNNI/AMX, recall measured in benchmarks/bench_small_faces.py), "fp32" the float file.
+        The opencv backend always runs fp32.
     detect_size: run the detector on the frame downscaled so its longer side is this many pixels
         (None = native resolution); boxes are mapped back to full resolution.
     tile: how hard to look for small (distant) faces. "auto": one whole-frame pass plus a recheck
@@ -22,14 +30,32 @@ class DetectionConfig:
         cost); "off": one plain pass (~30 px). See benchmarks/bench_small_faces.py.
     tile_size: tile edge in pixels of the detection frame; tile_overlap: fraction of overlap.
     nms_iou: IoU above which two boxes of the same face are merged.
+
+    Every value is checked here, once (:class:`~faceanon.errors.ConfigError`, one line).
     """
 
     threshold: float = 0.5
+    precision: str = "int8"
     detect_size: int | None = None
     tile: str = "auto"  # auto | on | off
     tile_size: int = 640
     tile_overlap: float = 0.25
     nms_iou: float = 0.4
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.threshold < 1.0:
+            raise ConfigError(f"detection threshold must be between 0 and 1, got {self.threshold}")
+        if self.precision not in PRECISIONS:
+            raise ConfigError(f"detector precision must be {' or '.join(PRECISIONS)}, got {self.precision!r}")
+        if self.detect_size is not None and self.detect_size < 32:
+            raise ConfigError(f"detect size must be at least 32 pixels, got {self.detect_size}")
+        if self.tile not in TILE_MODES:
+            raise ConfigError(f"tile must be {', '.join(TILE_MODES)}, got {self.tile!r}")
+        if self.tile_size < 32 or not 0.0 <= self.tile_overlap < 1.0:
+            raise ConfigError(f"tiles need tile_size >= 32 and tile_overlap in [0, 1), got {self.tile_size}, "
+                              f"{self.tile_overlap}")
+        if not 0.0 < self.nms_iou <= 1.0:
+            raise ConfigError(f"nms_iou must be in (0, 1], got {self.nms_iou}")
 
 
 @dataclass(frozen=True)
@@ -40,12 +66,27 @@ class RefineConfig:
     max_rounds: limit on re-detection rounds per face (0 disables refinement).
     crop_scale: the crop re-detected on is the face box grown by this factor (square).
     crop_size: the crop is resized to this size (px) before re-detection.
+    tight_px: faces at least this tall in the frame get no round: round 1's crop (``crop_scale`` x
+        the face, resized to ``crop_size``) would show them at no more pixels than the frame
+        already did, so the detector cannot tighten their box (None: crop_size / crop_scale).
     """
 
     r_thr: float = 0.35
     max_rounds: int = 3
     crop_scale: float = 2.0
     crop_size: int = 192
+    tight_px: float | None = None
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.r_thr <= 1.0:
+            raise ConfigError(f"R_thr must be in (0, 1], got {self.r_thr}")
+        if self.max_rounds < 0 or self.crop_scale < 1.0 or self.crop_size < 32:
+            raise ConfigError(f"refine needs max_rounds >= 0, crop_scale >= 1 and crop_size >= 32, got "
+                              f"{self.max_rounds}, {self.crop_scale}, {self.crop_size}")
+
+    @property
+    def tight(self) -> float:
+        return self.crop_size / self.crop_scale if self.tight_px is None else float(self.tight_px)
 
 
 @dataclass(frozen=True)
@@ -77,10 +118,20 @@ class TrackingConfig:
     iou_match: IoU to associate a detection with a track.
     smoothing: weight of the previous box in the exponential smoothing (0 = no smoothing).
     hold_frames: frames a track keeps being anonymized after its last detection.
-    hold_grow: per held frame, the held box grows by this fraction (the face may move).
+    hold_grow: per held frame, the held box grows by this fraction of its last detected size (the
+        face may move), up to ``hold_grow_max`` in all: a held box's area, and so the cost of
+        anonymizing it, stays within (1 + hold_grow_max)^2 of the face's.
+    hold_speed: the held box moves with the face's last centre velocity, limited to this fraction
+        of its size per frame (a jittery last match cannot throw the box across the frame).
     """
 
     iou_match: float = 0.3
     smoothing: float = 0.5
     hold_frames: int = 8
     hold_grow: float = 0.04
+    hold_grow_max: float = 0.25
+    hold_speed: float = 0.25
+
+    def __post_init__(self) -> None:
+        if self.hold_frames < 0 or min(self.hold_grow, self.hold_grow_max, self.hold_speed) < 0:
+            raise ConfigError("hold_frames, hold_grow, hold_grow_max and hold_speed must be >= 0")

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,6 +37,7 @@ MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothin
 MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
+BLUR_PX = 48  # faces larger than this are blurred downscaled to it (see _blur)
 
 
 @dataclass
@@ -102,8 +104,12 @@ class Anonymizer:
         return self.process(frame).frame
 
     def process(self, frame: Frame) -> FrameResult:
+        return self.finish(frame, *self.find(frame))
+
+    def find(self, frame: Frame) -> tuple[Detections, dict[str, float]]:
+        """Steps 1-2 of :meth:`process`: detect and refine (no state: it may run ahead, in another
+        thread, of :meth:`finish` for the previous frame). Returns (faces, timings)."""
         frame = check_frame(frame)
-        h, w = frame.shape[:2]
         timings: dict[str, float] = {}
         t = time.perf_counter()
         faces = self.detector.detect(frame)
@@ -115,7 +121,13 @@ class Anonymizer:
 
             faces = refine_all(self.detector, frame, faces, self.refine)
         timings["refine"] = time.perf_counter() - t
+        return faces, timings
 
+    def finish(self, frame: Frame, faces: Detections, timings: dict[str, float]) -> FrameResult:
+        """The rest of :meth:`process` for ``faces = find(frame)``: track, replace, paste. Frames
+        must come in stream order (the tracker's state)."""
+        h, w = frame.shape[:2]
+        timings = dict(timings)
         if self.tracker is not None:
             tracked = self.tracker.update(faces, (w, h))
         else:
@@ -182,7 +194,7 @@ class Anonymizer:
         crop = compositing.cut(frame, region)
         face_px = float(max(box[2] - box[0], box[3] - box[1]))
         if mode == "blur":
-            content = compositing.blurred(crop, face_px)
+            content = _blur(crop, face_px)
         elif mode == "mosaic":
             content = compositing.mosaic(crop, face_px)
         else:
@@ -215,6 +227,19 @@ class Anonymizer:
         return jobs
 
 
+def _blur(crop: np.ndarray, face_px: float) -> np.ndarray:
+    """``compositing.blurred`` at a cost that grows with the region's area only: a face larger than
+    ``BLUR_PX`` is blurred at that size and scaled back. ``blurred`` keeps ~6 px of detail across
+    any face, so this leaves as little of it; at full size its Gaussian's radius grows with the
+    face, and its cost with area x radius (issue 12's held-faces cliff)."""
+    k = BLUR_PX / face_px
+    if k >= 1.0:
+        return compositing.blurred(crop, face_px)
+    h, w = crop.shape[:2]
+    small = cv2.resize(crop, (max(1, round(w * k)), max(1, round(h * k))), interpolation=cv2.INTER_AREA)
+    return cv2.resize(compositing.blurred(small, BLUR_PX), (w, h), interpolation=cv2.INTER_LINEAR)
+
+
 def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     interp = cv2.INTER_AREA if size[0] < img.shape[1] else cv2.INTER_LINEAR
     return cv2.resize(img, size, interpolation=interp)
@@ -238,6 +263,7 @@ def load_anonymizer(
     detect_size: int | None = None,
     tile: str = "auto",
     backend: str = "auto",
+    precision: str = DetectionConfig.precision,
     r_thr: float = RefineConfig.r_thr,
     max_rounds: int = RefineConfig.max_rounds,
     feather: float = CompositeConfig.feather,
@@ -254,7 +280,8 @@ def load_anonymizer(
 
     mode "auto" is "synth" when generator weights are installed, else "blur". "synth" without
     weights raises :class:`faceanon.errors.WeightsError`. ``parts`` (synth): "donor" | "own" |
-    "auto" (see :func:`faceanon.synthesis.load_synthesizer`); ``min_synth_px`` None picks the
+    "auto" (see :func:`faceanon.synthesis.load_synthesizer`); ``precision``: the detector's "int8"
+    (default) or "fp32" file (:class:`~faceanon.config.DetectionConfig`); ``min_synth_px`` None picks the
     measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
     independently (images); videos should keep it on.
     """
@@ -265,14 +292,14 @@ def load_anonymizer(
         mode = "synth" if synthesis.generators_installed(weights_dir) else "blur"
     if mode not in MODES:
         raise ConfigError(f"unknown mode '{mode}' (choose from {', '.join(MODES)})")
-    if not 0.0 < threshold < 1.0:
-        raise ConfigError(f"--threshold must be between 0 and 1, got {threshold}")
+    # The configs check their own values (one place each); build them before loading anything.
+    detection = DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile, precision=precision)
+    refine = RefineConfig(r_thr=r_thr, max_rounds=max_rounds)
+    tracker = Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None
     if mask_scale < 1.0:
         raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {mask_scale}")
     if min_synth_px is not None and min_synth_px < MIN_SYNTH_PX:
         raise ConfigError(f"--min-synth-size must be at least {MIN_SYNTH_PX} pixels, got {min_synth_px}")
-    if detect_size is not None and detect_size < 32:
-        raise ConfigError(f"--detect-size must be at least 32 pixels, got {detect_size}")
     device = synthesis.resolve_device(device)
     synthesizer = None
     input_size = CompositeConfig.input_size
@@ -281,16 +308,15 @@ def load_anonymizer(
         input_size = synthesizer.input_size
     if min_synth_px is None:
         min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
-    detector = load_detector(DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile),
-                             backend=backend, device=device, weights_dir=weights_dir)
+    detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir)
     return Anonymizer(
         detector,
         composite=CompositeConfig(
             mode=mode, mask_scale=mask_scale, feather=feather, input_size=input_size, color_match=color_match,
             min_synth_px=min_synth_px,
         ),
-        refine=RefineConfig(r_thr=r_thr, max_rounds=max_rounds),
-        tracker=Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None,
+        refine=refine,
+        tracker=tracker,
         synthesizer=synthesizer,
         draw=draw,
     )
@@ -304,14 +330,34 @@ def run(
 ) -> int:
     """Anonymize every frame of ``source`` into ``sink`` (``sink.write(frame)``); returns the count.
 
-    The caller owns opening/closing source and sink (so it decides what an error or Ctrl-C leaves).
+    Stages overlap so both cores work: while frame t is tracked, replaced and pasted here,
+    frame t+1 is detected in a worker thread and frame t-1 is written in another (onnxruntime,
+    OpenCV, torch and the ffmpeg pipes release the GIL). Order and results are those of calling
+    :meth:`Anonymizer.process` frame by frame. The caller owns opening/closing source and sink (so
+    it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
     """
     anonymizer.reset()
     n = 0
-    for frame in source:
-        result = anonymizer.process(frame)
-        sink.write(result.frame)
-        n += 1
-        if progress is not None:
-            progress(result)
+    frames = iter(source)
+    with ThreadPoolExecutor(1, "faceanon-detect") as detect, ThreadPoolExecutor(1, "faceanon-write") as write:
+        try:
+            frame = next(frames, None)
+            ahead = None if frame is None else detect.submit(anonymizer.find, frame)
+            written = None
+            while ahead is not None:
+                current, found = frame, ahead
+                frame = next(frames, None)
+                ahead = None if frame is None else detect.submit(anonymizer.find, frame)
+                result = anonymizer.finish(current, *found.result())
+                if written is not None:
+                    written.result()
+                written = write.submit(sink.write, result.frame)
+                n += 1
+                if progress is not None:
+                    progress(result)
+            if written is not None:
+                written.result()
+        finally:
+            if ahead is not None:
+                ahead.cancel()
     return n

@@ -4,6 +4,11 @@ face for a few frames after the detector loses it (fail-closed hold).
 Boxes are float (x1, y1, x2, y2) frame px. The box a track reports always *contains* the current
 detection (the smoothed box is unioned with the raw one), so smoothing can steady the replaced face
 but never uncover part of it when the face moves.
+
+The hold is bounded: a held box moves with the face's last centre velocity (at most
+``hold_speed`` x its size per frame) and grows by ``hold_grow`` of the face's size per held frame up
+to ``hold_grow_max``, so it neither runs away nor swells; a frame's cost stays within a fixed factor
+of what the faces in it cost when detected.
 """
 
 from __future__ import annotations
@@ -40,6 +45,15 @@ class Tracked:
 
 def _union(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.array([min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3])], np.float32)
+
+
+def _hold_shift(velocity: np.ndarray, raw: np.ndarray, max_speed: float) -> np.ndarray:
+    """(4,) per-frame translation of a held box: the centre's last velocity, each axis limited to
+    ``max_speed`` x the box's size on that axis (no size change)."""
+    v = np.array([velocity[0] + velocity[2], velocity[1] + velocity[3]], np.float32) / 2
+    size = np.array([raw[2] - raw[0], raw[3] - raw[1]], np.float32)
+    v = np.clip(v, -max_speed * size, max_speed * size)
+    return np.concatenate([v, v]).astype(np.float32)
 
 
 class Tracker:
@@ -95,10 +109,13 @@ class Tracker:
             t.misses += 1
             if t.misses > cfg.hold_frames:
                 continue
-            # Lost this frame: extrapolate and grow, so a face that keeps moving stays covered.
-            t.raw = (t.raw + t.velocity).astype(np.float32)
-            t.box = (t.box + t.velocity).astype(np.float32)
-            held_box = geometry.expand(_union(t.box, t.raw), 1.0 + cfg.hold_grow * t.misses)[0]
+            # Lost this frame: move on with the face and grow (bounded), so a face that keeps
+            # moving stays covered while the box's size stays that of the face.
+            shift = _hold_shift(t.velocity, t.raw, cfg.hold_speed)
+            t.raw = (t.raw + shift).astype(np.float32)
+            t.box = (t.box + shift).astype(np.float32)
+            grow = 1.0 + min(cfg.hold_grow * t.misses, cfg.hold_grow_max)
+            held_box = geometry.expand(_union(t.box, t.raw), grow)[0]
             if frame_size is not None:
                 held_box = geometry.clip(held_box, *frame_size)[0]
                 if geometry.area(held_box)[0] <= 0:

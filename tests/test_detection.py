@@ -23,7 +23,6 @@ from faceanon.detection import (
     TiledDetector,
     cut,
     load_detector,
-    onnx_shapes,
     onnxruntime_available,
     refine,
     refine_all,
@@ -175,7 +174,7 @@ def test_detect_size_maps_boxes_back(net):
     expected = np.array(ASTRONAUT_FACE, np.float32) * 2
     capped = CenterFaceDetector(net, threshold=0.5, input_max=384).detect(big)
     assert best_iou(expected, capped) > 0.5
-    wrapped = TiledDetector(CenterFaceDetector(net, threshold=0.5), detect_size=384, tile="off").detect(big)
+    wrapped = TiledDetector(CenterFaceDetector(net, threshold=0.5), detect_size=384).detect(big)
     assert best_iou(expected, wrapped) > 0.5
     np.testing.assert_allclose(wrapped.boxes, capped.boxes, atol=1.0)
     # landmarks are mapped with the boxes
@@ -189,8 +188,8 @@ def test_tiling_finds_a_small_face_the_single_pass_misses(net):
     truth = paste_face(frame, 16, 96, 96)  # a 16 px face in the middle of the top-left tile
     single = CenterFaceDetector(net, threshold=0.5).detect(frame)
     assert best_iou(truth, single) < 0.3
-    tiled = TiledDetector(CenterFaceDetector(net, threshold=0.5), tile="on", tile_size=192, tile_overlap=0.0,
-                          tile_scale=2.0, recheck=False)
+    tiled = TiledDetector(CenterFaceDetector(net, threshold=0.5), tiles=True, tile_size=192, tile_overlap=0.0,
+                          tile_scale=2.0)
     found = tiled.detect(frame)
     assert best_iou(truth, found) > 0.5
     assert len(found) == 1  # and nothing on the coffee background
@@ -201,7 +200,7 @@ def test_recheck_confirms_a_weak_small_face(net):
     frame = background(512, 512)
     truth = paste_face(frame, 18, 100, 120)
     assert best_iou(truth, CenterFaceDetector(net, threshold=0.5).detect(frame)) < 0.3
-    det = TiledDetector(CenterFaceDetector(net, threshold=0.02), threshold=0.5, tile="auto")
+    det = TiledDetector(CenterFaceDetector(net, threshold=0.02), threshold=0.5)
     found = det.detect(frame)
     assert best_iou(truth, found) > 0.5
     assert len(found) == 1
@@ -212,7 +211,7 @@ def test_tile_overlap_duplicates_are_merged():
     # The blob lies inside the overlap of several tiles: each of them sees it whole.
     frame = blob_frame((150, 100, 170, 124), w=320, h=240)
     fake = BlobDetector()
-    det = TiledDetector(fake, tile="on", tile_size=192, tile_overlap=0.5, tile_scale=1.0, recheck=False)
+    det = TiledDetector(fake, tiles=True, tile_size=192, tile_overlap=0.5, tile_scale=1.0)
     found = det.detect(frame)
     assert fake.calls > 3  # whole frame + several tiles
     assert len(found) == 1
@@ -223,8 +222,7 @@ def test_tile_edge_partial_boxes_are_dropped():
     # A blob cut by an inner tile edge gives a partial box there; the tile holding it whole wins.
     frame = blob_frame((180, 100, 200, 124), w=320, h=240)
     fake = BlobDetector()
-    det = TiledDetector(fake, threshold=0.5, tile="on", tile_size=192, tile_overlap=0.4, tile_scale=1.0,
-                        recheck=False)
+    det = TiledDetector(fake, threshold=0.5, tiles=True, tile_size=192, tile_overlap=0.4, tile_scale=1.0)
     inner_only = det._tiles(frame)
     np.testing.assert_allclose(inner_only.boxes, [[180, 100, 200, 124]] * len(inner_only), atol=1e-3)
     assert len(det.detect(frame)) == 1
@@ -246,21 +244,54 @@ class WeakCentreDetector:
 
 def test_recheck_runs_on_frames_not_on_small_crops():
     fake = WeakCentreDetector()
-    found = TiledDetector(fake, threshold=0.5, tile="auto").detect(np.zeros((600, 800, 3), np.uint8))
+    found = TiledDetector(fake, threshold=0.5).detect(np.zeros((600, 800, 3), np.uint8))
     assert fake.sizes == [(600, 800), (128, 128)]  # whole frame, then one upscaled recheck crop
     assert len(found) == 1 and found.scores[0] == pytest.approx(0.9)
     np.testing.assert_allclose(found.boxes[0], [390, 290, 410, 310], atol=1.0)
     fake = WeakCentreDetector()
-    found = TiledDetector(fake, threshold=0.5, tile="auto").detect(np.zeros((192, 192, 3), np.uint8))
+    found = TiledDetector(fake, threshold=0.5).detect(np.zeros((192, 192, 3), np.uint8))
     assert fake.sizes == [(192, 192)] and len(found) == 0  # a refine crop: no recheck, weak box dropped
-    fake = WeakCentreDetector()
-    assert len(TiledDetector(fake, threshold=0.5, tile="off").detect(np.zeros((600, 800, 3), np.uint8))) == 0
+
+
+class StrongAndWeakDetector(WeakCentreDetector):
+    """On the whole frame: a strong 100 px face at the centre and a weak 20 px candidate inside it
+    (an eye, say) plus one outside it; strong on the recheck crops."""
+
+    def detect(self, frame):
+        h, w = frame.shape[:2]
+        self.sizes.append((h, w))
+        if max(h, w) <= 128:
+            return Detections([[w / 3, h / 3, 2 * w / 3, 2 * h / 3]], [0.9])
+        return Detections([[350, 250, 450, 350], [370, 270, 390, 290], [100, 100, 120, 120]], [0.9, 0.1, 0.1])
+
+
+def test_recheck_skips_candidates_inside_a_found_face():
+    fake = StrongAndWeakDetector()
+    found = TiledDetector(fake, threshold=0.5).detect(np.zeros((600, 800, 3), np.uint8))
+    assert fake.sizes == [(600, 800), (128, 128)]  # only the candidate outside the face is rechecked
+    assert len(found) == 2
+    np.testing.assert_allclose(found.boxes[1], [100, 100, 120, 120], atol=1.0)
+
+
+def test_refine_crops_of_a_tiled_detector_run_as_one_batch():
+    class Counting(WeakCentreDetector):
+        batches = 0
+
+        def detect_batch(self, frames):
+            self.batches += 1
+            return [self.detect(f) for f in frames]
+
+    fake = Counting()
+    det = TiledDetector(fake, threshold=0.5)
+    crops = [np.zeros((192, 192, 3), np.uint8)] * 5
+    assert [len(d) for d in det.detect_batch(crops)] == [0] * 5  # weak boxes dropped as in detect()
+    assert fake.batches == 1
 
 
 def test_detect_size_with_fake_detector_maps_exactly():
     frame = blob_frame((100, 60, 140, 100), w=400, h=240)
     fake = BlobDetector()
-    found = TiledDetector(fake, detect_size=200, tile="off").detect(frame)
+    found = TiledDetector(fake, detect_size=200).detect(frame)
     assert fake.sizes == [(120, 200)]
     np.testing.assert_allclose(found.boxes[0], [100, 60, 140, 100], atol=1e-3)
 
@@ -302,7 +333,7 @@ def test_refine_ratio_stops_the_loop_before_max_rounds():
     blob = (120, 60, 160, 112)
     frame = blob_frame(blob)
     coarse = geometry.expand(np.array(blob, np.float32), 1.5)[0]  # loose first detection
-    cfg = RefineConfig(r_thr=0.35, max_rounds=6, crop_scale=2.0, crop_size=96)
+    cfg = RefineConfig(r_thr=0.35, max_rounds=6, crop_scale=2.0, crop_size=96, tight_px=float("inf"))
     fake = BlobDetector()
     r = refine(fake, frame, coarse, cfg)
     # round 1: crop grown 2x around the loose box -> tight box, ratio << R_thr; round 2: crop sized
@@ -318,11 +349,24 @@ def test_refine_ratio_stops_the_loop_before_max_rounds():
 def test_refine_always_tighter_stops_at_max_rounds():
     frame = np.full((400, 400, 3), 50, np.uint8)
     fake = ShrinkingDetector(0.3)  # box area 0.09 of each crop: ratio never reaches R_thr = 0.35
-    r = refine(fake, frame, (150, 150, 250, 250), RefineConfig(r_thr=0.35, max_rounds=4))
+    r = refine(fake, frame, (150, 150, 250, 250), RefineConfig(r_thr=0.35, max_rounds=4, tight_px=float("inf")))
     assert r.rounds == 4 and fake.calls == 4
     assert r.ratio < 0.35
     r0 = refine(fake, frame, (150, 150, 250, 250), RefineConfig(max_rounds=0))
     assert r0.rounds == 0 and fake.calls == 4
+
+
+def test_refine_skips_faces_the_crop_would_not_enlarge():
+    # Round 1 shows a face at crop_size / crop_scale px (96 by default): a face that tall in the
+    # frame already has as many pixels, so it gets no round; a smaller one does.
+    frame = np.full((400, 400, 3), 50, np.uint8)
+    fake = ShrinkingDetector(0.3)
+    assert RefineConfig().tight == 96
+    r = refine(fake, frame, (150, 150, 250, 250), RefineConfig(max_rounds=3))
+    assert r.rounds == 0 and fake.calls == 0
+    np.testing.assert_array_equal(r.box, [150, 150, 250, 250])
+    r = refine(fake, frame, (150, 150, 230, 230), RefineConfig(max_rounds=3))
+    assert r.rounds >= 1 and fake.calls >= 1
 
 
 def test_refine_at_the_frame_edge_with_fake():
@@ -337,7 +381,7 @@ def test_refine_at_the_frame_edge_with_fake():
 @pytest.mark.weights
 def test_refine_real_face_and_at_the_frame_edge(net):
     det = CenterFaceDetector(net, threshold=0.5)
-    cfg = RefineConfig()
+    cfg = RefineConfig(tight_px=float("inf"))  # the loop itself, on a face larger than RefineConfig.tight
     photo = skimage_data.astronaut()
     coarse = geometry.expand(np.array(ASTRONAUT_FACE, np.float32), 1.3)[0]  # a loose box
     r = refine(det, photo, coarse, cfg, score=0.6)
@@ -383,13 +427,19 @@ def test_corrupt_onnx_copy_fails_its_sha256(tmp_path, monkeypatch):
         load_detector(DetectionConfig(), backend="opencv")
 
 
-def test_factory_rejects_bad_options():
+def test_factory_and_config_reject_bad_options():
     with pytest.raises(ConfigError):
         load_detector(DetectionConfig(), backend="tensorrt")
-    with pytest.raises(ConfigError):
-        load_detector(DetectionConfig(tile="sometimes"))
-    with pytest.raises(ConfigError):
-        load_detector(DetectionConfig(threshold=1.5))
+    # Each value is checked once, in the config, with a one-line message. The threshold's
+    # interval is open: 0 takes every heatmap cell for a face, 1 finds none.
+    for bad in ({"tile": "sometimes"}, {"threshold": 1.5}, {"threshold": 0.0}, {"threshold": 1.0},
+                {"precision": "int4"}, {"detect_size": 16}):
+        with pytest.raises(ConfigError) as e:
+            DetectionConfig(**bad)
+        assert "\n" not in str(e.value)
+    for bad in ({"r_thr": 0.0}, {"max_rounds": -1}):
+        with pytest.raises(ConfigError):
+            RefineConfig(**bad)
 
 
 @pytest.mark.weights
@@ -402,18 +452,18 @@ def test_factory_builds_what_the_config_says():
     assert ("onnxruntime" in auto.inner.name) == onnxruntime_available()
 
 
-# --- ONNX dims rewrite -----------------------------------------------------------------------------
+# --- the shipped ONNX files ----------------------------------------------------------------------
 
 
-def test_onnx_dims_rewrite_roundtrip():
-    model = (weights.weights_dir() / "centerface.onnx").read_bytes()
-    before = onnx_shapes.read_dims(model)
-    assert before["input.1"] == [10, 3, 32, 32]
-    new = onnx_shapes.set_dims(model, {"input.1": ["N", 3, "H", "W"], "537": ["N", 1, "h", "w"]})
-    after = onnx_shapes.read_dims(new)
-    assert after["input.1"] == ["N", 3, "H", "W"] and after["537"] == ["N", 1, "h", "w"]
-    assert after["538"] == before["538"]
-    with pytest.raises(onnx_shapes.OnnxFormatError):
-        onnx_shapes.set_dims(model, {"no_such_tensor": [1]})
-    with pytest.raises(onnx_shapes.OnnxFormatError):
-        onnx_shapes.set_dims(model[: len(model) // 3], {"input.1": [1, 3, "H", "W"]})
+@pytest.mark.weights
+def test_shipped_models_take_any_input_size_and_int8_agrees_with_fp32():
+    pytest.importorskip("onnxruntime")
+    image = skimage_data.astronaut()
+    found = {}
+    for precision in ("fp32", "int8"):
+        det = load_detector(DetectionConfig(precision=precision, tile="off"), backend="onnxruntime")
+        for shape in ((100, 130), (512, 512)):  # sizes the file does not declare
+            assert len(det.detect(np.zeros((*shape, 3), np.uint8))) == 0
+        found[precision] = det.detect(image)
+    assert len(found["int8"]) == len(found["fp32"]) == 1
+    assert best_iou(found["fp32"].boxes[0], found["int8"]) > 0.9

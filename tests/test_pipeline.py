@@ -186,3 +186,98 @@ def test_draw_marks_boxes_only_when_asked():
     drawn = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE, draw=True).process(frame).frame
     assert (plain[30, 40:90] == 0).all()
     assert (drawn[30, 40:90] == (0, 255, 0)).all()
+
+
+# --- the tracker's bounded hold ------------------------------------------------------------------
+
+
+def moving(x0, y0, size, dx, n):
+    """Detections of one face ``size`` px square moving ``dx`` px per frame to the right."""
+    return [Detections([[x0 + i * dx, y0, x0 + i * dx + size, y0 + size]], [0.9]) for i in range(n)]
+
+
+def test_hold_extrapolates_with_velocity_and_grows_the_box():
+    cfg = TrackingConfig(hold_frames=12, smoothing=0.0, hold_grow=0.04, hold_grow_max=0.25)
+    tr = Tracker(cfg)
+    for d in moving(100, 100, 40, 6, 5):  # last seen at x 124..164
+        out = tr.update(d, (640, 480))
+    held = [tr.update(Detections.empty(), (640, 480))[0] for _ in range(10)]
+    assert all(h.held for h in held)
+    for m, h in enumerate(held, start=1):
+        cx = (h.box[0] + h.box[2]) / 2
+        assert cx == pytest.approx(144 + 6 * m, abs=0.01)  # moves on with the face
+        grow = min(0.04 * m, 0.25)  # grows, up to hold_grow_max of the face's size
+        assert h.box[2] - h.box[0] == pytest.approx(40 * (1 + grow), abs=0.01)
+        assert h.box[3] - h.box[1] == pytest.approx(40 * (1 + grow), abs=0.01)
+    assert out[0].box[2] - out[0].box[0] == pytest.approx(40)
+
+
+def test_hold_speed_is_limited_and_the_hold_ends():
+    tr = Tracker(TrackingConfig(hold_frames=3, smoothing=0.0, hold_speed=0.25))
+    tr.update(Detections([[100, 100, 140, 140]], [0.9]), (640, 480))
+    tr.update(Detections([[118, 100, 158, 140]], [0.9]), (640, 480))  # 18 px / frame, limit 10 px
+    held = [tr.update(Detections.empty(), (640, 480)) for _ in range(4)]
+    centres = [(h[0].box[0] + h[0].box[2]) / 2 for h in held[:3]]
+    np.testing.assert_allclose(centres, [148, 158, 168], atol=0.01)
+    assert held[3] == []  # hold_frames over: the box is gone (no ghost)
+
+
+def test_run_overlapped_matches_process_frame_by_frame():
+    from faceanon.pipeline import run
+
+    frames = [textured(seed=i) for i in range(6)]
+    det = FixedDetector([[100, 60, 160, 140]], frames=3)
+
+    class Sink:
+        def __init__(self):
+            self.frames = []
+
+        def write(self, f):
+            self.frames.append(f)
+
+    make = lambda: Anonymizer(det, composite=CompositeConfig(mode="blur"), refine=NO_REFINE,  # noqa: E731
+                              tracker=Tracker(TrackingConfig(hold_frames=2)))
+    sink = Sink()
+    assert run(iter(frames), make(), sink) == 6
+    det.calls = 0
+    one_by_one = make()
+    expected = [one_by_one.process(f).frame for f in frames]
+    assert all(np.array_equal(a, b) for a, b in zip(sink.frames, expected))
+
+    class Failing(Sink):
+        def write(self, f):
+            raise OSError("disk full")
+
+    with pytest.raises(OSError, match="disk full"):
+        run(iter(frames), make(), Failing())
+
+
+def test_blur_of_a_large_face_leaves_no_detail_and_costs_no_more_than_its_area():
+    from faceanon import compositing
+    from faceanon.pipeline import BLUR_PX, _blur
+
+    crop = textured(260, 260, seed=3)
+    out = _blur(crop, 200.0)
+    assert out.shape == crop.shape
+    full = compositing.blurred(crop, 200.0)
+    # as smooth as the full-size blur: no more high-frequency energy than it (and far less than the crop)
+    def detail(a):
+        return float(np.abs(np.diff(a.astype(np.float32), axis=1)).mean())
+    assert detail(out) <= 1.5 * detail(full) + 0.5 < detail(crop)
+    np.testing.assert_array_equal(_blur(crop[:40, :40], BLUR_PX - 8), compositing.blurred(crop[:40, :40], BLUR_PX - 8))
+
+
+@pytest.mark.gpu
+def test_cuda_detector_path_runs_when_cuda_is_there():
+    ort = pytest.importorskip("onnxruntime")
+    if "CUDAExecutionProvider" not in ort.get_available_providers():
+        pytest.skip("no CUDA provider in the installed onnxruntime")
+    from faceanon import weights
+
+    if not weights.has("centerface.onnx"):
+        pytest.skip("no detector weights")
+    skimage_data = pytest.importorskip("skimage.data")
+    anon = load_anonymizer("blur", device="cuda", backend="onnxruntime", tracking=False)
+    assert "cuda" in anon.detector.name
+    res = anon.process(skimage_data.astronaut())
+    assert len(res.faces) == 1 and res.fallbacks == 0

@@ -40,6 +40,13 @@ def detect_many(detector: Detector, frames: list[Frame]) -> list[Detections]:
     return out
 
 
+def from_crop(found: Detections, cut_box, size: tuple[int, int]) -> Detections:
+    """Detections made on a crop of ``cut_box`` (frame px, as :func:`cut` returns it) resized to
+    ``size = (width, height)``, mapped back to frame pixels (boxes and landmarks)."""
+    cb = np.asarray(cut_box, np.float32).reshape(4)
+    return found.transformed((cb[2] - cb[0]) / size[0], (cb[3] - cb[1]) / size[1], float(cb[0]), float(cb[1]))
+
+
 def cut(frame: Frame, box, size: tuple[int, int]) -> tuple[Frame, np.ndarray]:
     """Cut ``box`` out of ``frame`` and resize it to ``size = (width, height)``.
 

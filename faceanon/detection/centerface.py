@@ -63,25 +63,9 @@ class OpenCVNet:
         return tuple(np.asarray(o) for o in outs)  # type: ignore[return-value]
 
 
-def dynamic_model_bytes(path: Path) -> bytes:
-    """The ONNX file's bytes with input/output height and width made symbolic (any size runs).
-
-    The export declares ``[10, 3, 32, 32]``; onnxruntime would reject every other size. See
-    :mod:`faceanon.detection.onnx_shapes` for how the protobuf is rewritten.
-    """
-    from faceanon.detection.onnx_shapes import OnnxFormatError, set_dims
-
-    dims = {INPUT_NAME: ["N", 3, "H", "W"]}
-    for name, c in zip(OUTPUT_NAMES, (1, 2, 2, 10), strict=True):
-        dims[name] = ["N", c, "h", "w"]
-    try:
-        return set_dims(Path(path).read_bytes(), dims)
-    except OnnxFormatError as e:
-        raise WeightsError(f"detector {path} is not the expected CenterFace ONNX export: {e}") from None
-
-
 class OrtNet:
-    """CenterFace through onnxruntime with dynamic input size.
+    """CenterFace through onnxruntime (the shipped files have symbolic input height and width, see
+    tools/convert_centerface.py; fp32 or the int8 QDQ file, whichever ``path`` is).
 
     ``device``: "cpu" asks for CPUExecutionProvider only (onnxruntime >= 1.32 would otherwise try
     the Azure provider first); "cuda" puts CUDAExecutionProvider first and raises
@@ -105,9 +89,7 @@ class OrtNet:
         if threads is not None:
             opts.intra_op_num_threads = threads
         try:
-            self._sess = ort.InferenceSession(dynamic_model_bytes(path), opts, providers=providers)
-        except WeightsError:
-            raise
+            self._sess = ort.InferenceSession(str(path), opts, providers=providers)
         except Exception as e:  # onnxruntime raises its own Fail/InvalidGraph types
             raise WeightsError(f"onnxruntime cannot load the detector {path}: {type(e).__name__}: {e}") from None
         self.providers = self._sess.get_providers()
@@ -172,7 +154,8 @@ class CenterFaceDetector:
     """CenterFace on one frame: ``detect(frame) -> Detections`` in frame pixels.
 
     ``net``: a ready :class:`CenterFaceNet` (``OpenCVNet`` or ``OrtNet``). ``threshold``: minimum
-    heatmap score in [0, 1]. ``nms_iou``: IoU above which candidate boxes of one face are merged.
+    heatmap score (checked once, by :class:`~faceanon.config.DetectionConfig`). ``nms_iou``: IoU
+    above which candidate boxes of one face are merged.
     ``input_max``: when set, frames whose longer side exceeds it are downscaled to it before the
     network runs (boxes are mapped back); None runs at native resolution. Boxes are clipped to the
     frame.
@@ -180,8 +163,6 @@ class CenterFaceDetector:
 
     def __init__(self, net: CenterFaceNet, *, threshold: float = 0.5, nms_iou: float = 0.4,
                  input_max: int | None = None) -> None:
-        if not 0.0 <= threshold <= 1.0:
-            raise ValueError(f"threshold must be in [0, 1], got {threshold}")
         if input_max is not None and input_max < ALIGN:
             raise ValueError(f"input_max must be >= {ALIGN}, got {input_max}")
         self.net = net

@@ -12,16 +12,15 @@ from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OrtNet
 from faceanon.detection.tiled import TiledDetector
 from faceanon.errors import ConfigError, DeviceError
 
-WEIGHTS = "centerface.onnx"
+WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx"}
 BACKENDS = ("auto", "opencv", "onnxruntime")
 CANDIDATE_THRESHOLD = 0.02
 """Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
 1080p 17 of 18 20-px faces score >= 0.02 (15 of 18 >= 0.05), with ~30 background candidates per frame
 (1 at 0.05); at most ``TiledDetector.recheck_max`` of them are rechecked."""
 
-# What "auto" picks on the CPU: benchmarks/bench_detector.py, 2 busy cores, onnxruntime 1.32 vs cv2
-# 5.1 dnn: onnxruntime 1.3-1.4x faster at 640x360, 1280x720 and 1920x1080.
-AUTO_CPU_BACKEND = "onnxruntime"
+# "auto" picks onnxruntime when installed: benchmarks/bench_detector.py, 2 busy cores, onnxruntime
+# 1.32 vs cv2 5.1 dnn (both fp32): onnxruntime 1.3-1.4x faster at 640x360, 1280x720 and 1920x1080.
 
 
 def onnxruntime_available() -> bool:
@@ -38,7 +37,8 @@ def _cuda_provider() -> bool:
 
 def load_detector(config: DetectionConfig, backend: str = "auto", device: str = "cpu",
                   threads: int | None = None, weights_dir: Path | None = None) -> Detector:
-    """Build the configured face detector (CenterFace from ``weights/centerface.onnx``, sha256-checked).
+    """Build the configured face detector (CenterFace from ``weights/``, sha256-checked: the int8 file
+    with onnxruntime and ``config.precision == "int8"``, else ``centerface.onnx``).
 
     ``backend``: "opencv" (cv2.dnn, CPU, no extra dependency), "onnxruntime" (needs the ``fast``
     extra) or "auto" (onnxruntime when installed and measured faster, else opencv).
@@ -58,31 +58,24 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
         raise ConfigError(f"unknown detector backend {backend!r} (choose from {', '.join(BACKENDS)})")
     if device not in ("cpu", "cuda", "auto"):
         raise DeviceError(f"unknown device {device!r} (cpu, cuda or auto)")
-    if not 0.0 <= config.threshold <= 1.0:
-        raise ConfigError(f"detection threshold must be in [0, 1], got {config.threshold}")
-    if config.detect_size is not None and config.detect_size < 32:
-        raise ConfigError(f"detect size must be at least 32 pixels, got {config.detect_size}")
-    if config.tile not in ("auto", "on", "off"):
-        raise ConfigError(f"tile must be auto, on or off, got {config.tile!r}")
-    path = weights.resolve(WEIGHTS, weights_dir)
-
     if backend == "onnxruntime" and not onnxruntime_available():
         raise ConfigError("detector backend onnxruntime is not installed (pip install 'faceanon[fast]')")
     want_cuda = device in ("cuda", "auto") and _cuda_provider()
     if backend == "onnxruntime" and device == "cuda" and not want_cuda:
         raise DeviceError("--device cuda: the installed onnxruntime has no CUDA provider (install onnxruntime-gpu)")
     if backend == "auto":
-        backend = "onnxruntime" if want_cuda or (onnxruntime_available() and AUTO_CPU_BACKEND == "onnxruntime") \
-            else "opencv"
+        backend = "onnxruntime" if onnxruntime_available() else "opencv"
     if backend == "onnxruntime":
+        # int8 QDQ is a CPU (VNNI/AMX) speed-up; the CUDA provider runs the float file.
+        path = weights.resolve(WEIGHTS["fp32" if want_cuda else config.precision], weights_dir)
         net = OrtNet(path, device="cuda" if want_cuda else "cpu", threads=threads)
     else:
-        net = OpenCVNet(path, threads=threads)
+        net = OpenCVNet(weights.resolve(WEIGHTS["fp32"], weights_dir), threads=threads)
 
     if config.tile == "off":
         return CenterFaceDetector(net, threshold=config.threshold, nms_iou=config.nms_iou,
                                   input_max=config.detect_size)
     inner = CenterFaceDetector(net, threshold=min(config.threshold, CANDIDATE_THRESHOLD), nms_iou=config.nms_iou)
     return TiledDetector(inner, threshold=config.threshold, nms_iou=config.nms_iou,
-                         detect_size=config.detect_size, tile=config.tile, tile_size=config.tile_size,
+                         detect_size=config.detect_size, tiles=config.tile == "on", tile_size=config.tile_size,
                          tile_overlap=config.tile_overlap)

@@ -12,6 +12,8 @@ least R_thr of f_D, because its generators work best on an image "full of one fa
   ``R_thr * _SLACK`` of it (never less than ``_MIN_FIT`` x the box's longer side, so the face fits).
   Hence the loop zooms in on the face round by round, and stops once the detector's box no longer
   shrinks by more than ~1 - 1/_SLACK between rounds: then ratio >= R_thr (or ``max_rounds`` ends).
+* No round for a face at least ``RefineConfig.tight`` px tall: round 1's crop would show it at no
+  more pixels than the frame does, so re-detecting adds no detail to tighten its box with.
 * Never lose a face: a round in which the detector finds nothing matching (IoU < ``_MIN_IOU``) ends
   the loop and the last box found (the coarse one if no round succeeded) is kept.
 """
@@ -25,7 +27,7 @@ import numpy as np
 
 from faceanon import geometry
 from faceanon.config import RefineConfig
-from faceanon.detection.base import Detector, cut, detect_many
+from faceanon.detection.base import Detector, cut, detect_many, from_crop
 from faceanon.types import Detections, Frame, check_frame
 
 _SLACK = 1.1
@@ -109,7 +111,8 @@ def _refine_many(detector: Detector, frame: Frame, boxes: np.ndarray, scores: np
     ratio = [0.0] * n
     crop = [first_crop(b, config) for b in cur]
     planned = list(crop)
-    active = [i for i in range(n) if config.max_rounds > 0]
+    # A face already as tall as round 1 would show it gets no round (RefineConfig.tight_px).
+    active = [i for i in range(n) if config.max_rounds > 0 and cur[i][3] - cur[i][1] < config.tight]
     for _ in range(max(0, int(config.max_rounds))):
         if not active:
             break
@@ -124,11 +127,10 @@ def _refine_many(detector: Detector, frame: Frame, boxes: np.ndarray, scores: np
             j = int(np.lexsort((-d.scores, -overlap))[0])  # highest IoU, then highest score
             if overlap[j] < _MIN_IOU:
                 continue  # what was found is not this face
-            cur[i] = geometry.crop_to_frame(d.boxes[j], cb, size)[0]
-            score[i] = float(d.scores[j])
-            if d.landmarks is not None:
-                k = np.array([(cb[2] - cb[0]) / size[0], (cb[3] - cb[1]) / size[1]], np.float32)
-                lms[i] = d.landmarks[j] * k + cb[:2]
+            best = from_crop(d.select([j]), cb, size)
+            cur[i], score[i] = best.boxes[0], float(best.scores[0])
+            if best.landmarks is not None:
+                lms[i] = best.landmarks[0]
             rounds[i] += 1
             crop[i] = cb
             ratio[i] = float(geometry.area(cur[i])[0] / geometry.area(cb)[0])

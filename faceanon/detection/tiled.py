@@ -16,62 +16,53 @@ from __future__ import annotations
 import numpy as np
 
 from faceanon import geometry
-from faceanon.detection.base import Detector, cut, detect_many
+from faceanon.detection.base import Detector, cut, detect_many, from_crop
 from faceanon.detection.centerface import empty, resize
 from faceanon.types import Detections, Frame, check_frame
 
-TILE_MODES = ("auto", "on", "off")
+COVERED = 0.7
+"""A weak candidate with this share of its area inside a strong detection is not rechecked: all it
+could find lies in a region that is anonymized anyway."""
 
 
 class TiledDetector:
-    """Wrap a detector: downscale to ``detect_size``, add upscaled tiles and a weak-candidate recheck.
+    """Wrap a detector: downscale to ``detect_size``, recheck weak small candidates, add tiles.
 
     ``inner``: the detector run on the whole (detect-size) frame, on tiles and on recheck crops.
     Its own score threshold is the *candidate* threshold: it must be at most ``threshold`` (the
-    factory builds it with ``recheck_threshold``), since only candidates it returns can be rechecked.
+    factory builds it with ``CANDIDATE_THRESHOLD``), since only candidates it returns can be rechecked.
 
     ``threshold``: final minimum score. ``detect_size``: the longer frame side is downscaled to this
     many pixels before anything runs (None = native); boxes come back in frame pixels.
-    ``tile``: "on" also runs the tiles; "auto" runs them only when the detect-size frame's longer
-    side is > ``tile_auto_factor * tile_size`` *and* ``tile_auto`` is True (tiles are expensive:
-    ``tile_scale``\\ :sup:`2` times a full pass); "off" runs neither tiles nor the recheck.
-    ``tile_size``/``tile_overlap``: square tile edge in detect-frame pixels and the overlap
-    fraction (``geometry.tiles``); each tile is upscaled by ``tile_scale`` before detection.
-    Tile detections touching an inner tile edge are dropped (the face lies whole in a neighbour).
+    ``tiles``: also detect on square tiles of ``tile_size`` detect-frame pixels overlapping by
+    ``tile_overlap`` (``geometry.tiles``), each upscaled by ``tile_scale`` (costs ``tile_scale``\\
+    :sup:`2` times a full pass). Tile detections touching an inner tile edge are dropped (the face
+    lies whole in a neighbour).
 
-    Recheck (when ``tile`` is not "off" and ``recheck``): candidates from the whole-frame pass with
-    score in [candidate threshold, ``threshold``) and height <= ``recheck_below`` px, the
-    ``recheck_max`` best, are each re-detected on a square crop ``recheck_context`` x their size,
-    resized to ``recheck_size`` px (so the face is ~recheck_size/recheck_context px there); a
-    candidate is kept when the crop gives a box with score >= ``threshold`` overlapping it (IoU >=
-    0.3), and that box replaces it. Images whose longer side is < 2 x ``recheck_size`` (e.g. the
-    crops of :func:`~faceanon.detection.refine`) are not rechecked.
+    Recheck: candidates from the whole-frame pass with score in [candidate threshold,
+    ``threshold``), height <= ``recheck_below`` px and less than ``COVERED`` of their area inside a
+    face already found, the ``recheck_max`` best, are each re-detected on a square crop
+    ``recheck_context`` x their size, resized to ``recheck_size`` px (so the face is
+    ~recheck_size/recheck_context px there); a candidate is kept when the crop gives a box with
+    score >= ``threshold`` overlapping it (IoU >= 0.3), and that box replaces it. Images whose
+    longer side is < 2 x ``recheck_size`` (e.g. the crops of :func:`~faceanon.detection.refine`) are
+    not rechecked; :meth:`detect_batch` runs a batch of them in one network call.
 
     Everything found is merged with NMS at ``nms_iou``.
     """
 
     def __init__(self, inner: Detector, *, threshold: float = 0.5, nms_iou: float = 0.4,
-                 detect_size: int | None = None, tile: str = "auto", tile_size: int = 640,
-                 tile_overlap: float = 0.25, tile_scale: float = 2.0, tile_auto: bool = False,
-                 tile_auto_factor: float = 1.5, recheck: bool = True, recheck_below: float = 48.0,
+                 detect_size: int | None = None, tiles: bool = False, tile_size: int = 640,
+                 tile_overlap: float = 0.25, tile_scale: float = 2.0, recheck_below: float = 48.0,
                  recheck_max: int = 48, recheck_context: float = 3.0, recheck_size: int = 128) -> None:
-        if tile not in TILE_MODES:
-            raise ValueError(f"tile must be one of {TILE_MODES}, got {tile!r}")
-        if not 0.0 <= tile_overlap < 1.0:
-            raise ValueError(f"tile_overlap must be in [0, 1), got {tile_overlap}")
-        if tile_size < 32 or tile_scale <= 0:
-            raise ValueError("tile_size must be >= 32 and tile_scale > 0")
         self.inner = inner
         self.threshold = float(threshold)
         self.nms_iou = float(nms_iou)
         self.detect_size = detect_size
-        self.tile = tile
+        self.tiles = tiles
         self.tile_size = int(tile_size)
         self.tile_overlap = float(tile_overlap)
         self.tile_scale = float(tile_scale)
-        self.tile_auto = tile_auto
-        self.tile_auto_factor = tile_auto_factor
-        self.recheck = recheck
         self.recheck_below = recheck_below
         self.recheck_max = recheck_max
         self.recheck_context = recheck_context
@@ -81,11 +72,15 @@ class TiledDetector:
     def name(self) -> str:
         return f"tiled({getattr(self.inner, 'name', type(self.inner).__name__)})"
 
-    def uses_tiles(self, width: int, height: int) -> bool:
-        """Whether a detect-size frame of this size is tiled."""
-        if self.tile == "on":
-            return True
-        return self.tile == "auto" and self.tile_auto and max(width, height) > self.tile_auto_factor * self.tile_size
+    def _small(self, frame: Frame) -> bool:
+        return max(frame.shape[:2]) < 2 * self.recheck_size and (
+            self.detect_size is None or max(frame.shape[:2]) <= self.detect_size)
+
+    def detect_batch(self, frames: list[Frame]) -> list[Detections]:
+        """:meth:`detect` for same-size frames; small ones (refine crops) share one network run."""
+        if frames and self._small(frames[0]) and not self.tiles:
+            return [d.select(d.scores >= self.threshold) for d in detect_many(self.inner, frames)]
+        return [self.detect(f) for f in frames]
 
     def detect(self, frame: Frame) -> Detections:
         check_frame(frame)
@@ -97,16 +92,12 @@ class TiledDetector:
         image = resize(frame, iw, ih)
 
         found = self.inner.detect(image)
-        strong = found.select(found.scores >= self.threshold)
-        parts = [strong]
+        merged = found.select(found.scores >= self.threshold)
         # Small images (e.g. refine()'s crops) hold no face small enough to need the recheck.
-        if self.tile != "off" and self.recheck and max(iw, ih) >= 2 * self.recheck_size:
-            parts.append(self._recheck(image, found.select(found.scores < self.threshold)))
-        if self.uses_tiles(iw, ih):
-            parts.append(self._tiles(image))
-        merged = parts[0]
-        for p in parts[1:]:
-            merged = merged.concat(p)
+        if max(iw, ih) >= 2 * self.recheck_size:
+            merged = merged.concat(self._recheck(image, found.select(found.scores < self.threshold), merged.boxes))
+        if self.tiles:
+            merged = merged.concat(self._tiles(image))
         if len(merged) > 1:
             merged = merged.select(geometry.nms(merged.boxes, merged.scores, self.nms_iou))
         if s != 1.0:
@@ -114,38 +105,26 @@ class TiledDetector:
             merged = Detections(geometry.clip(merged.boxes, fw, fh), merged.scores, merged.landmarks)
         return merged
 
-    def _recheck(self, image: Frame, weak: Detections) -> Detections:
+    def _recheck(self, image: Frame, weak: Detections, strong: np.ndarray) -> Detections:
         _, _, _, bh = geometry.center_size(weak.boxes)
-        weak = weak.select(bh <= self.recheck_below)
+        keep = bh <= self.recheck_below
+        if len(strong) and keep.any():
+            keep &= _inside(weak.boxes, strong) < COVERED
+        weak = weak.select(keep)
         if len(weak) == 0:
-            return weak
+            return empty()
         weak = weak.select(np.argsort(-weak.scores, kind="stable")[: self.recheck_max])
         size = (self.recheck_size, self.recheck_size)
-        crops = geometry.square(geometry.expand(weak.boxes, self.recheck_context))
-        cut_boxes, patches = [], []
-        for c in crops:
-            patch, cb = cut(image, c, size)
-            patches.append(patch)
-            cut_boxes.append(cb)
-        kept = []
-        for i, d in enumerate(detect_many(self.inner, patches)):
-            d = d.select(d.scores >= self.threshold)
+        cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(weak.boxes, self.recheck_context))]
+        out = empty()
+        for i, d in enumerate(detect_many(self.inner, [p for p, _ in cuts])):
+            d = from_crop(d.select(d.scores >= self.threshold), cuts[i][1], size)
             if len(d) == 0:
                 continue
-            boxes = geometry.crop_to_frame(d.boxes, cut_boxes[i], size)
-            overlap = geometry.iou(weak.boxes[i], boxes)[0]
+            overlap = geometry.iou(weak.boxes[i], d.boxes)[0]
             j = int(np.argmax(overlap + 1e-3 * d.scores))  # best overlap, then score
-            if overlap[j] < 0.3:
-                continue
-            lms = None
-            if d.landmarks is not None:
-                cb = cut_boxes[i]
-                k = (cb[2] - cb[0]) / size[0]
-                lms = d.landmarks[j : j + 1] * k + cb[:2]
-            kept.append(Detections(boxes[j : j + 1], d.scores[j : j + 1], lms))
-        out = empty()
-        for k in kept:
-            out = out.concat(k)
+            if overlap[j] >= 0.3:
+                out = out.concat(d.select([j]))
         h, w = image.shape[:2]
         return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
@@ -160,10 +139,10 @@ class TiledDetector:
         size = (max(1, round(tw * self.tile_scale)), max(1, round(th * self.tile_scale)))
         patches = [cut(image, b, size)[0] for b in boxes]
         for b, d in zip(boxes, detect_many(self.inner, patches), strict=True):
-            d = d.select(d.scores >= self.threshold)
+            d = from_crop(d.select(d.scores >= self.threshold), np.asarray(b, np.float32), size)
             if len(d) == 0:
                 continue
-            fb = geometry.crop_to_frame(d.boxes, b, size)
+            fb = d.boxes
             # A face cut by an inner tile edge is whole in the neighbouring tile (overlap), and its
             # partial box here would survive NMS beside the whole one: drop it.
             tol = 1.0
@@ -173,13 +152,15 @@ class TiledDetector:
                 | ((fb[:, 2] >= b[2] - tol) & (b[2] < w))
                 | ((fb[:, 3] >= b[3] - tol) & (b[3] < h))
             )
-            keep = ~inner_edge
-            if not keep.any():
-                continue
-            lms = None
-            if d.landmarks is not None:
-                k = tw / size[0]
-                lms = d.landmarks[keep] * k + np.array(b[:2], np.float32)
-            out = out.concat(Detections(fb[keep], d.scores[keep], lms))
+            out = out.concat(d.select(~inner_edge))
         return out
 
+
+def _inside(boxes: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """(N,) the largest share of each box's area that lies inside one of ``others``."""
+    x1 = np.maximum(boxes[:, None, 0], others[None, :, 0])
+    y1 = np.maximum(boxes[:, None, 1], others[None, :, 1])
+    x2 = np.minimum(boxes[:, None, 2], others[None, :, 2])
+    y2 = np.minimum(boxes[:, None, 3], others[None, :, 3])
+    inter = np.clip(x2 - x1, 0, None) * np.clip(y2 - y1, 0, None)
+    return (inter / np.maximum(geometry.area(boxes), 1e-6)[:, None]).max(axis=1)
