@@ -1,7 +1,10 @@
 """Crowded 720p video: faceanon against the peer (deface 1.5.0) and plain decode+encode, one run.
 
     python benchmarks/bench_crowd.py [--frames 240] [--faces 12] [--runs copy,deface,blur,default]
-        [--faceanon-args "..."] [--keep DIR]
+        [--faceanon-args "..."] [--keep DIR] [--base DIR]
+
+``--base DIR``: also run "blur@base" and "default@base", the same commands with faceanon imported
+from DIR (e.g. ``git archive <commit> | tar -x -C DIR``: an earlier version, same run, same clip).
 
 The clip (built here, never committed): 1280x720 at 30 fps, a real photo background (scikit-image
 coffee / chelsea, enlarged, with sensor noise), ``--faces`` real faces (scikit-image astronaut,
@@ -181,10 +184,10 @@ def tree_rss_mb(pid: int) -> float:
     return total / 2**20
 
 
-def timed(cmd: list[str]) -> tuple[float, float, str]:
+def timed(cmd: list[str], env: dict | None = None) -> tuple[float, float, str]:
     """Run ``cmd``; (wall seconds, peak process-tree RSS MB, stderr tail)."""
     t0 = time.perf_counter()
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
     peak = [0.0]
 
     def sample() -> None:
@@ -225,6 +228,7 @@ def main() -> None:
     ap.add_argument("--runs", default="copy,deface,blur,default")
     ap.add_argument("--faceanon-args", default="", help="extra arguments for both faceanon runs")
     ap.add_argument("--keep", default=None, help="keep the clip and outputs in this folder")
+    ap.add_argument("--base", default=None, help="also run faceanon imported from this source folder")
     ap.add_argument("--copy-worker", nargs=2, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.copy_worker:
@@ -244,22 +248,28 @@ def main() -> None:
             "blur": [faceanon, str(clip), "-o", str(d / "blur.mp4"), "--mode", "blur", "-q", "--overwrite", *extra],
             "default": [faceanon, str(clip), "-o", str(d / "default.mp4"), "-q", "--overwrite", *extra],
         }
-        rows = {}
-        for name in args.runs.split(","):
-            out = d / f"{name}.mp4"
-            out.unlink(missing_ok=True)
-            wall, rss, _ = timed(cmds[name])
-            rows[name] = {"fps": args.frames / wall, "rss": rss, "cov": coverage(clip, out, truth)}
+        runs = args.runs.split(",")
+        if args.base:
+            for name in ("blur", "default"):
+                cmds[f"{name}@base"] = [a.replace(f"{name}.mp4", f"{name}_base.mp4") for a in cmds[name]]
+                runs.append(f"{name}@base")
         sizes = [round(float(b[3] - b[1])) for b in truth[0]]
         print(f"clip: {W}x{H}, {args.frames} frames, {args.faces} faces per frame ({min(sizes)}-{max(sizes)} px "
               f"tall), a scene cut at frame {args.frames // 2}; load before: {os.getloadavg()[0]:.2f}")
         print("| run | fps | x deface | x copy | peak RSS MB | recall | 20-40 px | 40-80 px | 80-150 px |")
-        print("|---|---|---|---|---|---|---|---|---|")
-        for name, r in rows.items():
-            ratio = [f"{r['fps'] / rows[b]['fps']:.2f}" if b in rows else "-" for b in ("deface", "copy")]
-            cov, bands = r["cov"]
-            print(f"| {name} | {r['fps']:.2f} | {ratio[0]} | {ratio[1]} | {r['rss']:.0f} | {cov:.3f} | "
-                  + " | ".join(f"{v:.3f}" for v in bands.values()) + " |")
+        print("|---|---|---|---|---|---|---|---|---|", flush=True)
+        rows: dict[str, float] = {}
+        for name in runs:
+            out = Path(cmds[name][cmds[name].index("-o") + 1]) if "-o" in cmds[name] else d / f"{name}.mp4"
+            out.unlink(missing_ok=True)
+            env = {**os.environ, "PYTHONPATH": args.base} if name.endswith("@base") else None
+            wall, rss, _ = timed(cmds[name], env)
+            rows[name] = fps = args.frames / wall
+            cov, bands = coverage(clip, out, truth)
+            ratio = [f"{fps / rows[b]:.2f}" if b in rows else "-" for b in ("deface", "copy")]
+            print(f"| {name} | {fps:.2f} | {ratio[0]} | {ratio[1]} | {rss:.0f} | {cov:.3f} | "
+                  + " | ".join(f"{v:.3f}" for v in bands.values()) + " |", flush=True)
+        print(f"load after: {os.getloadavg()[0]:.2f}")
         if extra:
             print(f"faceanon extra arguments: {shlex.join(extra)}")
 

@@ -16,8 +16,9 @@ with a fixed ``[10, 3, 32, 32]`` input and its weights also listed as graph inpu
   channel, uint8 activations, MinMax ranges), calibrated on real frames: every 6th frame of
   examples/astronaut.mp4 at 1280x720 and 640x360, the face photos of tests/data (scikit-image
   astronaut, Obama, Biden) whole and as 192 px / 128 px face crops (the sizes refine() and the
-  small-face recheck run at). The four output heads stay fp32 (the heatmap's weak scores 0.02-0.5
-  drive the small-face recheck).
+  small-face recheck run at). The four output heads and the neck (the upsampling path from the
+  backbone to the stride-4 maps) stay fp32: with them in int8 the weak heatmap scores that drive
+  the small-face recheck dropped and benchmarks/bench_small_faces.py lost faces of 40, 20 and 16 px.
 
 Prints the sha256 and size of each file for weights/manifest.json.
 """
@@ -135,13 +136,16 @@ def quantize(fp32_path: Path, out: Path) -> None:
             return next(self.items, None)
 
     m = onnx.load(str(fp32_path))
-    heads = [n.name for n in m.graph.node if set(n.output) & set(OUTPUTS)]
+    fp32_nodes = [n.name for n in m.graph.node
+                  if set(n.output) & set(OUTPUTS) or any(i.startswith("neck.") for i in n.input)]
     with tempfile.TemporaryDirectory() as tmp:
         pre = Path(tmp) / "pre.onnx"
         quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
+        kept = {n.name for n in onnx.load(str(pre)).graph.node}  # BatchNorms folded away by the pre-pass
         quantize_static(str(pre), str(out), Reader(), quant_format=QuantFormat.QDQ, per_channel=True,
                         activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8,
-                        nodes_to_exclude=heads, extra_options={"CalibMaxIntermediateOutputs": 4})
+                        nodes_to_exclude=[n for n in fp32_nodes if n in kept],
+                        extra_options={"CalibMaxIntermediateOutputs": 4})
 
 
 def run(path: Path, image: np.ndarray) -> list[np.ndarray]:

@@ -14,10 +14,11 @@ from faceanon.errors import ConfigError, DeviceError
 
 WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx"}
 BACKENDS = ("auto", "opencv", "onnxruntime")
-CANDIDATE_THRESHOLD = 0.02
-"""Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
-1080p 17 of 18 20-px faces score >= 0.02 (15 of 18 >= 0.05), with ~30 background candidates per frame
-(1 at 0.05); at most ``TiledDetector.recheck_max`` of them are rechecked."""
+CANDIDATE_THRESHOLD = 0.01
+"""Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``, at most
+``recheck_max`` of them). With 0.02 (fp32: 17 of 18 20-px faces at 1080p score >= 0.02) the int8
+file lost a few 16-20 px faces in benchmarks/bench_small_faces.py; 0.01 and 64 rechecks give recall
+not below fp32's at any height there."""
 
 # "auto" picks onnxruntime when installed: benchmarks/bench_detector.py, 2 busy cores, onnxruntime
 # 1.32 vs cv2 5.1 dnn (both fp32): onnxruntime 1.3-1.4x faster at 640x360, 1280x720 and 1920x1080.
@@ -65,17 +66,25 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
         raise DeviceError("--device cuda: the installed onnxruntime has no CUDA provider (install onnxruntime-gpu)")
     if backend == "auto":
         backend = "onnxruntime" if onnxruntime_available() else "opencv"
+    fine = None
     if backend == "onnxruntime":
-        # int8 QDQ is a CPU (VNNI/AMX) speed-up; the CUDA provider runs the float file.
-        path = weights.resolve(WEIGHTS["fp32" if want_cuda else config.precision], weights_dir)
-        net = OrtNet(path, device="cuda" if want_cuda else "cpu", threads=threads)
+        ort_device = "cuda" if want_cuda else "cpu"
+        net = OrtNet(weights.resolve(WEIGHTS["fp32"], weights_dir), device=ort_device, threads=threads)
+        # int8 QDQ is a CPU (VNNI/AMX) speed-up for the whole-frame pass; the CUDA provider runs
+        # the float file, and so do the small crops (see TiledDetector's ``fine``).
+        if config.precision == "int8" and not want_cuda:
+            fine = net
+            net = OrtNet(weights.resolve(WEIGHTS["int8"], weights_dir), device=ort_device, threads=threads)
     else:
         net = OpenCVNet(weights.resolve(WEIGHTS["fp32"], weights_dir), threads=threads)
 
     if config.tile == "off":
         return CenterFaceDetector(net, threshold=config.threshold, nms_iou=config.nms_iou,
                                   input_max=config.detect_size)
-    inner = CenterFaceDetector(net, threshold=min(config.threshold, CANDIDATE_THRESHOLD), nms_iou=config.nms_iou)
+    candidates = min(config.threshold, CANDIDATE_THRESHOLD)
+    inner = CenterFaceDetector(net, threshold=candidates, nms_iou=config.nms_iou)
+    if fine is not None:
+        fine = CenterFaceDetector(fine, threshold=candidates, nms_iou=config.nms_iou)
     return TiledDetector(inner, threshold=config.threshold, nms_iou=config.nms_iou,
                          detect_size=config.detect_size, tiles=config.tile == "on", tile_size=config.tile_size,
-                         tile_overlap=config.tile_overlap)
+                         tile_overlap=config.tile_overlap, fine=fine)

@@ -48,14 +48,20 @@ class TiledDetector:
     longer side is < 2 x ``recheck_size`` (e.g. the crops of :func:`~faceanon.detection.refine`) are
     not rechecked; :meth:`detect_batch` runs a batch of them in one network call.
 
+    ``fine``: the detector for the recheck and refine crops (default ``inner``): the factory passes
+    the fp32 network here when ``inner`` runs int8, since the crops are small (cheap) and carry the
+    faces int8 scores too low (benchmarks/bench_small_faces.py).
+
     Everything found is merged with NMS at ``nms_iou``.
     """
 
     def __init__(self, inner: Detector, *, threshold: float = 0.5, nms_iou: float = 0.4,
                  detect_size: int | None = None, tiles: bool = False, tile_size: int = 640,
                  tile_overlap: float = 0.25, tile_scale: float = 2.0, recheck_below: float = 48.0,
-                 recheck_max: int = 48, recheck_context: float = 3.0, recheck_size: int = 128) -> None:
+                 recheck_max: int = 64, recheck_context: float = 3.0, recheck_size: int = 128,
+                 fine: Detector | None = None) -> None:
         self.inner = inner
+        self.fine = inner if fine is None else fine
         self.threshold = float(threshold)
         self.nms_iou = float(nms_iou)
         self.detect_size = detect_size
@@ -79,7 +85,7 @@ class TiledDetector:
     def detect_batch(self, frames: list[Frame]) -> list[Detections]:
         """:meth:`detect` for same-size frames; small ones (refine crops) share one network run."""
         if frames and self._small(frames[0]) and not self.tiles:
-            return [d.select(d.scores >= self.threshold) for d in detect_many(self.inner, frames)]
+            return [d.select(d.scores >= self.threshold) for d in detect_many(self.fine, frames)]
         return [self.detect(f) for f in frames]
 
     def detect(self, frame: Frame) -> Detections:
@@ -117,7 +123,7 @@ class TiledDetector:
         size = (self.recheck_size, self.recheck_size)
         cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(weak.boxes, self.recheck_context))]
         out = empty()
-        for i, d in enumerate(detect_many(self.inner, [p for p, _ in cuts])):
+        for i, d in enumerate(detect_many(self.fine, [p for p, _ in cuts])):
             d = from_crop(d.select(d.scores >= self.threshold), cuts[i][1], size)
             if len(d) == 0:
                 continue
