@@ -1,8 +1,9 @@
 """CenterFace speed per backend and resolution: ms/frame of ``CenterFaceDetector.detect`` (resize,
 network, decode, NMS) on a real photo (scikit-image astronaut) resized to each resolution.
 
-Both backends run interleaved in the same process, so machine load affects them alike; the ratio
-column is opencv ms / onnxruntime ms (> 1: onnxruntime is faster). The median of ``--repeat`` runs
+The backends (cv2.dnn fp32, onnxruntime fp32 and onnxruntime on the int8 file) run interleaved in
+the same process, so machine load affects them alike; the ratio columns are opencv ms / onnxruntime
+fp32 ms and onnxruntime fp32 ms / int8 ms (> 1: the second is faster). The median of ``--repeat`` runs
 after one warm-up is reported.
 
     .venv/bin/python benchmarks/bench_detector.py [--repeat 5] [--threads 2]
@@ -36,12 +37,13 @@ def main() -> None:
         import onnxruntime
 
         nets[f"onnxruntime {onnxruntime.__version__}"] = OrtNet(path, device="cpu", threads=args.threads)
+        nets["onnxruntime int8"] = OrtNet(weights.resolve("centerface_int8.onnx"), device="cpu", threads=args.threads)
     dets = {k: CenterFaceDetector(n, threshold=0.5) for k, n in nets.items()}
     photo = skimage.data.astronaut()
     print(f"cv2 {cv2.__version__}, {args.threads} threads, median of {args.repeat}")
     names = list(dets)
-    print("| resolution | " + " | ".join(f"{n} ms/frame" for n in names) + " | ratio opencv/onnxruntime |")
-    print("|" + "---|" * (len(names) + 2))
+    print("| resolution | " + " | ".join(f"{n} ms/frame" for n in names) + " | opencv/ort | ort fp32/int8 |")
+    print("|" + "---|" * (len(names) + 3))
     for w, h in RESOLUTIONS:
         frame = np.ascontiguousarray(cv2.resize(photo, (w, h)))
         times: dict[str, list[float]] = {n: [] for n in names}
@@ -53,8 +55,8 @@ def main() -> None:
                 d.detect(frame)
                 times[n].append(1000 * (time.perf_counter() - t0))
         med = {n: statistics.median(v) for n, v in times.items()}
-        ratio = f"{med[names[0]] / med[names[1]]:.2f}" if len(names) > 1 else "n/a"
-        print(f"| {w}x{h} | " + " | ".join(f"{med[n]:.0f}" for n in names) + f" | {ratio} |")
+        ratios = [f"{med[names[i]] / med[names[i + 1]]:.2f}" if len(names) > i + 1 else "n/a" for i in (0, 1)]
+        print(f"| {w}x{h} | " + " | ".join(f"{med[n]:.0f}" for n in names) + f" | {' | '.join(ratios)} |")
 
 
 if __name__ == "__main__":

@@ -19,9 +19,10 @@ class DetectionConfig:
 
     threshold: minimum detector score, strictly between 0 and 1 (0 would take every heatmap cell
         for a face, 1 would find none).
-    precision: "int8" runs weights/centerface_int8.onnx (static QDQ, per channel: faster on CPUs
-        with VNNI/AMX, recall measured in benchmarks/bench_small_faces.py), "fp32" the float file.
-        The opencv backend always runs fp32.
+    precision: "fp32" runs weights/centerface.onnx; "int8" runs the whole-frame pass on
+        weights/centerface_int8.onnx (static QDQ, per channel: faster on CPUs with VNNI/AMX) and the
+        small crops on fp32. Not the default: it finds fewer 16-20 px faces
+        (benchmarks/bench_small_faces.py, README "Speed"). opencv and CUDA always run fp32.
     detect_size: run the detector on the frame downscaled so its longer side is this many pixels
         (None = native resolution); boxes are mapped back to full resolution.
     tile: how hard to look for small (distant) faces. "auto": one whole-frame pass plus a recheck
@@ -35,7 +36,7 @@ class DetectionConfig:
     """
 
     threshold: float = 0.5
-    precision: str = "int8"
+    precision: str = "fp32"
     detect_size: int | None = None
     tile: str = "auto"  # auto | on | off
     tile_size: int = 640

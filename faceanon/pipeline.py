@@ -280,10 +280,11 @@ def load_anonymizer(
 
     mode "auto" is "synth" when generator weights are installed, else "blur". "synth" without
     weights raises :class:`faceanon.errors.WeightsError`. ``parts`` (synth): "donor" | "own" |
-    "auto" (see :func:`faceanon.synthesis.load_synthesizer`); ``precision``: the detector's "int8"
-    (default) or "fp32" file (:class:`~faceanon.config.DetectionConfig`); ``min_synth_px`` None picks the
+    "auto" (see :func:`faceanon.synthesis.load_synthesizer`); ``precision``: the detector's "fp32"
+    (default) or "int8" file (:class:`~faceanon.config.DetectionConfig`); ``min_synth_px`` None picks the
     measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
-    independently (images); videos should keep it on.
+    independently (images); videos should keep it on. Only synth mode refines boxes (``r_thr``,
+    ``max_rounds``): the classic modes anonymize the detector's boxes.
     """
     from faceanon import synthesis
     from faceanon.detection import load_detector
@@ -306,6 +307,10 @@ def load_anonymizer(
     if mode == "synth":
         synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts)
         input_size = synthesizer.input_size
+    if mode != "synth":
+        # Repeated tight detection (Algorithm 2 step 2) exists to give G a crop full of one face;
+        # blur, mosaic and solid cover the detector's own box and have no G to feed.
+        refine = RefineConfig(r_thr=refine.r_thr, max_rounds=0)
     if min_synth_px is None:
         min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
     detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir)

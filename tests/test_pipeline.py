@@ -281,3 +281,11 @@ def test_cuda_detector_path_runs_when_cuda_is_there():
     assert "cuda" in anon.detector.name
     res = anon.process(skimage_data.astronaut())
     assert len(res.faces) == 1 and res.fallbacks == 0
+
+
+@pytest.mark.weights
+def test_only_synth_mode_refines_boxes():
+    blur = load_anonymizer("blur", device="cpu")
+    assert blur.refine.max_rounds == 0  # no G to feed a face-filling crop to
+    with pytest.raises(ConfigError, match="threshold"):
+        load_anonymizer("blur", threshold=1.0)  # checked once, by DetectionConfig

@@ -14,11 +14,12 @@ from faceanon.errors import ConfigError, DeviceError
 
 WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx"}
 BACKENDS = ("auto", "opencv", "onnxruntime")
-CANDIDATE_THRESHOLD = 0.01
-"""Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``, at most
-``recheck_max`` of them). With 0.02 (fp32: 17 of 18 20-px faces at 1080p score >= 0.02) the int8
-file lost a few 16-20 px faces in benchmarks/bench_small_faces.py; 0.01 and 64 rechecks give recall
-not below fp32's at any height there."""
+CANDIDATE_THRESHOLD = 0.02
+"""Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
+1080p 17 of 18 20-px faces score >= 0.02 (15 of 18 >= 0.05), with ~30 background candidates per frame
+(1 at 0.05); at most ``TiledDetector.recheck_max`` of them are rechecked. (With the int8 file,
+0.01 and 64 rechecks were needed to keep fp32's recall at 16-20 px, at the cost of up to 64 more
+crops per frame: see README "Speed".)"""
 
 # "auto" picks onnxruntime when installed: benchmarks/bench_detector.py, 2 busy cores, onnxruntime
 # 1.32 vs cv2 5.1 dnn (both fp32): onnxruntime 1.3-1.4x faster at 640x360, 1280x720 and 1920x1080.
@@ -38,8 +39,9 @@ def _cuda_provider() -> bool:
 
 def load_detector(config: DetectionConfig, backend: str = "auto", device: str = "cpu",
                   threads: int | None = None, weights_dir: Path | None = None) -> Detector:
-    """Build the configured face detector (CenterFace from ``weights/``, sha256-checked: the int8 file
-    with onnxruntime and ``config.precision == "int8"``, else ``centerface.onnx``).
+    """Build the configured face detector (CenterFace from ``weights/``, sha256-checked:
+    ``centerface.onnx``, or with onnxruntime on the CPU and ``config.precision == "int8"`` the int8
+    file for the whole-frame pass and the fp32 one for the small crops).
 
     ``backend``: "opencv" (cv2.dnn, CPU, no extra dependency), "onnxruntime" (needs the ``fast``
     extra) or "auto" (onnxruntime when installed and measured faster, else opencv).

@@ -58,7 +58,7 @@ class TiledDetector:
     def __init__(self, inner: Detector, *, threshold: float = 0.5, nms_iou: float = 0.4,
                  detect_size: int | None = None, tiles: bool = False, tile_size: int = 640,
                  tile_overlap: float = 0.25, tile_scale: float = 2.0, recheck_below: float = 48.0,
-                 recheck_max: int = 64, recheck_context: float = 3.0, recheck_size: int = 128,
+                 recheck_max: int = 48, recheck_context: float = 3.0, recheck_size: int = 128,
                  fine: Detector | None = None) -> None:
         self.inner = inner
         self.fine = inner if fine is None else fine
