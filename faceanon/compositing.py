@@ -119,9 +119,19 @@ def color_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarra
     return cv2.cvtColor(np.clip(out, 0, 255).astype(np.uint8), cv2.COLOR_LAB2RGB)
 
 
+BLUR_PX = 48  # faces larger than this are blurred downscaled to it (see blurred)
+
+
 def blurred(crop: np.ndarray, face_px: float) -> np.ndarray:
     """Heavy blur for a face ``face_px`` wide: downscale to ~6 px across the face, upscale, and
-    Gaussian-smooth, so no identity detail survives whatever the face size."""
+    Gaussian-smooth, so no identity detail survives whatever the face size. A face larger than
+    ``BLUR_PX`` is blurred at that size and scaled back, which leaves as little detail and keeps the
+    cost proportional to the region's area (at full size the Gaussian's radius grows with the face)."""
+    k = BLUR_PX / face_px
+    if k < 1.0:
+        h, w = crop.shape[:2]
+        small = cv2.resize(crop, (max(1, round(w * k)), max(1, round(h * k))), interpolation=cv2.INTER_AREA)
+        return cv2.resize(blurred(small, BLUR_PX), (w, h), interpolation=cv2.INTER_LINEAR)
     h, w = crop.shape[:2]
     f = max(1.0, face_px / 6.0)
     small = cv2.resize(crop, (max(1, round(w / f)), max(1, round(h / f))), interpolation=cv2.INTER_AREA)

@@ -36,7 +36,6 @@ MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothin
 MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
-BLUR_PX = 48  # faces larger than this are blurred downscaled to it (see _blur)
 
 
 @dataclass
@@ -195,7 +194,7 @@ class Anonymizer:
         crop = compositing.cut(frame, region)
         face_px = float(max(box[2] - box[0], box[3] - box[1]))
         if mode == "blur":
-            content = _blur(crop, face_px)
+            content = compositing.blurred(crop, face_px)
         elif mode == "mosaic":
             content = compositing.mosaic(crop, face_px)
         else:
@@ -239,19 +238,6 @@ class Anonymizer:
             soft = compositing.part_alpha(part, size, feather) * compositing.edge_ramp(size, feather)
             jobs.append((region, f_a, np.maximum(soft, oval)))
         return jobs
-
-
-def _blur(crop: np.ndarray, face_px: float) -> np.ndarray:
-    """``compositing.blurred`` at a cost that grows with the region's area only: a face larger than
-    ``BLUR_PX`` is blurred at that size and scaled back. ``blurred`` keeps ~6 px of detail across
-    any face, so this leaves as little of it; at full size its Gaussian's radius grows with the
-    face, and its cost with area x radius (issue 12's held-faces cliff)."""
-    k = BLUR_PX / face_px
-    if k >= 1.0:
-        return compositing.blurred(crop, face_px)
-    h, w = crop.shape[:2]
-    small = cv2.resize(crop, (max(1, round(w * k)), max(1, round(h * k))), interpolation=cv2.INTER_AREA)
-    return cv2.resize(compositing.blurred(small, BLUR_PX), (w, h), interpolation=cv2.INTER_LINEAR)
 
 
 def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:

@@ -257,18 +257,27 @@ def test_run_overlapped_matches_process_frame_by_frame():
 
 
 def test_blur_of_a_large_face_leaves_no_detail_and_costs_no_more_than_its_area():
+    import cv2
+
     from faceanon import compositing
-    from faceanon.pipeline import BLUR_PX, _blur
 
     crop = textured(260, 260, seed=3)
-    out = _blur(crop, 200.0)
+    out = compositing.blurred(crop, 200.0)
     assert out.shape == crop.shape
-    full = compositing.blurred(crop, 200.0)
-    # as smooth as the full-size blur: no more high-frequency energy than it (and far less than the crop)
+    # the full-size blur (its Gaussian's radius grows with the face): ~6 px of detail across the face
+    small = cv2.resize(crop, (8, 8), interpolation=cv2.INTER_AREA)
+    full = cv2.GaussianBlur(cv2.resize(small, (260, 260), interpolation=cv2.INTER_LINEAR), (0, 0), sigmaX=200 / 12)
+
     def detail(a):
         return float(np.abs(np.diff(a.astype(np.float32), axis=1)).mean())
+
+    # as smooth as the full-size blur: no more high-frequency energy than it (and far less than the crop)
     assert detail(out) <= 1.5 * detail(full) + 0.5 < detail(crop)
-    np.testing.assert_array_equal(_blur(crop[:40, :40], BLUR_PX - 8), compositing.blurred(crop[:40, :40], BLUR_PX - 8))
+    px = compositing.BLUR_PX - 8  # at or below BLUR_PX: the direct blur, unchanged
+    f = px / 6.0
+    tiny = cv2.resize(crop[:40, :40], (round(40 / f), round(40 / f)), interpolation=cv2.INTER_AREA)
+    direct = cv2.GaussianBlur(cv2.resize(tiny, (40, 40), interpolation=cv2.INTER_LINEAR), (0, 0), sigmaX=px / 12)
+    np.testing.assert_array_equal(compositing.blurred(crop[:40, :40], px), direct)
 
 
 @pytest.mark.gpu
