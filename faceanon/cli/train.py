@@ -76,7 +76,7 @@ def train(recipe, data, out, config_file, sets, device, threads, resume, celeba_
     \b
     faceanon train --data data/faces64 --out runs/a --size 64 --steps 20000 --batch-size 4
     faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
-    faceanon train --recipe natural --data data/real128 --out runs/nat64 --size 64 --nf 32 --steps 20000
+    faceanon train --recipe natural --data data/real128 --out runs/nat64 --steps 20000 --threads 1
     """
     for d in data:
         existing(d, "folder", "--data")  # before the seconds torch takes to import

@@ -42,8 +42,8 @@ VGG_WEIGHTS = (1 / 32, 1 / 16, 1 / 8)  # relu1_2, relu2_2, relu3_3 (SPADE's firs
 
 @dataclass(frozen=True)
 class NaturalConfig:
-    size: int = 128
-    nf: int = 24
+    size: int = 64  # the shipped weights; 128 is the next step on more compute
+    nf: int = 32
     spade_hidden: int = 32
     ndf: int = 32
     num_D: int = 2
@@ -59,13 +59,13 @@ class NaturalConfig:
     lambda_fm: float = 10.0
     lambda_vgg: float = 10.0
     lambda_l1: float = 5.0
-    vgg_size: int = 128
+    vgg_size: int = 64
     grow: tuple[float, float] = (0.01, 0.06)  # face-mask growth x S, drawn per sample
     oval_scale: tuple[float, float] = (0.95, 1.15)
     train_G: bool = True
     seed: int = 0
     log_every: int = 25
-    image_every: int = 250
+    image_every: int = 200
     checkpoint_every: int = 100
     bf16: bool = True
     datasets: tuple[str, ...] = field(default_factory=tuple)
