@@ -53,24 +53,61 @@ def donor_box(donor: np.ndarray) -> tuple[int, int, int, int]:
     return hull_box(h)
 
 
+EYES = PART_LABELS.index("eyes")
+MOUTH = tuple(PART_LABELS.index(n) for n in ("mouth", "lip"))
+
+
+def anchors(labels: np.ndarray, hull: np.ndarray | None = None) -> np.ndarray | None:
+    """(3, 2) float32 (x, y) centroids of the image-left eye, the image-right eye and the mouth of a
+    part map's face (split at the hull's centre), or None when one of them is missing."""
+    hull = face_hull(labels) if hull is None else hull
+    if hull is None:
+        return None
+    cx = np.nonzero(hull)[1].mean()
+    eyes = (labels == EYES) & hull
+    mouth = np.isin(labels, MOUTH) & hull
+    pts = []
+    for part in (eyes & (np.arange(labels.shape[1]) < cx), eyes & (np.arange(labels.shape[1]) >= cx), mouth):
+        ys, xs = np.nonzero(part)
+        if len(xs) < 2:
+            return None
+        pts.append((xs.mean(), ys.mean()))
+    return np.asarray(pts, np.float32)
+
+
+def _similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """2x3 least-squares similarity (scale, rotation, shift) taking points ``src`` onto ``dst``."""
+    a = np.zeros((2 * len(src), 4), np.float64)
+    a[0::2] = np.c_[src[:, 0], -src[:, 1], np.ones(len(src)), np.zeros(len(src))]
+    a[1::2] = np.c_[src[:, 1], src[:, 0], np.zeros(len(src)), np.ones(len(src))]
+    (p, q, tx, ty), *_ = np.linalg.lstsq(a, dst.reshape(-1).astype(np.float64), rcond=None)
+    return np.array([[p, -q, tx], [q, p, ty]], np.float32)
+
+
 def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None) -> np.ndarray:
     """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
     ears and neck (majority-filtered against G's dot pattern) and its face outline, with the eyes,
-    brows, nose and mouth of ``donor`` (a synthetic face's map, any size), scaled from the donor's
-    face box (``box``, :func:`donor_box`; computed when not given) into the own face's box.
+    brows, nose and mouth of ``donor`` (a synthetic face's map, any size).
 
-    The inner geometry is what a recognizer keys on beyond texture; taking it from a donor keeps
-    nothing of it from the original. When G's map has no face region the donor map is used whole
-    (the crop is centred on the detected face, so it still lands on it)."""
+    The donor's parts are placed by the least-squares similarity (scale, rotation, shift) that takes
+    the donor's eyes and mouth onto the face's own, so they sit where the face's features are (pose
+    and tilt kept) with the donor's own proportions: spacing, sizes and shapes are the donor's.
+    Without both eyes and a mouth in either map they are scaled from the donor's face box (``box``,
+    :func:`donor_box`; computed when not given) into the own face's box. When G's map has no face
+    region the donor map is used whole (the crop is centred on the detected face)."""
     size = (own.shape[1], own.shape[0])
     h_own = face_hull(own)
     if h_own is None:
         return cv2.resize(donor, size, interpolation=cv2.INTER_NEAREST)
-    xd0, yd0, xd1, yd1 = donor_box(donor) if box is None else box
-    xs0, ys0, xs1, ys1 = hull_box(h_own)
-    sx = (xs1 - xs0 + 1) / (xd1 - xd0 + 1)
-    sy = (ys1 - ys0 + 1) / (yd1 - yd0 + 1)
-    m = np.array([[sx, 0, xs0 - sx * xd0], [0, sy, ys0 - sy * yd0]], np.float32)
+    a_own, a_donor = anchors(own, h_own), anchors(donor)
+    if a_own is not None and a_donor is not None:
+        m = _similarity(a_donor, a_own)
+    else:
+        xd0, yd0, xd1, yd1 = donor_box(donor) if box is None else box
+        xs0, ys0, xs1, ys1 = hull_box(h_own)
+        sx = (xs1 - xs0 + 1) / (xd1 - xd0 + 1)
+        sy = (ys1 - ys0 + 1) / (yd1 - yd0 + 1)
+        m = np.array([[sx, 0, xs0 - sx * xd0], [0, sy, ys0 - sy * yd0]], np.float32)
     moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
     out = majority(own, max(5, own.shape[0] // 16) | 1)  # outside the face: G's map without its dots
     out[h_own] = SKIN

@@ -201,11 +201,23 @@ def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor()
     assert set(np.unique(out[hull])) <= {L["skin"], *partmaps.INNER}
     for part in ("eyes", "eyebrows", "nose", "lip"):
         assert (out == L[part]).sum() > 0
-    # the donor's layout scaled into the own face box: eyes further apart than the own ones
-    ex = np.nonzero(out == L["eyes"])[1]
-    own_ex = np.nonzero(own == L["eyes"])[1]
-    assert ex.max() - ex.min() > own_ex.max() - own_ex.min()
+    # the donor's layout placed on the face's own eyes and mouth: the donor's proportions (eye
+    # spacing / eye-to-mouth height), the own face's position
+    def ratio(m):
+        (lx, ly), (rx, ry), (mx, my) = partmaps.anchors(m)
+        return (rx - lx) / (my - (ly + ry) / 2)
+
+    wide = face_map(face=(2, 2, 30, 31), eyes_y=9, eye_dx=9, nose=(11, 17), mouth_y=19, hair=False)
+    placed = partmaps.transplant_parts(own, wide)
+    assert abs(ratio(placed) - ratio(wide)) < 0.25 < 0.6 < abs(ratio(own) - ratio(wide))
+    assert np.abs(partmaps.anchors(placed).mean(0) - partmaps.anchors(own).mean(0)).max() < 2.0
     assert not np.array_equal(out == L["eyes"], own == L["eyes"])
+    # without a mouth in the donor: its layout scaled from its face box into the own one
+    no_mouth = donor.copy()
+    no_mouth[no_mouth == L["lip"]] = L["skin"]
+    boxed = partmaps.transplant_parts(own, no_mouth)
+    ex, own_ex = np.nonzero(boxed == L["eyes"])[1], np.nonzero(own == L["eyes"])[1]
+    assert ex.max() - ex.min() > own_ex.max() - own_ex.min()
     # G's map may have no face at all: the donor's map is used whole
     assert np.array_equal(partmaps.transplant_parts(np.zeros_like(own), donor), donor)
     with pytest.raises(ValueError):
