@@ -223,7 +223,11 @@ def test_pixels_survive_encode_decode(tmp_path, pattern_frames):
 
 def test_odd_size_is_padded_to_even(tmp_path, pattern_frames):
     frames = [f[:47, :63].copy() for f in pattern_frames(3)]
-    info, back = _read(_write(tmp_path / "odd.mp4", frames))
+    with open_sink(tmp_path / "odd.mp4", _info(63, 47)) as sink:
+        assert sink.padded_size == (64, 48)  # said, so the CLI can tell the user
+        for f in frames:
+            sink.write(f)
+    info, back = _read(tmp_path / "odd.mp4")
     assert (info.width, info.height, len(back)) == (64, 48, 3)
     assert np.abs(_interior(back[0][:40, :56]) - _interior(frames[0][:40, :56])).mean() < 3
 
@@ -481,7 +485,7 @@ def test_input_errors_are_one_line_naming_the_file(tmp_path, tiny_clip):
         "text.mp4": "not a video",
         "noise.mkv": "",
         "trunc.mp4": "not a video",
-        "fstrunc.mp4": "truncated",
+
         "audio.m4a": "no video stream",
         "zero.mp4": "",
         "bad.png": "not an image",
@@ -493,8 +497,10 @@ def test_input_errors_are_one_line_naming_the_file(tmp_path, tiny_clip):
             _read(path)
         msg = str(e.value)
         assert "\n" not in msg and str(path) in msg and words in msg, (name, msg)
-    # a damaged file can still be read on request
-    _, frames = _read(tmp_path / "fstrunc.mp4", allow_damaged=True)
+    with pytest.raises(InputError, match="truncated"):
+        _read(tmp_path / "fstrunc.mp4", strict=True)
+    # a damaged file is read by default: every frame that decodes
+    _, frames = _read(tmp_path / "fstrunc.mp4")
     assert 0 < len(frames) < 30
 
 
@@ -625,3 +631,128 @@ def test_forced_input_format_for_a_file(tiny_clip, tmp_path):
     assert (info.width, info.height, info.fps_fraction, len(frames)) == (64, 48, "30", 4)
     with pytest.raises(ConfigError):
         open_source(y4m, input_format="raw")
+
+
+# --------------------------------------------------------------------------------------- timing, damage, streams
+
+
+def _ff(*args) -> None:
+    subprocess.run([ffmpeg_exe(), "-hide_banner", "-loglevel", "error", "-nostdin", "-y", *map(str, args)], check=True)
+
+
+def _shown(path) -> tuple[list[Fraction], dict[int, Fraction]]:
+    """Independently of faceanon: each decoded video frame's pts (seconds, showinfo) and each
+    stream's end (the last packet's pts + duration, framecrc), keyed by stream index."""
+    log = subprocess.run([ffmpeg_exe(), "-hide_banner", "-nostats", "-i", str(path), "-map", "0:v:0",
+                          "-vf", "showinfo=checksum=0", "-f", "null", "-"], capture_output=True, text=True).stderr
+    crc = subprocess.run([ffmpeg_exe(), "-hide_banner", "-loglevel", "error", "-i", str(path), "-c", "copy",
+                          "-f", "framecrc", "-"], capture_output=True, text=True).stdout
+    tbs, ends = {}, {}
+    for line in crc.splitlines():
+        if line.startswith("#tb "):
+            k, tb = line[4:].split(":")
+            tbs[int(k)] = Fraction(tb.strip())
+        elif line and not line.startswith("#"):
+            f = [x.strip() for x in line.split(",")]
+            k = int(f[0])
+            ends[k] = max(ends.get(k, Fraction(0)), (int(f[2]) + int(f[3])) * tbs[k])
+    vtb = tbs[0]
+    pts = [int(m) * vtb for m in __import__("re").findall(r"\bn:\s*\d+\s+pts:\s*(-?\d+)", log)]
+    return pts, ends
+
+
+def _copy_through(src_path, out, **kw) -> None:
+    with open_source(src_path, **kw) as src, open_sink(out, src.info, audio_from=src_path,
+                                                      timeline=src.timeline) as sink:
+        for f in src:
+            sink.write(f)
+
+
+def test_variable_frame_rate_keeps_every_timestamp_and_audio_sync(tmp_path):
+    clip = tmp_path / "vfr.mp4"  # 3 s: 15 fps for 1.5 s, then 30 fps; audio over all of it
+    _ff("-f", "lavfi", "-i", "testsrc2=size=96x64:rate=30:duration=3", "-f", "lavfi", "-i", "sine=duration=3",
+        "-vf", r"select='gte(t\,1.5)+not(mod(n\,2))'", "-fps_mode", "passthrough", "-c:v", "libx264",
+        "-pix_fmt", "yuv420p", "-c:a", "aac", clip)
+    pin, _ = _shown(clip)
+    assert len(pin) == 68 and pin[23] - pin[22] == Fraction(1, 30) and pin[1] - pin[0] == Fraction(1, 15)
+    out = tmp_path / "out.mp4"
+    _copy_through(clip, out)
+    pout, ends = _shown(out)
+    tick = Fraction(1, 15360)  # the output keeps the input's time base
+    assert len(pout) == len(pin)
+    assert max(abs(a - b) for a, b in zip(pin, pout)) <= tick
+    assert abs(ends[0] - ends[1]) <= Fraction(1, 30)  # audio and video end together (within a frame)
+    assert abs(ends[0] - 3) <= Fraction(1, 30)
+
+
+def test_long_gap_between_frames_is_kept(tmp_path):
+    clip = tmp_path / "gap.mkv"  # 10 frames at 10 fps, the last one shown at t = 600 s
+    _ff("-f", "lavfi", "-i", "testsrc2=size=64x48:rate=10", "-frames:v", "10",
+        "-vf", "setpts='if(eq(N,9),600/TB,PTS)'", "-fps_mode", "passthrough", "-c:v", "libx264", clip)
+    pin, _ = _shown(clip)
+    assert pin[-1] == 600
+    out = tmp_path / "out.mp4"
+    _copy_through(clip, out)
+    pout, _ = _shown(out)
+    assert len(pout) == 10 and max(abs(a - b) for a, b in zip(pin, pout)) <= Fraction(1, 1000)
+    assert probe(out).duration == pytest.approx(600.1, abs=0.01)
+
+
+def _damaged_clip(tmp_path) -> Path:
+    clean = tmp_path / "clean.mp4"
+    _ff("-f", "lavfi", "-i", "testsrc2=size=320x240:rate=25:duration=3", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+        clean)
+    data = bytearray(clean.read_bytes())
+    at = data.find(b"mdat") + 30000
+    data[at:at + 3000] = b"\xff" * 3000  # NAL sizes inside mdat become garbage: frames are lost
+    damaged = tmp_path / "damaged.mp4"
+    damaged.write_bytes(bytes(data))
+    return damaged
+
+
+def test_damaged_mdat_keeps_frame_count_and_timing_or_refuses_with_strict(tmp_path):
+    damaged = _damaged_clip(tmp_path)
+    pin = probe(damaged)
+    assert pin.n_frames == 75 and pin.damage
+    out = tmp_path / "out.mp4"
+    with open_source(damaged) as src, open_sink(out, src.info, timeline=src.timeline) as sink:
+        for f in src:
+            sink.write(f)
+        assert src.damaged_missing > 0 and src.damaged >= src.damaged_missing
+    pout, ends = _shown(out)
+    assert len(pout) == 75 and pout == [Fraction(i, 25) for i in range(75)]
+    with pytest.raises(InputError, match="--strict"):
+        _read(damaged, strict=True)
+
+
+def test_two_video_streams_are_refused_never_dropped(tmp_path):
+    two = tmp_path / "two.mp4"
+    _ff("-f", "lavfi", "-i", "testsrc2=size=64x48:rate=10:duration=0.5", "-f", "lavfi",
+        "-i", "testsrc=size=32x24:rate=10:duration=0.5", "-map", "0:v", "-map", "1:v", "-c:v", "libx264", two)
+    with pytest.raises(InputError, match="2 video streams") as e:
+        _read(two)
+    assert "\n" not in str(e.value) and str(two) in str(e.value)
+
+
+def test_metadata_removed_by_default_kept_on_request(tmp_path):
+    clip = tmp_path / "gps.mov"
+    _ff("-f", "lavfi", "-i", "testsrc2=size=64x48:rate=10:duration=0.5", "-f", "lavfi", "-i", "sine=duration=0.5",
+        "-c:v", "libx264", "-c:a", "aac", "-metadata", "location=+48.8584+002.2945/",
+        "-metadata", "title=Home of Jane Doe", "-metadata:s:a", "handler_name=Jane's phone", "-metadata:s:v",
+        "handler_name=Jane's phone", clip)
+
+    def tags(path) -> str:
+        return subprocess.run([ffmpeg_exe(), "-hide_banner", "-i", str(path)], capture_output=True,
+                              text=True).stderr
+
+    assert "48.8584" in tags(clip) and "Jane" in tags(clip)
+    out = tmp_path / "out.mov"
+    _copy_through(clip, out)
+    t = tags(out)
+    assert "48.8584" not in t and "Jane" not in t and "location" not in t, t
+    kept = tmp_path / "kept.mov"
+    with open_source(clip) as src, open_sink(kept, src.info, audio_from=clip, metadata_from=clip,
+                                            timeline=src.timeline) as sink:
+        for f in src:
+            sink.write(f)
+    assert "48.8584" in tags(kept)

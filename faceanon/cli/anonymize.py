@@ -29,18 +29,6 @@ class Job:
     label: str  # for messages
 
 
-def _parse_size(value: str | None) -> tuple[int, int] | None:
-    if value is None:
-        return None
-    try:
-        w, h = (int(v) for v in value.lower().split("x"))
-        if w <= 0 or h <= 0:
-            raise ValueError
-    except ValueError:
-        raise click.BadParameter(f"expected WIDTHxHEIGHT, e.g. 1280x720, got '{value}'") from None
-    return w, h
-
-
 def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> list[Job]:
     """Turn INPUT... and -o into (source, target) jobs, refusing what must not be done."""
     from faceanon import media
@@ -126,14 +114,26 @@ class Progress:
 
 
 def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
+    """Anonymize one input into its target. ``anonymizer`` may be a zero-argument callable that
+    loads it: it is called only once the source has opened, so a bad input fails before torch and
+    the weights are loaded."""
     from faceanon import media, pipeline
 
-    source = media.open_source(job.source, size=opts["size"], fps=opts["fps"], input_format=opts["input_format"])
+    source = media.open_source(job.source, size=opts["size"], fps=opts["fps"], input_format=opts["input_format"],
+                               strict=opts.get("strict", False))
     with source:
+        if callable(anonymizer) and not hasattr(anonymizer, "process"):
+            anonymizer = anonymizer()
         info = source.info
         audio = None if opts["no_audio"] or job.kind in STREAM_KINDS else job.source
+        meta = job.source if opts.get("keep_metadata") and job.kind not in STREAM_KINDS else None
         sink = media.open_sink(job.target, info, audio_from=audio, crf=opts["crf"], codec=opts["codec"],
-                               fmt=opts["output_format"])
+                               fmt=opts["output_format"], timeline=getattr(source, "timeline", None),
+                               metadata_from=meta)
+        padded = getattr(sink, "padded_size", None)
+        if padded:
+            click.echo(f"faceanon: note: {job.label}: {info.width}x{info.height} is written as {padded[0]}x{padded[1]} "
+                       "(H.264 4:2:0 needs even sizes: padded by 1 px)", err=True)
         progress = Progress(job, info.n_frames, quiet or job.target == "-" and not sys.stderr.isatty())
         try:
             with sink:
@@ -142,6 +142,14 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
             fps = progress.close()
     if n == 0:
         raise InputError(f"{job.label}: no frames could be read")
+    damaged = getattr(source, "damaged", 0)
+    if damaged:
+        lost = source.damaged_missing
+        how = f"{lost} could not be decoded and repeat the frame before them" if lost else ""
+        concealed = damaged - lost
+        how += (", " if how else "") + (f"{concealed} decoded with errors" if concealed else "")
+        click.echo(f"faceanon: warning: {job.label}: {damaged} of {n} frames damaged ({how}); every frame that "
+                   "decoded was anonymized (--strict refuses damaged input)", err=True)
     if not quiet and job.target != "-":
         extra = f", {progress.held} held by the tracker" if progress.held else ""
         why = "too small, at the frame edge or failed for synthesis"
@@ -170,7 +178,7 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
                    "the face's outline (donor; auto when installed) or from G's map of the face itself (own, "
                    "the paper; keeps more of the identity).")
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
-              help="synth mode: faces shorter than this are blurred, not synthesized (default 32 with donor "
+              help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
@@ -185,37 +193,56 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
               help="Format of '-' stdin input (default: y4m, detected from its header).")
 @click.option("--output-format", type=click.Choice(("y4m", "raw")), default=None,
               help="Format of '-o -' stdout output (default y4m).")
+@click.option("--strict", is_flag=True,
+              help="Refuse a damaged input (truncated, corrupt frames) instead of anonymizing the frames that decode.")
+@click.option("--keep-metadata", is_flag=True,
+              help="Copy the input's metadata (tags such as GPS location, device, dates) into the output; "
+                   "by default none is copied.")
 @click.option("--overwrite", is_flag=True, help="Replace outputs that already exist.")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
 def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, r_thr, device, draw,
-              seed, no_audio, crf, codec, size, fps, input_format, output_format, overwrite, quiet):
+              seed, no_audio, crf, codec, size, fps, input_format, output_format, strict, keep_metadata, overwrite,
+              quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
     (cam:0, /dev/video0), stream URLs (rtsp://, http://) or '-' for frames on stdin."""
-    from faceanon.pipeline import load_anonymizer
+    from faceanon.media import parse_size
 
-    opts = {"size": _parse_size(size), "fps": fps, "input_format": input_format, "no_audio": no_audio,
-            "crf": crf, "codec": codec, "output_format": output_format}
+    opts = {"size": None if size is None else parse_size(size), "fps": fps, "input_format": input_format,
+            "no_audio": no_audio, "crf": crf, "codec": codec, "output_format": output_format, "strict": strict,
+            "keep_metadata": keep_metadata}
     jobs = plan_jobs(inputs, output, overwrite)
     kw = {"parts": parts, **({} if r_thr is None else {"r_thr": r_thr}),
           **({} if min_synth is None else {"min_synth_px": min_synth})}
-    video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,
-                                 detect_size=detect_size, tile=tile, seed=seed, draw=draw, **kw)
-    if video_anon.mode == "synth" and getattr(video_anon.synthesizer, "donors", None) is None:
-        click.echo("faceanon: warning: synthesizing from G's own part maps (--parts own, or no donor_parts.npz): "
-                   "these keep more of each face's identity, see weights/README.md", err=True)
-    image_anon = None
+    loaded: dict[str, object] = {}
+
+    def video_anon():
+        # Loaded once, when the first source has opened (a bad input fails before torch loads).
+        if "video" not in loaded:
+            from faceanon.pipeline import load_anonymizer
+
+            anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,
+                                   detect_size=detect_size, tile=tile, seed=seed, draw=draw, **kw)
+            if anon.mode == "synth" and getattr(anon.synthesizer, "donors", None) is None:
+                click.echo("faceanon: warning: synthesizing from G's own part maps (--parts own, or no "
+                           "donor_parts.npz): these keep more of each face's identity, see weights/README.md",
+                           err=True)
+            loaded["video"] = anon
+        return loaded["video"]
+
+    def image_anon():
+        # Images are independent: no tracker, so nothing is held over from another file.
+        if "image" not in loaded:
+            from faceanon.pipeline import load_anonymizer
+
+            loaded["image"] = load_anonymizer(video_anon().mode, device=device, threshold=threshold,
+                                              mask_scale=mask_scale, detect_size=detect_size, tile=tile,
+                                              seed=seed, draw=draw, tracking=False, **kw)
+        return loaded["image"]
+
     failures = 0
     for job in jobs:
-        if job.kind == "image":
-            # Images are independent: no tracker, so nothing is held over from another file.
-            if image_anon is None:
-                image_anon = load_anonymizer(video_anon.mode, device=device, threshold=threshold,
-                                             mask_scale=mask_scale, detect_size=detect_size, tile=tile,
-                                             seed=seed, draw=draw, tracking=False, **kw)
-            anon = image_anon
-        else:
-            anon = video_anon
+        anon = image_anon if job.kind == "image" else video_anon
         try:
             run_job(job, anon, opts, quiet)
         except FaceanonError as e:

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import functools
+import signal
 import sys
+import threading
 from collections.abc import Callable
 from typing import Any
 
@@ -18,15 +20,48 @@ def fail(message: str, code: int = 1) -> None:
     sys.exit(code)
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, SIGHUP or SIGQUIT, raised in the main thread like Ctrl-C's KeyboardInterrupt, so
+    every cleanup that Ctrl-C runs (sinks abort and delete their hidden partial file, sources kill
+    their ffmpeg) runs for them too. ``signum`` says which."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+STOP_SIGNALS = tuple(getattr(signal, n) for n in ("SIGTERM", "SIGHUP", "SIGQUIT") if hasattr(signal, n))
+
+
+def _on_stop_signal(signum, frame) -> None:
+    # Once only: a second signal must not cut the cleanup of the first short.
+    for s in STOP_SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+    raise Terminated(signum)
+
+
+def catch_stop_signals() -> None:
+    """Make SIGTERM/SIGHUP/SIGQUIT act like Ctrl-C (main thread only; no-op elsewhere)."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    for s in STOP_SIGNALS:
+        signal.signal(s, _on_stop_signal)
+
+
 def user_errors(func: Callable[..., Any]) -> Callable[..., Any]:
-    """Decorator for subcommands: FaceanonError -> one line + its exit code; Ctrl-C -> exit 130."""
+    """Decorator for subcommands: FaceanonError -> one line + its exit code; Ctrl-C -> exit 130;
+    SIGTERM/SIGHUP/SIGQUIT -> the same cleanup as Ctrl-C, one line, exit 128 + the signal."""
 
     @functools.wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
+        catch_stop_signals()
         try:
             return func(*args, **kwargs)
         except FaceanonError as e:
             fail(str(e), e.exit_code)
+        except Terminated as e:
+            click.echo(f"faceanon: stopped by {signal.Signals(e.signum).name}", err=True)
+            sys.exit(128 + e.signum)
         except KeyboardInterrupt:
             click.echo("faceanon: interrupted", err=True)
             sys.exit(130)

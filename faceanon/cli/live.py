@@ -29,6 +29,8 @@ MODES = ("auto", "synth", "blur", "mosaic", "solid")
     default=None,
     help="Access token (also $FACEANON_LIVE_TOKEN); clients pass ?token=T or 'Authorization: Bearer T'.",
 )
+@click.option("--insecure", is_flag=True,
+              help="Allow --serve on a non-loopback address without --token (anyone reaching the port sees the video).")
 @click.option("--record", type=click.Path(dir_okay=False), default=None, help="Also record the anonymized stream.")
 @click.option("--record-fps", type=float, default=None,
               help="Frame rate of the recording (default: the source's). The newest anonymized frame is "
@@ -52,6 +54,7 @@ def live(
     source: str,
     address: str,
     token: str | None,
+    insecure: bool,
     record: str | None,
     record_fps: float | None,
     overwrite: bool,
@@ -78,7 +81,7 @@ def live(
     faceanon live rtsp://drone/stream --serve 0.0.0.0:8080 --token s3cret --record patrol.mp4
     faceanon live clip.mp4 --loop --mode blur
     """
-    from faceanon.errors import InputError, OutputError
+    from faceanon.errors import ConfigError, InputError, OutputError
     from faceanon.live import LiveSession, is_live_spec, parse_address
     from faceanon.live.server import is_loopback
 
@@ -92,8 +95,12 @@ def live(
         if os.path.exists(record) and not overwrite:
             raise OutputError(f"{record} already exists (use --overwrite to replace it)")
     if not is_loopback(host) and not token:
+        if not insecure:
+            raise ConfigError(f"--serve {host}: serving beyond this machine needs --token T (or $FACEANON_LIVE_TOKEN); "
+                              "--insecure serves without one, to anyone who can reach the port")
         click.echo(
-            f"faceanon: warning: serving on {host} without --token: anyone who can reach this port sees the video",
+            f"faceanon: warning: serving on {host} without --token (--insecure): anyone who can reach this port "
+            "sees the video",
             err=True,
         )
     from faceanon.pipeline import load_anonymizer
@@ -107,16 +114,17 @@ def live(
         source, anonymizer, host=host, port=port, token=token, record=record, record_fps=record_fps, loop=loop,
         jpeg_quality=jpeg_quality,
     )
-    # SIGTERM (systemd, docker stop) shuts down as cleanly as Ctrl-C.
-    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
-    interrupted = False
+    # SIGTERM / SIGHUP (systemd, docker stop, a closed terminal) shut down as cleanly as Ctrl-C:
+    # user_errors makes them raise Terminated, a KeyboardInterrupt.
+    interrupted: KeyboardInterrupt | None = None
     try:
         session.start()
-        url = session.url + (f"?token={token}" if token else "")
-        click.echo(f"faceanon: live [{anonymizer.mode}] {source} -> {url}  (Ctrl-C to stop)", err=True)
+        # The token is not printed: stderr ends up in logs and terminal scrollback.
+        hint = "  (add ?token=… to the URL)" if token else ""
+        click.echo(f"faceanon: live [{anonymizer.mode}] {source} -> {session.url}{hint}  (Ctrl-C to stop)", err=True)
         _watch(session, exit_at_end)
-    except KeyboardInterrupt:
-        interrupted = True
+    except KeyboardInterrupt as e:
+        interrupted = e
         click.echo("faceanon: stopping (finalizing recording, closing clients)", err=True)
     finally:
         # A second Ctrl-C must not cut the clean shutdown short (every join in stop() is bounded).
@@ -125,18 +133,13 @@ def live(
             session.stop()
         finally:
             signal.signal(signal.SIGINT, sigint)
-            signal.signal(signal.SIGTERM, previous)
     if session.recorder is not None:
         rec = session.recorder.stats()
         if rec["state"] == "failed":
             raise OutputError(f"recording {record} failed: {rec['error']}")
         click.echo(f"faceanon: recorded {rec['frames']} frames to {record}", err=True)
-    if interrupted:
-        raise KeyboardInterrupt  # user_errors: exit 130, like every other command
-
-
-def _raise_interrupt(signum, frame) -> None:
-    raise KeyboardInterrupt
+    if interrupted is not None:
+        raise interrupted  # user_errors: exit 130 (128 + the signal), like every other command
 
 
 def _watch(session, exit_at_end: bool) -> None:

@@ -25,11 +25,19 @@ from faceanon.media.paths import (
     output_ext,
 )
 from faceanon.media.sinks import FrameSink, ImageSequenceSink, ImageSink, StdoutSink, VideoSink, open_sink
-from faceanon.media.sources import FfmpegSource, FrameSource, ImageSource, RawPipeSource, open_source
+from faceanon.media.sources import (
+    FfmpegSource,
+    FrameSource,
+    ImageSource,
+    RawPipeSource,
+    Timeline,
+    open_source,
+    parse_size,
+)
 
 __all__ = [
     "open_source", "open_sink", "FrameSource", "FrameSink", "FfmpegSource", "ImageSource", "RawPipeSource",
     "VideoSink", "ImageSink", "ImageSequenceSink", "StdoutSink", "classify", "list_media", "default_output",
     "mirrored_output", "output_ext", "check_output", "probe", "snap_fps", "ffmpeg_exe", "IMAGE_EXTS",
-    "VIDEO_EXTS", "H264_CONTAINERS",
+    "VIDEO_EXTS", "H264_CONTAINERS", "Timeline", "parse_size",
 ]

@@ -113,6 +113,8 @@ class Header:
     audio_codecs: list[str] = field(default_factory=list)
     out_width: int | None = None  # size of output #0's first stream (after autorotate / scaling)
     out_height: int | None = None
+    n_video: int = 0  # video streams of input #0 that are not attached pictures (cover art)
+    start: float | None = None  # the container's start time (seconds), which ffmpeg subtracts
 
 
 _STREAM_RE = re.compile(r"^\s*Stream #(\d+):(\d+)\S*: (Video|Audio|Subtitle|Data|Attachment): ([\w-]+)")
@@ -121,6 +123,7 @@ _FPS_RE = re.compile(r"([\d.]+k?) fps")
 _TBR_RE = re.compile(r"([\d.]+k?) tbr")
 _DUR_RE = re.compile(r"Duration: (\d+):(\d\d):(\d\d(?:\.\d+)?)")
 _ROT_RE = re.compile(r"rotation of (-?[\d.]+) degrees", re.IGNORECASE)
+_START_RE = re.compile(r"start: (-?\d+(?:\.\d+)?)")
 
 
 def parse_header(lines: list[str]) -> Header:
@@ -152,7 +155,10 @@ def parse_header(lines: list[str]) -> Header:
             if section == "in":
                 if kind == "Audio":
                     h.audio_codecs.append(codec)
-                elif kind == "Video" and not have_video and "(attached pic)" not in line:
+                elif kind == "Video" and "(attached pic)" not in line:
+                    h.n_video += 1
+                    if have_video:
+                        continue
                     have_video = in_video = True
                     h.video_codec = codec
                     s = _SIZE_RE.search(line)
@@ -172,6 +178,9 @@ def parse_header(lines: list[str]) -> Header:
             d = _DUR_RE.search(line)
             if d and h.duration is None:
                 h.duration = int(d.group(1)) * 3600 + int(d.group(2)) * 60 + float(d.group(3))
+            st = _START_RE.search(line) if line.lstrip().startswith("Duration:") else None
+            if st and h.start is None:
+                h.start = float(st.group(1))
             if in_video:
                 r = _ROT_RE.search(line)
                 if r:
@@ -240,8 +249,10 @@ class FfmpegProcess:
     stream dump (or exited); ``header_lines`` holds stderr up to there, ``tail`` the last lines.
     """
 
-    def __init__(self, args: list[str], *, stdin=None, stdout=None):
+    def __init__(self, args: list[str], *, stdin=None, stdout=None, on_line=None):
         self.args = [ffmpeg_exe(), "-hide_banner", *args]
+        # on_line(line) -> True when it consumed a per-frame log line (kept out of ``tail``).
+        self._on_line = on_line
         self.header_lines: list[str] = []
         self.tail: collections.deque[str] = collections.deque(maxlen=60)
         self.header_ready = threading.Event()
@@ -267,6 +278,8 @@ class FfmpegProcess:
                 *lines, buf = re.split(rb"\r\n|\r|\n", buf)
                 for raw in lines:
                     line = raw.decode("utf-8", "replace")
+                    if self._on_line is not None and self._on_line(line):
+                        continue
                     self.tail.append(line)
                     if not self.header_ready.is_set():
                         self.header_lines.append(line)
@@ -279,6 +292,8 @@ class FfmpegProcess:
         except (OSError, ValueError):
             pass
         finally:
+            if self._on_line is not None:
+                self._on_line(None)  # end of stderr: nothing more will come
             if buf:
                 self.tail.append(buf.decode("utf-8", "replace"))
                 if not self.header_ready.is_set():
@@ -338,6 +353,8 @@ class Probe:
     ok: bool = True
     error: str = ""
     damage: str = ""  # the demuxer's complaint if the file is truncated or has corrupt packets
+    pts: list[int] = field(default_factory=list)  # every shown frame's pts, sorted (units of time_base)
+    time_base: Fraction | None = None
 
 
 _DAMAGE_MARKERS = ("partial file", "file ended prematurely", "corrupt input packet", "packet corrupt",
@@ -365,6 +382,8 @@ def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0
     durations_ok = True
     sum_dur = 0
     pts_min = pts_max = None
+    last_dur = 0  # duration of the last frame shown
+    all_pts: list[int] = []
     try:
         for raw in proc.proc.stdout:
             if raw.startswith(b"#"):
@@ -380,34 +399,41 @@ def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0
                 if flags & 0x4:  # AV_PKT_FLAG_DISCARD: dropped by an edit list, never shown
                     continue
             n += 1
-            pts, dur = int(parts[1]), int(parts[3])
+            # framecrc columns: stream, dts, pts, duration, size, crc[, flags]
+            pts, dur = int(parts[2]), int(parts[3])
             if dur <= 0:
                 durations_ok = False
             sum_dur += dur
+            all_pts.append(pts)
             pts_min = pts if pts_min is None else min(pts_min, pts)
-            pts_max = pts if pts_max is None else max(pts_max, pts)
+            if pts_max is None or pts >= pts_max:
+                pts_max, last_dur = pts, dur
         rc = proc.wait()
     finally:
         timer.cancel()
         proc.kill()
     header = proc.header()
     timed_out = proc.killed
-    if header.width is None:
-        return Probe(header, ok=False, error=_probe_error(proc))
-    if count and rc != 0 and not timed_out and n == 0:
-        return Probe(header, ok=False, error=_probe_error(proc))
-    result = Probe(header)
+    if header.width is None or (count and rc != 0 and not timed_out and n == 0):
+        return Probe(header, ok=False, error=explain(proc.error(), proc.tail, local_file=True))
+    result = Probe(header, time_base=tb)
+    if count and not timed_out:
+        result.pts = sorted(all_pts)
     for line in proc.tail:
         if any(m in line.lower() for m in _DAMAGE_MARKERS):
             result.damage = _ADDR_RE.sub("", line).strip()
             break
     printed = header.fps or header.tbr
+    exact = None  # the video's own duration from its packets (variable frame rate included)
     if count and not timed_out:
         result.n_frames = n
         if tb is not None and n > 0:
             if durations_ok and sum_dur > 0:
+                # first frame shown to the end of the last one (a gap between frames counts)
+                exact = (pts_max - pts_min + last_dur) * tb
                 result.fps = snap_fps(Fraction(n) / (sum_dur * tb))
             elif n > 1 and pts_max > pts_min:
+                exact = (pts_max - pts_min) * tb * n / (n - 1)
                 result.fps = snap_fps(Fraction(n - 1) / ((pts_max - pts_min) * tb))
     if result.fps is None and printed:
         result.fps = snap_fps(printed)
@@ -415,20 +441,30 @@ def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0
         result.n_frames = int(round(header.duration * result.fps))
     if result.n_frames and result.fps:
         result.duration = float(result.n_frames / result.fps)
+        # A variable frame rate (or a gap) is not n / average rate: keep the packets' own sum.
+        if exact is not None and abs(result.duration - exact) > 0.5 / result.fps:
+            result.duration = float(exact)
     else:
         result.duration = header.duration
     return result
 
 
-def _probe_error(proc: FfmpegProcess) -> str:
-    msg = proc.error()
+def explain(msg: str, lines=(), *, local_file: bool = False) -> str:
+    """ffmpeg's most meaningful error line (``msg``) said the way faceanon's messages say it.
+
+    ``lines`` (ffmpeg's stderr tail) is searched for what the message alone may not show: a stream
+    map that matched nothing means the input has no video stream; for a ``local_file`` that ffmpeg
+    failed to open, whatever the reason, it is not a video ffmpeg can read.
+    """
     low = msg.lower()
-    everything = "\n".join(proc.tail).lower()
+    everything = "\n".join([msg, *lines]).lower()
     if "matches no streams" in everything or "does not contain any stream" in everything:
         return "no video stream"
     if "permission denied" in low or "no such file" in low:
         return msg
-    if "invalid data found" in low or "moov atom not found" in low or "error opening input" in everything:
+    if ("invalid data found" in low or "moov atom not found" in low
+            or (local_file and "error opening input" in everything)):
         return f"not a video ffmpeg can read ({msg})"
+    if "nothing was written" in low or "output file is empty" in low:
+        return "no frames could be decoded"
     return msg
-

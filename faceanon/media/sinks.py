@@ -26,6 +26,7 @@ from typing import BinaryIO
 import numpy as np
 
 from faceanon.errors import OutputError
+from faceanon.media import matroska
 from faceanon.media.ffmpeg import FfmpegProcess, fraction_str, probe, snap_fps
 from faceanon.media.paths import H264_CONTAINERS, IMAGE_EXTS, check_output
 from faceanon.types import Frame, StreamInfo
@@ -114,18 +115,27 @@ class VideoSink(FrameSink):
 
     def __init__(self, target: Path, info: StreamInfo, *, audio_from=None, crf: int | None = 18,
                  codec: str = "libx264", preset: str | None = "veryfast", pix_fmt: str = "yuv420p",
-                 fmt: str | None = None):
+                 fmt: str | None = None, timeline=None, metadata_from=None):
         self.path = target
         self.info = info
         self.n_written = 0
+        self._timeline = timeline
+        self._last_tick: int | None = None
         ext = target.suffix.lower()
         muxer = fmt or H264_CONTAINERS.get(ext)
         if codec in H264_CODECS and muxer is None:
             raise OutputError(f"output {target}: cannot put H.264 into '{ext or 'no extension'}'; "
                               f"use .mp4, .mkv or .mov (or another --codec)")
         self._temp = _temp_for(target)
-        args = ["-nostdin", "-nostats", "-loglevel", "error", "-y", *_rawvideo_input(info)]
+        args = ["-nostdin", "-nostats", "-loglevel", "error", "-y"]
+        if timeline is not None:
+            # Each frame at its own timestamp (variable frame rate kept): Matroska on the pipe.
+            tb = timeline.time_base
+            args += ["-f", "matroska", "-i", "pipe:0"]
+        else:
+            args += _rawvideo_input(info)
         audio = _audio_plan(audio_from, info, muxer)
+        meta_from = None  # input index whose metadata is copied (metadata_from)
         if audio is not None:
             # Audio is cut at the video's length (input -t) instead of -shortest, which would cut
             # the *video* when the audio track is the shorter one.
@@ -135,19 +145,41 @@ class VideoSink(FrameSink):
             if dur:
                 args += ["-t", f"{dur:.6f}"]
             args += ["-i", os.fspath(audio_from)]
+            if metadata_from is not None:
+                meta_from = 1
+        if metadata_from is not None and not (audio is not None and _samepath(metadata_from, audio_from)):
+            if Path(os.fspath(metadata_from)).is_file():
+                args += ["-i", os.fspath(metadata_from)]
+                meta_from = 2 if audio is not None else 1
         args += ["-map", "0:v:0"]
         if audio is not None:
             args += ["-map", "1:a?", *audio]
         else:
             args += ["-an"]
+        if metadata_from is not None and meta_from is not None:
+            args += ["-map_metadata", str(meta_from), "-map_metadata:s:v", f"{meta_from}:s:v:0"]
+        else:
+            # Location (GPS), device, owner, dates, track names: none of the input's metadata is
+            # copied (global, per stream, chapters). Rotation is applied to the pixels instead.
+            args += ["-map_metadata", "-1", "-map_chapters", "-1"]
+            if audio is not None:
+                args += ["-map_metadata:s:a", "-1"]
+        if timeline is not None:
+            args += ["-fps_mode", "passthrough", "-enc_time_base", fraction_str(tb)]
+            if muxer in ("mp4", "mov", "3gp") and tb.numerator == 1 and tb.denominator < 2**31:
+                args += ["-video_track_timescale", str(tb.denominator)]
         args += ["-c:v", codec]
         if preset and codec in ("libx264", "libx264rgb", "libx265"):
             args += ["-preset", preset]
         if crf is not None:
             args += ["-crf", str(crf)]
         filters = []
-        if pix_fmt.startswith(("yuv", "nv")) and (info.width % 2 or info.height % 2):
-            filters.append("pad=ceil(iw/2)*2:ceil(ih/2)*2")  # 4:2:0 needs even sizes: pad 1 px
+        self.padded_size: tuple[int, int] | None = None  # the size written, where it is not info's
+        subsampled = pix_fmt.startswith(("yuv4", "nv")) and not pix_fmt.startswith("yuv444")
+        if subsampled and (info.width % 2 or info.height % 2):
+            # 4:2:0 needs even sizes, and H.264 can crop only in 2 px steps there: pad 1 px.
+            filters.append("pad=ceil(iw/2)*2:ceil(ih/2)*2")
+            self.padded_size = (info.width + info.width % 2, info.height + info.height % 2)
         if pix_fmt.startswith(("yuv", "nv")):
             # RGB -> Y'CbCr with the BT.709 matrix, and say so in the stream (players then agree).
             filters += ["scale=out_color_matrix=bt709:out_range=tv", f"format={pix_fmt}",
@@ -163,17 +195,46 @@ class VideoSink(FrameSink):
         self._proc = FfmpegProcess(args, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL)
         self._finalizer = weakref.finalize(self, _kill_and_delete, self._proc, [self._temp])
         self._done = self._aborted = False
+        if timeline is not None:
+            self._send(matroska.stream_header(info.width, info.height))
+
+    def _send(self, data) -> None:
+        try:
+            self._proc.proc.stdin.write(data)
+        except (BrokenPipeError, OSError, ValueError):
+            self._fail()
 
     def write(self, frame: Frame) -> None:
-        """Encode one (H, W, 3) uint8 RGB frame of the size in ``info``."""
+        """Encode one (H, W, 3) uint8 RGB frame of the size in ``info`` (at the timestamp the
+        timeline gives the n-th frame, when the sink has one)."""
         if self._done:
             raise ValueError(f"sink {self.path} is closed")
         frame = self._check(frame, self.info.width, self.info.height)
-        try:
-            self._proc.proc.stdin.write(frame.data)
-        except (BrokenPipeError, OSError, ValueError):
-            self._fail()
+        if self._timeline is not None:
+            ns, dur_ns = self._frame_time(self.n_written)
+            self._send(matroska.frame_header(ns, dur_ns, frame.nbytes))
+            self._send(frame.data)
+            self._send(matroska.frame_trailer(dur_ns))
+        else:
+            self._send(frame.data)
         self.n_written += 1
+
+    def _frame_time(self, i: int) -> tuple[int, int | None]:
+        """Frame ``i``'s timestamp and duration in ns, kept on the time base's ticks and strictly
+        increasing (an encoder refuses a repeated timestamp; a broken file may have one)."""
+        tl = self._timeline
+        tb = tl.time_base
+        if i < len(tl):
+            tick, dur = tl.pts[i], tl.durations[i]
+        else:  # more frames than timestamps: continue at the last frame's duration
+            dur = tl.durations[-1] if len(tl) else max(1, round(1 / (tb * Fraction(_rate(self.info)))))
+            tick = (self._last_tick + dur) if self._last_tick is not None else 0
+        tick = max(tick, 0)
+        if self._last_tick is not None and tick <= self._last_tick:
+            tick = self._last_tick + 1
+        self._last_tick = tick
+        ns = round(tick * tb * 1_000_000_000)
+        return ns, (round(dur * tb * 1_000_000_000) if dur and dur > 0 else None)
 
     def _fail(self, context: str = "ffmpeg failed") -> None:
         try:
@@ -460,7 +521,8 @@ class ImageSequenceSink(_RenamingSink):
 
 def open_sink(target: str | os.PathLike, info: StreamInfo, *, audio_from=None, crf: int | None = 18,
               codec: str = "libx264", preset: str | None = "veryfast", pix_fmt: str = "yuv420p",
-              fmt: str | None = None, stdout: BinaryIO | None = None) -> FrameSink:
+              fmt: str | None = None, stdout: BinaryIO | None = None, timeline=None,
+              metadata_from=None) -> FrameSink:
     """Open where frames of ``info``'s size (RGB uint8) go.
 
     ``target``:
@@ -489,4 +551,4 @@ def open_sink(target: str | os.PathLike, info: StreamInfo, *, audio_from=None, c
             return ImageSequenceSink(path, info)
         return ImageSink(path, info)
     return VideoSink(path, info, audio_from=audio_from, crf=crf, codec=codec, preset=preset, pix_fmt=pix_fmt,
-                     fmt=fmt)
+                     fmt=fmt, timeline=timeline, metadata_from=metadata_from)

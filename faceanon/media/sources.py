@@ -9,6 +9,7 @@ collection and interpreter exit) kills and reaps the ffmpeg child. BGR/YUV never
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -21,12 +22,32 @@ from typing import BinaryIO
 import numpy as np
 
 from faceanon.errors import ConfigError, InputError
-from faceanon.media.ffmpeg import FfmpegProcess, fraction_str, probe, snap_fps
+from faceanon.media.ffmpeg import FfmpegProcess, explain, fraction_str, probe, snap_fps
 from faceanon.media.paths import classify
 from faceanon.types import Frame, StreamInfo
 
 OPEN_TIMEOUT = {"video": 60.0, "camera": 20.0, "stream": 30.0, "pipe": 60.0}
 """Seconds to wait for ffmpeg's first frame before giving up on a source (InputError)."""
+
+
+_SHOWINFO_RE = re.compile(r"\bn:\s*\d+\s+pts:\s*(-?\d+)\s.*?\bduration:\s*(-?\d+)")
+
+
+class Timeline:
+    """Each delivered frame's own presentation timestamp and duration, in units of ``time_base``
+    (as the decoder gives them: the container's start time is already subtracted)."""
+
+    def __init__(self, time_base: Fraction):
+        self.time_base = time_base
+        self.pts: list[int] = []
+        self.durations: list[int] = []
+
+    def append(self, pts: int, duration: int) -> None:
+        self.pts.append(pts)
+        self.durations.append(duration)
+
+    def __len__(self) -> int:
+        return len(self.pts)
 
 
 class FrameSource:
@@ -66,15 +87,30 @@ class FfmpegSource(FrameSource):
 
     def __init__(self, input_args: list[str], info: StreamInfo, *, stdin=subprocess.DEVNULL,
                  feeder: BinaryIO | None = None, name: str = "", timeout: float = 60.0,
-                 from_header: bool = False):
+                 from_header: bool = False, timed: bool = False, expected_pts: list[int] | None = None,
+                 strict: bool = False):
         self._name = name or info.source
-        args = [*input_args, "-map", "0:v:0", "-an", "-sn", "-dn", "-fps_mode", "passthrough",
+        self._strict = strict
+        self.timeline: Timeline | None = None
+        self._decoded: list[tuple[int, int]] = []  # (pts, duration) per decoded frame, from showinfo
+        self._decoded_cv = threading.Condition()
+        self._stderr_done = False
+        self._concealed = self._corrupt = 0
+        self._expected = expected_pts
+        # frames the decoder lost (repeated in their place) and frames it decoded with errors
+        self.damaged_missing = 0
+        vf: list[str] = []
+        if timed:
+            tb = info.extra.get("time_base")
+            self.timeline = Timeline(Fraction(tb) if tb else Fraction(1, 90000))
+            vf = ["-vf", "showinfo=checksum=0"]  # one log line per frame: its own pts and duration
+        args = [*input_args, "-map", "0:v:0", "-an", "-sn", "-dn", *vf, "-fps_mode", "passthrough",
                 "-f", "rawvideo", "-pix_fmt", "rgb24", "pipe:1"]
         if feeder is None and stdin is subprocess.DEVNULL:
             args = ["-nostdin", *args]
         args = ["-nostats", "-loglevel", "info", *args]
         self._proc = FfmpegProcess(args, stdin=subprocess.PIPE if feeder is not None else stdin,
-                                   stdout=subprocess.PIPE)
+                                   stdout=subprocess.PIPE, on_line=self._on_line)
         self._finalizer = weakref.finalize(self, self._proc.kill)
         self._feeder = None
         if feeder is not None:
@@ -94,7 +130,7 @@ class FfmpegSource(FrameSource):
                 pass
             err = self._proc.error()
             self.close()
-            raise InputError(f"input {self._name}: {_explain(err)}")
+            raise InputError(f"input {self._name}: {explain(err, self._proc.tail)}")
         self.info = _replace(info, width=h.out_width, height=h.out_height)
         rate = h.fps or h.tbr
         if from_header and rate:
@@ -104,11 +140,91 @@ class FfmpegSource(FrameSource):
                                  has_audio=bool(h.audio_codecs), duration=h.duration)
         self._frame_bytes = h.out_width * h.out_height * 3
 
+    @property
+    def damaged(self) -> int:
+        """Frames that were damaged so far: lost by the decoder (each replaced by a repeat of the
+        frame before it, at its own timestamp) or decoded with errors (concealed)."""
+        return self.damaged_missing + max(self._concealed, self._corrupt)
+
+    def _on_line(self, line: str | None) -> bool:
+        if line is None:
+            with self._decoded_cv:
+                self._stderr_done = True
+                self._decoded_cv.notify_all()
+            return True
+        if line.startswith("[Parsed_showinfo"):
+            m = _SHOWINFO_RE.search(line)
+            if m:
+                with self._decoded_cv:
+                    self._decoded.append((int(m.group(1)), int(m.group(2))))
+                    self._decoded_cv.notify_all()
+            return True
+        low = line.lower()
+        if "concealing" in low and "errors" in low:
+            self._concealed += 1
+        elif "corrupt decoded frame" in low:
+            self._corrupt += 1
+        return False
+
+    def _decoded_time(self, i: int) -> tuple[int, int] | None:
+        """(pts, duration) of decoded frame ``i``: its showinfo line precedes the frame's bytes."""
+        with self._decoded_cv:
+            self._decoded_cv.wait_for(lambda: len(self._decoded) > i or self._stderr_done, timeout=10)
+            return self._decoded[i] if len(self._decoded) > i else None
+
     def __iter__(self) -> Iterator[Frame]:
         if self._started:
             raise RuntimeError(f"{self._name}: a video source can be iterated only once")
         self._started = True
-        return self._frames()
+        frames = self._frames()
+        return frames if self.timeline is None else self._timed(frames)
+
+    def _timed(self, frames: Iterator[Frame]) -> Iterator[Frame]:
+        """Record each frame's own timestamp in ``timeline``; where the decoder lost frames (pts
+        the demuxer listed but no decoded frame has), repeat the previous frame at their pts so the
+        output keeps the input's frame count and timing."""
+        tl = self.timeline
+        expected = self._expected or []
+        known = set(expected)
+        nxt = 0  # index into expected of the next pts not yet delivered
+        prev: np.ndarray | None = None
+        last_pts = None
+        for i, frame in enumerate(frames):
+            t = self._decoded_time(i)
+            if t is None:  # no showinfo line (should not happen): continue at the last duration
+                d = tl.durations[-1] if tl.durations else 1
+                t = ((last_pts + d) if last_pts is not None else 0, d)
+            pts, dur = t
+            if expected and pts not in known:
+                expected = []  # the decoder's timeline does not match the demuxer's: no gap filling
+            if expected:
+                while nxt < len(expected) and expected[nxt] < pts:
+                    self._check_strict("a frame could not be decoded")
+                    filler = prev if prev is not None else frame
+                    tl.append(expected[nxt], expected[nxt + 1] - expected[nxt] if nxt + 1 < len(expected) else dur)
+                    self.damaged_missing += 1
+                    yield filler.copy()
+                    nxt += 1
+                if nxt < len(expected) and expected[nxt] == pts:
+                    nxt += 1
+            if self._strict and self.damaged:
+                self._check_strict("damaged frames")
+            tl.append(pts, dur)
+            last_pts = pts
+            prev = frame
+            yield frame
+        if expected and prev is not None:
+            while nxt < len(expected):
+                self._check_strict("a frame could not be decoded")
+                tl.append(expected[nxt], tl.durations[-1])
+                self.damaged_missing += 1
+                yield prev.copy()
+                nxt += 1
+
+    def _check_strict(self, what: str) -> None:
+        if self._strict:
+            self.close()
+            raise InputError(f"input {self._name}: {what} (--strict refuses damaged input)")
 
     def _frames(self) -> Iterator[Frame]:
         w, h = self.info.width, self.info.height
@@ -138,7 +254,8 @@ class FfmpegSource(FrameSource):
         if rc != 0 and not self._proc.killed:
             err = self._proc.error()
             self.close()
-            raise InputError(f"input {self._name}: decoding stopped after {n} frames: {_explain(err)}")
+            raise InputError(f"input {self._name}: decoding stopped after {n} frames: "
+                             f"{explain(err, self._proc.tail)}")
         self.close()
         if n == 0:
             raise InputError(f"input {self._name}: no frames could be decoded")
@@ -166,17 +283,6 @@ def _feed(src: BinaryIO, dst: BinaryIO) -> None:
             pass
 
 
-def _explain(err: str) -> str:
-    low = err.lower()
-    if "matches no streams" in low:
-        return "no video stream"
-    if "invalid data found" in low or "moov atom not found" in low:
-        return f"not a video ffmpeg can read ({err})"
-    if "nothing was written" in low or "output file is empty" in low:
-        return "no frames could be decoded"
-    return err
-
-
 def _replace(info: StreamInfo, **kw) -> StreamInfo:
     from dataclasses import replace
 
@@ -195,7 +301,7 @@ def _check_is_file(p: Path, path: str) -> None:
         raise InputError(f"input {path}: is a folder, expected a video or image file")
 
 
-def _open_video(path: str, allow_damaged: bool = False) -> FrameSource:
+def _open_video(path: str, strict: bool = False) -> FrameSource:
     p = Path(path)
     _check_is_file(p, path)
     try:
@@ -211,15 +317,25 @@ def _open_video(path: str, allow_damaged: bool = False) -> FrameSource:
         raise InputError(f"input {path}: {pr.error}")
     if pr.n_frames == 0:
         raise InputError(f"input {path}: the video has no frames")
-    if pr.damage and not allow_damaged:
+    if pr.damage and strict:
         why = pr.damage.rstrip(".")
-        raise InputError(f"input {path}: truncated or corrupt ({why}); about {pr.n_frames} frames are readable")
+        raise InputError(f"input {path}: truncated or corrupt ({why}); about {pr.n_frames} frames are readable "
+                         "(--strict refuses damaged input)")
     h = pr.header
+    if h.n_video > 1:
+        # Drones record wide + zoom or thermal as separate streams; one output cannot hold them
+        # anonymized, and dropping one unanonymized-or-not in silence is worse than refusing.
+        raise InputError(f"input {path}: has {h.n_video} video streams and faceanon writes one; split them first "
+                         f"(ffmpeg -i {path} -map 0:v:N -c copy streamN.mp4) and anonymize each")
+    extra = {"codec": h.video_codec, "audio_codecs": list(h.audio_codecs), "coded_size": (h.width, h.height),
+             "container_duration": h.duration, "damage": pr.damage}
+    timed = pr.time_base is not None
+    if timed:
+        extra["time_base"] = str(pr.time_base)
     info = _info(fps=pr.fps or Fraction(30), n_frames=pr.n_frames, duration=pr.duration,
-                 rotation=h.rotation, has_audio=bool(h.audio_codecs), source=str(path), kind="video",
-                 extra={"codec": h.video_codec, "audio_codecs": list(h.audio_codecs),
-                        "coded_size": (h.width, h.height), "container_duration": h.duration})
-    return FfmpegSource(["-i", str(p)], info, name=str(path), timeout=OPEN_TIMEOUT["video"])
+                 rotation=h.rotation, has_audio=bool(h.audio_codecs), source=str(path), kind="video", extra=extra)
+    return FfmpegSource(["-i", str(p)], info, name=str(path), timeout=OPEN_TIMEOUT["video"], timed=timed,
+                        expected_pts=pr.pts or None, strict=strict)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -370,7 +486,7 @@ def _open_stdin(stream: BinaryIO | None, size, fps, input_format) -> FrameSource
         if not head:
             raise InputError("input stdin: no data")
         raise InputError("input stdin: not y4m; for raw rgb24 frames give --size WxH and --fps N")
-    w, h = _check_size(size)
+    w, h = parse_size(size)
     return RawPipeSource(stream, w, h, _check_fps(fps), prefix=head)
 
 
@@ -389,7 +505,9 @@ class _Prefixed:
         return read1(n) if read1 is not None else self._stream.read(n)
 
 
-def _check_size(size) -> tuple[int, int]:
+def parse_size(size) -> tuple[int, int]:
+    """``"1280x720"`` or ``(1280, 720)`` -> ``(1280, 720)``; :class:`ConfigError` (one line) unless
+    both are positive integers."""
     if isinstance(size, str):
         try:
             w, h = (int(v) for v in size.lower().split("x"))
@@ -430,7 +548,7 @@ def _open_camera(spec: str, size, fps, input_format) -> FrameSource:
     if fps:
         opts += ["-framerate", fraction_str(_check_fps(fps))]
     if size:
-        w, h = _check_size(size)
+        w, h = parse_size(size)
         opts += ["-video_size", f"{w}x{h}"]
     if sys.platform == "darwin":
         args = ["-f", "avfoundation", *opts, "-i", f"{dev}:none"]
@@ -467,7 +585,7 @@ def _open_url(url: str, size, fps, input_format) -> FrameSource:
 
 
 def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: str | None = None,
-                stdin: BinaryIO | None = None, allow_damaged: bool = False) -> FrameSource:
+                stdin: BinaryIO | None = None, strict: bool = False) -> FrameSource:
     """Open any input faceanon takes; frames come out RGB uint8, upright.
 
     ``spec``: a video file (anything ffmpeg decodes; rotation metadata applied and recorded in
@@ -482,9 +600,15 @@ def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: s
     Giving ``size``/``fps`` for a file or URL is a :class:`ConfigError`.
 
     Raises :class:`InputError` (one line naming the input) for a missing, empty, unreadable,
-    corrupt or frameless input, a missing camera, an unreachable URL. A video file whose demux pass
-    reports truncation or corrupt packets is refused too unless ``allow_damaged`` (then the frames
-    that decode are delivered).
+    corrupt or frameless input, a missing camera, an unreachable URL, a file with more than one
+    video stream.
+
+    Video files: frames keep their own timestamps (``source.timeline``, filled as frames are
+    delivered, for the sink). A damaged file (truncated, corrupt packets) delivers every frame that
+    decodes; a frame the decoder loses is replaced by a repeat of the frame before it at the lost
+    frame's own timestamp, so frame count and timing stay the input's; ``source.damaged`` counts
+    lost and concealed frames. With ``strict`` a damaged file raises :class:`InputError` instead
+    (at open, or at the first damaged frame).
     """
     s = os.fspath(spec)
     kind = classify(s)
@@ -504,7 +628,7 @@ def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: s
         return ImageSource(s)
     if input_format:
         return _open_forced(s, input_format)
-    return _open_video(s, allow_damaged)
+    return _open_video(s, strict)
 
 
 def _open_forced(path: str, input_format: str) -> FrameSource:
