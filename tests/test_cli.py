@@ -243,3 +243,121 @@ def test_own_parts_warn_and_donor_parts_do_not(clip, tmp_path):
     donor = run_cli(clip, "-o", tmp_path / "donor.mp4", "-q")  # the default: donor parts
     assert donor.returncode == 0 and "warning" not in donor.stderr.decode()
     assert (tmp_path / "own.mp4").stat().st_size > 0 and (tmp_path / "donor.mp4").stat().st_size > 0
+
+
+def _descendants(pid: int) -> list[int]:
+    """Every process whose parent chain reaches ``pid`` (Linux /proc), ffmpeg children included."""
+    parent = {}
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                fields = (d / "stat").read_text().rsplit(")", 1)[1].split()
+                parent[int(d.name)] = int(fields[1])
+            except (OSError, IndexError, ValueError):
+                pass
+    found, frontier = [], [pid]
+    while frontier:
+        p = frontier.pop()
+        kids = [c for c, pp in parent.items() if pp == p]
+        found += kids
+        frontier += kids
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return "zombie" not in Path(f"/proc/{pid}/status").read_text().lower()
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="reads /proc")
+@pytest.mark.parametrize("how", ["SIGTERM", "SIGHUP", "timeout"])
+def test_stop_signals_act_like_ctrl_c(tmp_path, how):
+    """A real CLI run stopped mid-clip by SIGTERM, SIGHUP or `timeout`: no output, no hidden
+    partial, no ffmpeg left running, one line, exit 128 + the signal."""
+    long_clip = write_clip(tmp_path / "long.mp4", face_frames(30) * 6)
+    out = tmp_path / "stopped.mp4"
+    cmd = [*FACEANON, str(long_clip), "-o", str(out), "--mode", "blur"]
+    if how == "timeout":
+        if shutil.which("timeout") is None:
+            pytest.skip("no timeout(1)")
+        cmd = ["timeout", "-s", "TERM", "600", *cmd]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(tmp_path.glob(".*partial*")):
+        time.sleep(0.2)
+    time.sleep(0.5)
+    children = _descendants(proc.pid)
+    assert any("ffmpeg" in Path(f"/proc/{c}/cmdline").read_bytes().decode(errors="replace")
+               for c in children if _alive(c)), "expected ffmpeg children mid-run"
+    if how == "timeout":
+        # what timeout(1) does when its time is up: SIGTERM to the command it runs
+        python = [c for c in children if b"faceanon" in Path(f"/proc/{c}/cmdline").read_bytes()][0]
+        os.kill(python, signal.SIGTERM)
+        expected = 128 + signal.SIGTERM
+    else:
+        sig = getattr(signal, how)
+        proc.send_signal(sig)
+        expected = 128 + sig
+    _, err = proc.communicate(timeout=60)
+    err = err.decode()
+    assert proc.returncode == expected, err
+    assert "Traceback" not in err
+    assert [ln for ln in err.splitlines() if ln.startswith("faceanon:")] == [
+        f"faceanon: stopped by {'SIGTERM' if how == 'timeout' else how}"], err
+    assert not out.exists() and not list(tmp_path.glob(".*partial*"))
+    time.sleep(0.2)
+    assert not [c for c in children if _alive(c)], "a child process survived"
+
+
+def test_damaged_input_warns_once_and_strict_refuses(tmp_path):
+    clean = write_clip(tmp_path / "clean.mp4", face_frames(30) * 2)
+    data = bytearray(clean.read_bytes())
+    at = data.find(b"mdat") + len(data) // 3
+    data[at:at + 3000] = b"\xff" * 3000
+    damaged = tmp_path / "damaged.mp4"
+    damaged.write_bytes(bytes(data))
+    out = tmp_path / "out.mp4"
+    proc = run_cli(damaged, "-o", out, "--mode", "blur", "-q")
+    err = proc.stderr.decode()
+    assert proc.returncode == 0, err
+    warnings = [ln for ln in err.splitlines() if ln.startswith("faceanon: warning:")]
+    assert len(warnings) == 1 and "frames damaged" in warnings[0], err
+    assert media.probe(out).n_frames == 60
+    line = one_error_line(run_cli(damaged, "-o", tmp_path / "strict.mp4", "--mode", "blur", "--strict"))
+    assert "--strict" in line and not (tmp_path / "strict.mp4").exists()
+
+
+def test_bad_input_fails_before_torch_is_imported(tmp_path):
+    bad = tmp_path / "text.mp4"
+    bad.write_text("not a video\n")
+    code = ("import atexit, sys\n"
+            "atexit.register(lambda: sys.stderr.write('torch loaded: %s\\n' % ('torch' in sys.modules)))\n"
+            "from faceanon.cli import main\n"
+            f"main([{str(bad)!r}, '-o', {str(tmp_path / 'o.mp4')!r}], prog_name='faceanon')\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, timeout=120)
+    err = proc.stderr.decode()
+    assert proc.returncode == 2 and "not a video" in err, err
+    assert "torch loaded: False" in err, err
+
+
+def test_metadata_stripped_by_cli_unless_keep_metadata(tmp_path):
+    clip = tmp_path / "gps.mp4"
+    subprocess.run([media.ffmpeg_exe(), "-v", "error", "-y", "-f", "lavfi", "-i", "testsrc2=size=64x48:rate=10:d=0.5",
+                    "-c:v", "libx264", "-metadata", "location=+48.8584+002.2945/", str(clip)], check=True)
+
+    def tags(p):
+        return subprocess.run([media.ffmpeg_exe(), "-hide_banner", "-i", str(p)], capture_output=True,
+                              text=True).stderr
+
+    assert "48.8584" in tags(clip)
+    assert run_cli(clip, "-o", tmp_path / "a.mp4", "--mode", "blur", "-q").returncode == 0
+    assert "48.8584" not in tags(tmp_path / "a.mp4")
+    assert run_cli(clip, "-o", tmp_path / "b.mp4", "--mode", "blur", "-q", "--keep-metadata").returncode == 0
+    assert "48.8584" in tags(tmp_path / "b.mp4")
+
+
+def test_min_synth_size_help_says_48():
+    assert "default 48 with donor" in " ".join(run_cli("--help").stdout.decode().split()) or \
+        "default 48 with donor" in " ".join(run_cli("anonymize", "--help").stdout.decode().split())

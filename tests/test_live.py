@@ -549,6 +549,7 @@ def test_cli_serves_then_ctrl_c_shuts_down_and_reaps_ffmpeg(clip, tmp_path):
             if "http://" in line:
                 url = line.split("-> ", 1)[1].split()[0]
         assert url, "".join(lines)
+        assert "=tok" not in "".join(lines)  # the token never goes to stderr (logs, scrollback)
         base = url.split("?")[0]
         assert get(base + "stats")[0] == 401
         wait_until(lambda: get_json(base + "stats?token=tok")["anonymizer"]["frames"] >= 3, 30, what="frames")
@@ -654,3 +655,12 @@ def test_page_renders_frames_and_stats_in_headless_chromium():
     finally:
         driver.quit()
         shutil.rmtree(profile, ignore_errors=True)
+
+
+def test_cli_serving_beyond_loopback_needs_a_token_or_insecure(tmp_path, clip):
+    cmd = [*FACEANON, "live", str(clip), "--serve", "0.0.0.0:0", "--mode", "blur", "--device", "cpu"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=60,
+                       env={k: v for k, v in os.environ.items() if k != "FACEANON_LIVE_TOKEN"})
+    assert r.returncode == 2, r.stderr
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and "--token" in lines[0] and "--insecure" in lines[0], r.stderr
