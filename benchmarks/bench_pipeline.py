@@ -36,7 +36,10 @@ def worker(clip: str, mode: str) -> dict:
         out = Path(tmp) / "out.mp4"
         t_start = time.perf_counter()
         with media.open_source(clip) as src:
-            sink = media.open_sink(out, src.info, audio_from=clip)
+            # What the CLI does: frames keep their own timestamps where the source has them.
+            timeline = getattr(src, "timeline", None)
+            sink = media.open_sink(out, src.info, audio_from=clip,
+                                   **({} if timeline is None else {"timeline": timeline}))
             with sink:
                 frames = iter(src)
                 n = 0

@@ -361,3 +361,29 @@ def test_metadata_stripped_by_cli_unless_keep_metadata(tmp_path):
 def test_min_synth_size_help_says_48():
     assert "default 48 with donor" in " ".join(run_cli("--help").stdout.decode().split()) or \
         "default 48 with donor" in " ".join(run_cli("anonymize", "--help").stdout.decode().split())
+
+
+def test_every_video_stream_is_anonymized(tmp_path):
+    """Drones record wide + zoom (or thermal) as separate video streams: each is anonymized, none
+    is dropped."""
+    wide = write_clip(tmp_path / "wide.mp4", face_frames(8))
+    zoom_frames = [cv2.resize(f, (240, 180), interpolation=cv2.INTER_AREA) for f in face_frames(8)]
+    zoom = write_clip(tmp_path / "zoom.mp4", zoom_frames)
+    both = tmp_path / "both.mp4"
+    subprocess.run([media.ffmpeg_exe(), "-v", "error", "-y", "-i", str(wide), "-i", str(zoom), "-map", "0:v",
+                    "-map", "1:v", "-c", "copy", str(both)], check=True)
+    out = tmp_path / "out" / "both_anon.mp4"
+    out.parent.mkdir()
+    proc = run_cli(both, "-o", out, "--mode", "blur", "-q")
+    assert proc.returncode == 0, proc.stderr.decode()
+    assert sorted(p.name for p in out.parent.iterdir()) == ["both_anon.mp4"]  # no hidden leftovers
+    for k, originals, scale in ((0, face_frames(8), 1.0), (1, zoom_frames, 0.75)):
+        with media.open_source(out, stream=k) as src:
+            assert src.info.extra["video_streams"] == 2
+            frames = list(src)
+        assert len(frames) == 8
+        rows, cols = face_box(5)
+        box = (slice(int(rows.start * scale), int(rows.stop * scale)), slice(int(cols.start * scale),
+                                                                             int(cols.stop * scale)))
+        diff = np.abs(frames[5][box].astype(int) - originals[5][box].astype(int)).mean()
+        assert diff > 15, (k, diff)

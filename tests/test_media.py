@@ -725,13 +725,21 @@ def test_damaged_mdat_keeps_frame_count_and_timing_or_refuses_with_strict(tmp_pa
         _read(damaged, strict=True)
 
 
-def test_two_video_streams_are_refused_never_dropped(tmp_path):
+def test_each_video_stream_can_be_opened_and_written_back(tmp_path):
     two = tmp_path / "two.mp4"
     _ff("-f", "lavfi", "-i", "testsrc2=size=64x48:rate=10:duration=0.5", "-f", "lavfi",
         "-i", "testsrc=size=32x24:rate=10:duration=0.5", "-map", "0:v", "-map", "1:v", "-c:v", "libx264", two)
-    with pytest.raises(InputError, match="2 video streams") as e:
-        _read(two)
-    assert "\n" not in str(e.value) and str(two) in str(e.value)
+    info0, f0 = _read(two)
+    info1, f1 = _read(two, stream=1)
+    assert info0.extra["video_streams"] == 2 and (info0.width, info1.width) == (64, 32)
+    assert len(f0) == len(f1) == 5
+    second = tmp_path / "second.mp4"
+    _write(second, f1, fps="10")
+    out = tmp_path / "out.mp4"
+    _write(out, f0, fps="10", extra_video=[second])
+    back0, back1 = _read(out), _read(out, stream=1)
+    assert back0[0].extra["video_streams"] == 2 and (back0[0].width, back1[0].width) == (64, 32)
+    assert len(back0[1]) == len(back1[1]) == 5
 
 
 def test_metadata_removed_by_default_kept_on_request(tmp_path):

@@ -116,11 +116,41 @@ class Progress:
 def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
     """Anonymize one input into its target. ``anonymizer`` may be a zero-argument callable that
     loads it: it is called only once the source has opened, so a bad input fails before torch and
-    the weights are loaded."""
-    from faceanon import media, pipeline
+    the weights are loaded.
+
+    A file with several video streams (drones: wide + zoom, thermal) has each one anonymized: the
+    streams after the first into hidden files beside the target, then the first, into the target,
+    with those copied in; the hidden files are removed whatever happens."""
+    from faceanon import media
 
     source = media.open_source(job.source, size=opts["size"], fps=opts["fps"], input_format=opts["input_format"],
                                strict=opts.get("strict", False))
+    n_streams = source.info.extra.get("video_streams", 1) if job.kind == "video" else 1
+    if n_streams <= 1:
+        _run_stream(job, source, anonymizer, opts, quiet)
+        return
+    target = Path(job.target)
+    extras: list[Path] = []
+    try:
+        with source:  # opened first only to fail fast; streams 1.. are anonymized before it
+            pass
+        for k in range(1, n_streams):
+            extra = target.with_name(f".{target.stem}.video{k}{target.suffix}")
+            sub = Job(job.source, str(extra), job.kind, f"{job.label} (video stream {k})")
+            extras.append(extra)
+            src_k = media.open_source(job.source, strict=opts.get("strict", False), stream=k)
+            _run_stream(sub, src_k, anonymizer, {**opts, "no_audio": True, "keep_metadata": False}, quiet)
+        source = media.open_source(job.source, size=opts["size"], fps=opts["fps"],
+                                   input_format=opts["input_format"], strict=opts.get("strict", False))
+        _run_stream(job, source, anonymizer, opts, quiet, extra_video=extras)
+    finally:
+        for extra in extras:
+            extra.unlink(missing_ok=True)
+
+
+def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_video=()) -> None:
+    from faceanon import media, pipeline
+
     with source:
         if callable(anonymizer) and not hasattr(anonymizer, "process"):
             anonymizer = anonymizer()
@@ -129,7 +159,7 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
         meta = job.source if opts.get("keep_metadata") and job.kind not in STREAM_KINDS else None
         sink = media.open_sink(job.target, info, audio_from=audio, crf=opts["crf"], codec=opts["codec"],
                                fmt=opts["output_format"], timeline=getattr(source, "timeline", None),
-                               metadata_from=meta)
+                               metadata_from=meta, **({"extra_video": extra_video} if extra_video else {}))
         padded = getattr(sink, "padded_size", None)
         if padded:
             click.echo(f"faceanon: note: {job.label}: {info.width}x{info.height} is written as {padded[0]}x{padded[1]} "

@@ -6,7 +6,7 @@ on PATH. ffprobe is not shipped with imageio-ffmpeg, so stream facts come from f
 
 * the stream header ffmpeg prints to stderr on ``-i`` (duration, codecs, size, fps, the display
   matrix "rotation of X degrees", audio streams), parsed by :func:`parse_header`;
-* for files, one demux-only pass ``-map 0:v:0 -c copy -f framecrc -`` (no decoding: it reads the
+* for files, one demux-only pass ``-map 0:V:N -c copy -f framecrc -`` (no decoding: it reads the
   file at disk speed) whose per-packet lines give the exact number of video frames and their
   timestamps, hence the exact average frame rate (``30000/1001`` stays ``30000/1001``).
 
@@ -126,11 +126,12 @@ _ROT_RE = re.compile(r"rotation of (-?[\d.]+) degrees", re.IGNORECASE)
 _START_RE = re.compile(r"start: (-?\d+(?:\.\d+)?)")
 
 
-def parse_header(lines: list[str]) -> Header:
+def parse_header(lines: list[str], video_index: int = 0) -> Header:
     """Parse ffmpeg's ``Input #0`` / ``Output #0`` stream dump (stderr lines, loglevel info).
 
-    Only the first video stream of input #0 that is not an attached picture (cover art) counts;
-    every audio stream of input #0 is listed in ``audio_codecs``.
+    Only video stream ``video_index`` of input #0 (counting streams that are not attached pictures,
+    i.e. cover art: ffmpeg's ``0:V:N``) counts; every audio stream of input #0 is listed in
+    ``audio_codecs``; ``n_video`` counts the video streams.
     """
     h = Header()
     section = None  # "in" | "out"
@@ -157,7 +158,7 @@ def parse_header(lines: list[str]) -> Header:
                     h.audio_codecs.append(codec)
                 elif kind == "Video" and "(attached pic)" not in line:
                     h.n_video += 1
-                    if have_video:
+                    if have_video or h.n_video - 1 != video_index:
                         continue
                     have_video = in_video = True
                     h.video_codec = codec
@@ -300,8 +301,8 @@ class FfmpegProcess:
                     self.header_lines.append(self.tail[-1])
             self.header_ready.set()
 
-    def header(self) -> Header:
-        return parse_header(self.header_lines)
+    def header(self, video_index: int = 0) -> Header:
+        return parse_header(self.header_lines, video_index)
 
     def error(self) -> str:
         """The most meaningful stderr line so far (waits briefly for stderr to be drained)."""
@@ -361,7 +362,7 @@ _DAMAGE_MARKERS = ("partial file", "file ended prematurely", "corrupt input pack
                    "truncating packet", "invalid nal unit size", "error splitting the input")
 
 
-def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0) -> Probe:
+def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0, stream: int = 0) -> Probe:
     """Probe a local media file with one demux-only ffmpeg pass (no decoding).
 
     ``ok`` is False (and ``error`` the reason) when ffmpeg cannot open the file or it has no video
@@ -373,7 +374,7 @@ def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0
     path = os.fspath(path)
     args = ["-nostdin", "-nostats", "-loglevel", "info", "-i", path]
     if count:
-        args += ["-map", "0:v:0", "-c", "copy", "-f", "framecrc", "-"]
+        args += ["-map", f"0:V:{stream}", "-c", "copy", "-f", "framecrc", "-"]
     proc = FfmpegProcess(args, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE)
     timer = threading.Timer(timeout, proc.kill)
     timer.start()
@@ -412,7 +413,7 @@ def probe(path: str | os.PathLike, *, count: bool = True, timeout: float = 120.0
     finally:
         timer.cancel()
         proc.kill()
-    header = proc.header()
+    header = proc.header(stream)
     timed_out = proc.killed
     if header.width is None or (count and rc != 0 and not timed_out and n == 0):
         return Probe(header, ok=False, error=explain(proc.error(), proc.tail, local_file=True))

@@ -115,7 +115,7 @@ class VideoSink(FrameSink):
 
     def __init__(self, target: Path, info: StreamInfo, *, audio_from=None, crf: int | None = 18,
                  codec: str = "libx264", preset: str | None = "veryfast", pix_fmt: str = "yuv420p",
-                 fmt: str | None = None, timeline=None, metadata_from=None):
+                 fmt: str | None = None, timeline=None, metadata_from=None, extra_video=()):
         self.path = target
         self.info = info
         self.n_written = 0
@@ -151,7 +151,12 @@ class VideoSink(FrameSink):
             if Path(os.fspath(metadata_from)).is_file():
                 args += ["-i", os.fspath(metadata_from)]
                 meta_from = 2 if audio is not None else 1
+        n_inputs = args.count("-i")
+        for extra in extra_video:
+            args += ["-i", os.fspath(extra)]
         args += ["-map", "0:v:0"]
+        for k in range(len(extra_video)):
+            args += ["-map", f"{n_inputs + k}:v:0"]  # already anonymized and encoded: copied
         if audio is not None:
             args += ["-map", "1:a?", *audio]
         else:
@@ -165,10 +170,12 @@ class VideoSink(FrameSink):
             if audio is not None:
                 args += ["-map_metadata:s:a", "-1"]
         if timeline is not None:
-            args += ["-fps_mode", "passthrough", "-enc_time_base", fraction_str(tb)]
+            args += ["-fps_mode:v:0", "passthrough", "-enc_time_base:v:0", fraction_str(tb)]
             if muxer in ("mp4", "mov", "3gp") and tb.numerator == 1 and tb.denominator < 2**31:
                 args += ["-video_track_timescale", str(tb.denominator)]
-        args += ["-c:v", codec]
+        args += ["-c:v:0", codec]
+        if extra_video:
+            args += ["-c:v", "copy", "-c:v:0", codec]
         if preset and codec in ("libx264", "libx264rgb", "libx265"):
             args += ["-preset", preset]
         if crf is not None:
@@ -186,7 +193,7 @@ class VideoSink(FrameSink):
                         "setparams=range=tv:colorspace=bt709:color_primaries=bt709:color_trc=bt709"]
         else:
             filters.append(f"format={pix_fmt}")
-        args += ["-vf", ",".join(filters), "-pix_fmt", pix_fmt]
+        args += ["-filter:v:0", ",".join(filters), "-pix_fmt:v:0", pix_fmt]
         if muxer in ("mp4", "mov"):
             args += ["-movflags", "+faststart"]
         if muxer:
@@ -522,7 +529,7 @@ class ImageSequenceSink(_RenamingSink):
 def open_sink(target: str | os.PathLike, info: StreamInfo, *, audio_from=None, crf: int | None = 18,
               codec: str = "libx264", preset: str | None = "veryfast", pix_fmt: str = "yuv420p",
               fmt: str | None = None, stdout: BinaryIO | None = None, timeline=None,
-              metadata_from=None) -> FrameSink:
+              metadata_from=None, extra_video=()) -> FrameSink:
     """Open where frames of ``info``'s size (RGB uint8) go.
 
     ``target``:
@@ -531,7 +538,13 @@ def open_sink(target: str | os.PathLike, info: StreamInfo, *, audio_from=None, c
         ``info.fps_fraction`` fps, one output frame per ``write``, BT.709-tagged; odd sizes are
         padded by one pixel for 4:2:0. ``audio_from`` (the input path): its audio tracks are copied
         (re-encoded to AAC only where the container cannot hold them), cut at the video's duration,
-        never cutting the video. ``fmt`` forces the ffmpeg muxer.
+        never cutting the video. ``fmt`` forces the ffmpeg muxer. ``timeline`` (a source's
+        :class:`~faceanon.media.Timeline`): the n-th frame written is shown at the timeline's n-th
+        timestamp, in its time base (variable frame rate and gaps kept); without one, frames are
+        numbered at ``info.fps_fraction``. No metadata of the input is copied (GPS location,
+        device, dates, titles, per-stream tags, chapters) unless ``metadata_from`` names the file to
+        copy it from. ``extra_video``: finished video files whose first video stream is copied in
+        as further video streams (a multi-stream input's other streams, anonymized before).
       * an image file (``.png``, ``.jpg``, ...): one frame via OpenCV.
       * an image pattern (``frames/%06d.png``): one numbered image per frame, from 1.
       * ``-``: stdout (or the ``stdout`` stream given) as y4m (``fmt="y4m"``, default) or raw rgb24
@@ -551,4 +564,4 @@ def open_sink(target: str | os.PathLike, info: StreamInfo, *, audio_from=None, c
             return ImageSequenceSink(path, info)
         return ImageSink(path, info)
     return VideoSink(path, info, audio_from=audio_from, crf=crf, codec=codec, preset=preset, pix_fmt=pix_fmt,
-                     fmt=fmt, timeline=timeline, metadata_from=metadata_from)
+                     fmt=fmt, timeline=timeline, metadata_from=metadata_from, extra_video=extra_video)

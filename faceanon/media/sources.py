@@ -88,7 +88,7 @@ class FfmpegSource(FrameSource):
     def __init__(self, input_args: list[str], info: StreamInfo, *, stdin=subprocess.DEVNULL,
                  feeder: BinaryIO | None = None, name: str = "", timeout: float = 60.0,
                  from_header: bool = False, timed: bool = False, expected_pts: list[int] | None = None,
-                 strict: bool = False):
+                 strict: bool = False, video_map: str = "0:v:0"):
         self._name = name or info.source
         self._strict = strict
         self.timeline: Timeline | None = None
@@ -104,7 +104,7 @@ class FfmpegSource(FrameSource):
             tb = info.extra.get("time_base")
             self.timeline = Timeline(Fraction(tb) if tb else Fraction(1, 90000))
             vf = ["-vf", "showinfo=checksum=0"]  # one log line per frame: its own pts and duration
-        args = [*input_args, "-map", "0:v:0", "-an", "-sn", "-dn", *vf, "-fps_mode", "passthrough",
+        args = [*input_args, "-map", video_map, "-an", "-sn", "-dn", *vf, "-fps_mode", "passthrough",
                 "-f", "rawvideo", "-pix_fmt", "rgb24", "pipe:1"]
         if feeder is None and stdin is subprocess.DEVNULL:
             args = ["-nostdin", *args]
@@ -301,7 +301,7 @@ def _check_is_file(p: Path, path: str) -> None:
         raise InputError(f"input {path}: is a folder, expected a video or image file")
 
 
-def _open_video(path: str, strict: bool = False) -> FrameSource:
+def _open_video(path: str, strict: bool = False, stream: int = 0) -> FrameSource:
     p = Path(path)
     _check_is_file(p, path)
     try:
@@ -312,7 +312,7 @@ def _open_video(path: str, strict: bool = False) -> FrameSource:
         raise InputError(f"input {path}: cannot read it ({e.strerror or e})") from None
     if size == 0:
         raise InputError(f"input {path}: file is empty (0 bytes)")
-    pr = probe(p)
+    pr = probe(p, stream=stream)
     if not pr.ok:
         raise InputError(f"input {path}: {pr.error}")
     if pr.n_frames == 0:
@@ -322,20 +322,19 @@ def _open_video(path: str, strict: bool = False) -> FrameSource:
         raise InputError(f"input {path}: truncated or corrupt ({why}); about {pr.n_frames} frames are readable "
                          "(--strict refuses damaged input)")
     h = pr.header
-    if h.n_video > 1:
-        # Drones record wide + zoom or thermal as separate streams; one output cannot hold them
-        # anonymized, and dropping one unanonymized-or-not in silence is worse than refusing.
-        raise InputError(f"input {path}: has {h.n_video} video streams and faceanon writes one; split them first "
-                         f"(ffmpeg -i {path} -map 0:v:N -c copy streamN.mp4) and anonymize each")
+    # Drones record wide + zoom or thermal as separate streams: video_streams says how many there
+    # are (the caller opens each with ``stream=N``; none may be dropped in silence).
     extra = {"codec": h.video_codec, "audio_codecs": list(h.audio_codecs), "coded_size": (h.width, h.height),
-             "container_duration": h.duration, "damage": pr.damage}
+             "container_duration": h.duration, "damage": pr.damage, "video_streams": h.n_video,
+             "stream": stream}
     timed = pr.time_base is not None
     if timed:
         extra["time_base"] = str(pr.time_base)
     info = _info(fps=pr.fps or Fraction(30), n_frames=pr.n_frames, duration=pr.duration,
                  rotation=h.rotation, has_audio=bool(h.audio_codecs), source=str(path), kind="video", extra=extra)
-    return FfmpegSource(["-i", str(p)], info, name=str(path), timeout=OPEN_TIMEOUT["video"], timed=timed,
-                        expected_pts=pr.pts or None, strict=strict)
+    name = str(path) if stream == 0 else f"{path} (video stream {stream})"
+    return FfmpegSource(["-i", str(p)], info, name=name, timeout=OPEN_TIMEOUT["video"], timed=timed,
+                        expected_pts=pr.pts or None, strict=strict, video_map=f"0:V:{stream}")
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -585,7 +584,7 @@ def _open_url(url: str, size, fps, input_format) -> FrameSource:
 
 
 def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: str | None = None,
-                stdin: BinaryIO | None = None, strict: bool = False) -> FrameSource:
+                stdin: BinaryIO | None = None, strict: bool = False, stream: int = 0) -> FrameSource:
     """Open any input faceanon takes; frames come out RGB uint8, upright.
 
     ``spec``: a video file (anything ffmpeg decodes; rotation metadata applied and recorded in
@@ -600,8 +599,10 @@ def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: s
     Giving ``size``/``fps`` for a file or URL is a :class:`ConfigError`.
 
     Raises :class:`InputError` (one line naming the input) for a missing, empty, unreadable,
-    corrupt or frameless input, a missing camera, an unreachable URL, a file with more than one
-    video stream.
+    corrupt or frameless input, a missing camera, an unreachable URL.
+
+    A video file may hold several video streams (``info.extra["video_streams"]``); ``stream=N``
+    opens the N-th (not counting cover art), 0 by default.
 
     Video files: frames keep their own timestamps (``source.timeline``, filled as frames are
     delivered, for the sink). A damaged file (truncated, corrupt packets) delivers every frame that
@@ -628,7 +629,7 @@ def open_source(spec: str | os.PathLike, *, size=None, fps=None, input_format: s
         return ImageSource(s)
     if input_format:
         return _open_forced(s, input_format)
-    return _open_video(s, strict)
+    return _open_video(s, strict, stream)
 
 
 def _open_forced(path: str, input_format: str) -> FrameSource:
