@@ -60,7 +60,10 @@ def user_errors(func: Callable[..., Any]) -> Callable[..., Any]:
         except FaceanonError as e:
             fail(str(e), e.exit_code)
         except Terminated as e:
-            click.echo(f"faceanon: stopped by {signal.Signals(e.signum).name}", err=True)
+            try:  # after SIGHUP the terminal may be gone: the exit code still tells
+                click.echo(f"faceanon: stopped by {signal.Signals(e.signum).name}", err=True)
+            except OSError:
+                pass
             sys.exit(128 + e.signum)
         except KeyboardInterrupt:
             click.echo("faceanon: interrupted", err=True)
