@@ -664,3 +664,15 @@ def test_cli_serving_beyond_loopback_needs_a_token_or_insecure(tmp_path, clip):
     assert r.returncode == 2, r.stderr
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and "--token" in lines[0] and "--insecure" in lines[0], r.stderr
+
+
+def test_cli_corrupt_file_is_one_line_error_before_models_load(tmp_path):
+    bad = tmp_path / "bad.mp4"
+    bad.write_text("not a video\n")
+    code = ("import atexit, sys\n"
+            "atexit.register(lambda: sys.stderr.write('torch loaded: %s\\n' % ('torch' in sys.modules)))\n"
+            "from faceanon.cli import main\n"
+            f"main(['live', {str(bad)!r}, '--serve', '127.0.0.1:0', '--mode', 'blur'], prog_name='faceanon')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "faceanon: error: input" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert "torch loaded: False" in r.stderr, r.stderr

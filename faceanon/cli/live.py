@@ -88,6 +88,11 @@ def live(
     host, port = parse_address(address)
     if not is_live_spec(source) and not os.path.exists(source.removeprefix("file://")):
         raise InputError(f"input {source}: no such file")  # before the seconds it takes to load models
+    if not is_live_spec(source):
+        from faceanon.media import open_source
+
+        with open_source(source.removeprefix("file://")):  # a corrupt file: its one line, before torch loads
+            pass
     if record:
         from faceanon.media import check_output
 

@@ -213,6 +213,8 @@ class FfmpegSource(FrameSource):
             last_pts = pts
             prev = frame
             yield frame
+        if self._strict and self.damaged:
+            self._check_strict("damaged frames")
         if expected and prev is not None:
             while nxt < len(expected):
                 self._check_strict("a frame could not be decoded")
