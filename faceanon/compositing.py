@@ -182,7 +182,7 @@ def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
 
 
 def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: np.random.Generator,
-                upscale: float = 1.0, max_sigma: float = 4.0) -> np.ndarray:
+                upscale: float = 1.0, max_sigma: float = 3.0) -> np.ndarray:
     """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and noise
     inside ``mask`` (> 0.5): an unsharp mask when it was upscaled (``upscale`` > 1), then grey grain
     so that its high-pass level (grey minus a σ = 1 px blur) matches ``original``'s. A 64-128 px
@@ -196,7 +196,7 @@ def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: n
         out = out + min(0.8, 0.3 * (upscale - 1)) * (out - soft)
     # the frame's noise from the whole crop (its flat parts dominate the median), capped: what is
     # above a few grey levels is texture, not sensor noise
-    target = min(max_sigma, _noise_level(original, np.ones(where.shape, bool)))
+    target = min(max_sigma, 0.7 * _noise_level(original, np.ones(where.shape, bool)))
     have = _noise_level(np.clip(out, 0, 255).astype(np.uint8), where)
     if target > have:
         # white noise keeps ~0.77 of its std through the σ = 1 high-pass

@@ -98,6 +98,8 @@ class Anonymizer:
         """Start a new video: forget tracked faces."""
         if self.tracker is not None:
             self.tracker.reset()
+        if self.synthesizer is not None:
+            self.synthesizer.forget()
 
     def __call__(self, frame: Frame) -> Frame:
         return self.process(frame).frame

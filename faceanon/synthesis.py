@@ -94,6 +94,10 @@ class Synthesizer:
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
         self.donors = donors
         self._count = 0
+        # per track (key): running mean of G's class probabilities and of the drawn face, so a
+        # still face does not flicker with the sensor noise of each frame (context G^s only)
+        self.smoothing = 0.5
+        self._memory: dict[int, tuple] = {}
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
 
@@ -128,7 +132,12 @@ class Synthesizer:
             return np.zeros((0, s, s, 3), np.uint8), np.zeros((0, s, s), np.uint8), np.zeros((0, s, s), np.float32)
         with torch.inference_mode(), self._autocast():
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
-            own = self.G(x.contiguous(memory_format=torch.channels_last)).argmax(1).byte().cpu().numpy()
+            probs = self.G(x.contiguous(memory_format=torch.channels_last)).float().softmax(1)
+            if keys is not None:  # tracks not in this frame have ended: their means go
+                self.forget(set(self._memory) - {int(k) for k in keys})
+            if self.context and keys is not None:
+                probs = torch.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
+            own = probs.argmax(1).byte().cpu().numpy()
             labels = own
             if self.donors is not None:
                 donor_keys = keys
@@ -146,6 +155,8 @@ class Synthesizer:
                 masks = np.stack([face_mask(o, b) for o, b in zip(own, boxes, strict=True)]).astype(np.float32)
                 m = torch.from_numpy(masks).to(self.device)[:, None]
                 fake = self.G_s(onehot, x * (1 - m), m).float()
+                if keys is not None:
+                    fake = torch.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
                 fake = m * fake + (1 - m) * x
             else:
                 masks = np.ones((n, s, s), np.float32)
@@ -153,6 +164,23 @@ class Synthesizer:
                         else self.G_s(onehot)).float()
             faces = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
         return faces, labels, masks
+
+    def _remember(self, key: int, slot: int, value):
+        """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
+        drawn face), weight ``1 - smoothing`` on the new frame."""
+        mem = self._memory.setdefault(key, [None, None])
+        old = mem[slot]
+        if old is not None and old.shape == value.shape:
+            value = self.smoothing * old + (1 - self.smoothing) * value
+        mem[slot] = value
+        return value
+
+    def forget(self, keys=None) -> None:
+        """Drop the running means of ``keys`` (all when None): a new video, or tracks that ended."""
+        if keys is None:
+            self._memory.clear()
+        for k in keys or ():
+            self._memory.pop(int(k), None)
 
     def _autocast(self):
         import contextlib

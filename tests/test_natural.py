@@ -271,3 +271,32 @@ def test_heldout_split_is_disjoint_from_training():
     train = {p.name for _, p in real.photos("train") if "celeba" in str(p).lower() or p.parent.name == "image_batch"}
     held = {p.name for _, p in real.photos("heldout")}
     assert len(held) == 100 and not train & held
+
+
+class CountingGs(torch.nn.Module):
+    """Stand-in context G^s: draws a flat face whose value is -0.5 on the first call, +0.5 after."""
+
+    takes_context = True
+
+    def __init__(self):
+        super().__init__()
+        self.calls = 0
+
+    def forward(self, seg, context, mask):
+        self.calls += 1
+        return torch.full((seg.shape[0], 3, seg.shape[2], seg.shape[3]), -0.5 if self.calls == 1 else 0.5)
+
+
+def test_tracked_faces_are_smoothed_over_frames_and_forgotten_when_gone():
+    synth = synthesis.Synthesizer(BlobG(), CountingGs(), input_size=S, bf16=False)
+    crops = np.zeros((1, S, S, 3), np.uint8)
+    first = synth(crops, keys=[7])[0][0, 4, 4].astype(int)
+    second = synth(crops, keys=[7])[0][0, 4, 4].astype(int)
+    assert abs(first[0] - 64) <= 1 and abs(second[0] - 127) <= 1  # (-0.5 + 0.5) / 2 -> 127, not 191
+    synth(crops, keys=[8])  # track 7 not in this frame: its mean is dropped
+    assert 7 not in synth._memory
+    assert abs(int(synth(crops, keys=[7])[0][0, 4, 4, 0]) - 191) <= 1  # a new track starts afresh
+    synth.forget()
+    assert not synth._memory
+    # independent images (no keys): no memory at all
+    assert abs(int(synth(crops)[0][0, 4, 4, 0]) - 191) <= 1 and not synth._memory

@@ -42,6 +42,9 @@ class FlatSynth:
         self.fail = fail
         self.calls = 0
 
+    def forget(self, keys=None):
+        pass
+
     def __call__(self, crops, keys=None, boxes=None):
         self.calls += 1
         if self.fail:
