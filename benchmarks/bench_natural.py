@@ -70,6 +70,8 @@ def main() -> int:
     ap.add_argument("--no-identity", action="store_true")
     ap.add_argument("--save", type=Path, help="folder for crop grids")
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's choice)")
+    ap.add_argument("--speed", action="store_true",
+                    help="only time G + G^s + blending per face (median of 20 frames, 1 and 2 threads) and exit")
     ap.add_argument("--stability", type=int, default=10, metavar="K",
                     help="also measure flicker on K still-camera clips (0: skip)")
     args = ap.parse_args()
@@ -79,6 +81,8 @@ def main() -> int:
         torch.set_num_threads(args.threads)
 
     frames = heldout_frames(args.n, args.scale)
+    if args.speed:
+        return speed(frames[:5], args.weights, args.parts)
     finder = load_anonymizer("blur", tracking=False, device="cpu")
     boxes = []
     for f in frames:
@@ -164,6 +168,25 @@ def main() -> int:
         print("\n| weights | flicker in the face box, output / input (still camera, 24 frames) |\n|---|---|")
         for w in args.weights:
             print(f"| {w} | {stability(frames[:args.stability], boxes[:args.stability], w, args.parts):.3f} |")
+    return 0
+
+
+def speed(frames, weights_dirs, parts) -> int:
+    """Median ms per synthesized face of the pipeline's replace stage (G, G^s, blending, grain)."""
+    import torch
+
+    print("| weights | threads | ms / face (median) |\n|---|---|---|")
+    for w in weights_dirs:
+        anon = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
+                               min_synth_px=24)
+        for threads in (1, 2):
+            torch.set_num_threads(threads)
+            per = []
+            for k in range(20):
+                r = anon.process(frames[k % len(frames)])
+                if k >= 3 and len(r.regions):
+                    per.append(1000 * r.timings["replace"] / len(r.regions))
+            print(f"| {w} | {threads} | {np.median(per):.1f} |")
     return 0
 
 

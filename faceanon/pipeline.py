@@ -24,6 +24,7 @@ import numpy as np
 
 from faceanon import compositing, geometry
 from faceanon.config import MODES, CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
+from faceanon.device import resolve_device
 from faceanon.errors import ConfigError
 from faceanon.tracking import Tracked, Tracker
 from faceanon.types import SKIN, Detections, Frame, check_frame
@@ -303,7 +304,7 @@ def load_anonymizer(
         raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {mask_scale}")
     if min_synth_px is not None and min_synth_px < MIN_SYNTH_PX:
         raise ConfigError(f"--min-synth-size must be at least {MIN_SYNTH_PX} pixels, got {min_synth_px}")
-    device = synthesis.resolve_device(device)
+    device = resolve_device(device)
     synthesizer = None
     input_size = CompositeConfig.input_size
     if mode == "synth":

@@ -12,7 +12,6 @@ from pathlib import Path
 import numpy as np
 
 from faceanon import weights
-from faceanon.device import resolve_device  # noqa: F401 (pipeline calls synthesis.resolve_device)
 from faceanon.errors import OutputError, WeightsError
 from faceanon.partmaps import donor_box, face_hull, face_mask, transplant_parts
 from faceanon.types import N_PARTS

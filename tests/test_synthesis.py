@@ -13,6 +13,7 @@ from skimage import data as skdata
 
 from faceanon import models, partmaps, synthesis, weights
 from faceanon.config import CompositeConfig, RefineConfig
+from faceanon.device import resolve_device
 from faceanon.errors import DeviceError, WeightsError
 from faceanon.pipeline import Anonymizer, load_anonymizer
 from faceanon.types import N_PARTS, PART_LABELS
@@ -118,7 +119,7 @@ def test_cuda_request_without_cuda_is_device_error():
     if torch.cuda.is_available():
         pytest.skip("CUDA present")
     with pytest.raises(DeviceError):
-        synthesis.resolve_device("cuda")
+        resolve_device("cuda")
 
 
 class Boom:
