@@ -181,12 +181,15 @@ def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
     return float(np.median(np.abs(hp[where])) / 0.6745) if where.any() else 0.0
 
 
-def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: np.random.Generator,
-                upscale: float = 1.0, max_sigma: float = 3.0) -> np.ndarray:
-    """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and noise
+def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,
+                upscale: float = 1.0, max_sigma: float = 4.0) -> np.ndarray:
+    """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and grain
     inside ``mask`` (> 0.5): an unsharp mask when it was upscaled (``upscale`` > 1), then grey grain
-    so that its high-pass level (grey minus a σ = 1 px blur) matches ``original``'s. A 64-128 px
-    synthesized face on a sharp, noisy frame otherwise looks pasted on."""
+    so that its noise level (:func:`_noise_level`) matches ``original``'s (capped at ``max_sigma``:
+    above a few grey levels it is texture, not noise). The grain is ``pattern`` (any size, standard
+    normal; fixed per tracked face) resized to the crop, so it moves with the face like skin texture
+    instead of flickering from frame to frame. A 64-128 px synthesized face on a sharp, noisy frame
+    otherwise looks pasted on."""
     where = mask > 0.5
     if where.sum() < 16:
         return face
@@ -194,15 +197,16 @@ def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: n
     if upscale > 1.25:
         soft = cv2.GaussianBlur(out, (0, 0), sigmaX=0.5 * upscale)
         out = out + min(0.8, 0.3 * (upscale - 1)) * (out - soft)
-    # the frame's noise from the whole crop (its flat parts dominate the median), capped: what is
-    # above a few grey levels is texture, not sensor noise
-    target = min(max_sigma, 0.7 * _noise_level(original, np.ones(where.shape, bool)))
+    # the frame's noise from the whole crop (its flat parts dominate the median)
+    target = min(max_sigma, _noise_level(original, np.ones(where.shape, bool)))
     have = _noise_level(np.clip(out, 0, 255).astype(np.uint8), where)
     if target > have:
-        # white noise keeps ~0.77 of its std through the σ = 1 high-pass
-        sigma = np.sqrt(target ** 2 - have ** 2) / 0.77
-        noise = rng.normal(0.0, sigma, face.shape[:2]).astype(np.float32)
-        out += (noise * np.clip(mask, 0, 1))[..., None]
+        h, w = face.shape[:2]
+        grain = cv2.resize(pattern.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR)
+        hp = grain - cv2.GaussianBlur(grain, (0, 0), sigmaX=1.0)
+        level = float(np.median(np.abs(hp[where])) / 0.6745) + 1e-6
+        grain *= np.sqrt(target ** 2 - have ** 2) / level
+        out += (grain * np.clip(mask, 0, 1))[..., None]
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
 
 

@@ -89,7 +89,6 @@ class Anonymizer:
         self.tracker = tracker
         self.synthesizer = synthesizer
         self.draw = draw
-        self._frames = 0  # frames processed: the grain of a synthesized face is drawn anew each frame
 
     @property
     def mode(self) -> str:
@@ -129,7 +128,6 @@ class Anonymizer:
         """The rest of :meth:`process` for ``faces = find(frame)``: track, replace, paste. Frames
         must come in stream order (the tracker's state)."""
         h, w = frame.shape[:2]
-        self._frames += 1
         timings = dict(timings)
         if self.tracker is not None:
             tracked = self.tracker.update(faces, (w, h))
@@ -228,8 +226,8 @@ class Anonymizer:
                 # G^s drew only the face region, lit and coloured by the kept background: paste its
                 # mask (feathered outward), with the frame's own grain and sharpness.
                 m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
-                rng = np.random.default_rng([synth.seed, int(key), self._frames])
-                f_a = compositing.match_grain(f_a, crop, m, rng, upscale=size[0] / s)
+                grain = np.random.default_rng([synth.seed, int(key)]).standard_normal((2 * s, 2 * s))
+                f_a = compositing.match_grain(f_a, crop, m, grain, upscale=size[0] / s)
                 alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
                 jobs.append((region, f_a, alpha))
                 continue

@@ -121,15 +121,19 @@ def test_pipeline_with_context_generator_keeps_outside_pixels(cdir):
 def test_match_grain_adds_the_frames_noise_and_only_inside_the_mask():
     rng = np.random.default_rng(0)
     flat = np.full((64, 64, 3), 120, np.uint8)
-    noisy = np.clip(120 + rng.normal(0, 6, (64, 64, 1)), 0, 255).astype(np.uint8).repeat(3, 2)
+    noisy = np.clip(120 + rng.normal(0, 3, (64, 64, 1)), 0, 255).astype(np.uint8).repeat(3, 2)
     mask = np.zeros((64, 64), np.float32)
     mask[16:48, 16:48] = 1
-    out = compositing.match_grain(flat, noisy, mask, np.random.default_rng(1))
+    pattern = np.random.default_rng(1).standard_normal((40, 40))
+    out = compositing.match_grain(flat, noisy, mask, pattern)
     inside = out[20:44, 20:44, 0].astype(float)
-    assert 3 < inside.std() < 10
+    assert 1.5 < inside.std() < 8
     assert np.array_equal(out[:8], flat[:8])
+    # the same pattern gives the same grain (it moves with the face, no flicker); another differs
+    assert np.array_equal(compositing.match_grain(flat, noisy, mask, pattern), out)
+    assert not np.array_equal(compositing.match_grain(flat, noisy, mask, -pattern), out)
     # already as noisy as the frame: unchanged
-    assert np.array_equal(compositing.match_grain(noisy, noisy, mask, np.random.default_rng(1)), noisy)
+    assert np.array_equal(compositing.match_grain(noisy, noisy, mask, pattern), noisy)
 
 
 def test_grow_alpha_never_below_the_mask():
