@@ -182,11 +182,11 @@ def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
 
 
 def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,
-                upscale: float = 1.0, max_sigma: float = 4.0) -> np.ndarray:
+                upscale: float = 1.0, max_sigma: float = 5.0) -> np.ndarray:
     """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and grain
     inside ``mask`` (> 0.5): an unsharp mask when it was upscaled (``upscale`` > 1), then grey grain
-    so that its noise level (:func:`_noise_level`) matches ``original``'s (capped at ``max_sigma``:
-    above a few grey levels it is texture, not noise). The grain is ``pattern`` (any size, standard
+    so that its noise level (:func:`_noise_level`) matches that of ``original`` inside the mask (the
+    original face's own fine grain; capped at ``max_sigma`` grey levels). The grain is ``pattern`` (any size, standard
     normal; fixed per tracked face) resized to the crop, so it moves with the face like skin texture
     instead of flickering from frame to frame. A 64-128 px synthesized face on a sharp, noisy frame
     otherwise looks pasted on."""
@@ -197,8 +197,8 @@ def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, patter
     if upscale > 1.25:
         soft = cv2.GaussianBlur(out, (0, 0), sigmaX=0.5 * upscale)
         out = out + min(0.8, 0.3 * (upscale - 1)) * (out - soft)
-    # the frame's noise from the whole crop (its flat parts dominate the median)
-    target = min(max_sigma, _noise_level(original, np.ones(where.shape, bool)))
+    # the original face's own fine-grain level (robust: edges do not count), capped
+    target = min(max_sigma, _noise_level(original, where))
     have = _noise_level(np.clip(out, 0, 255).astype(np.uint8), where)
     if target > have:
         h, w = face.shape[:2]
