@@ -3,7 +3,10 @@
     python benchmarks/bench_crowd.py [--frames 240] [--faces 12] [--runs copy,deface,blur,default]
         [--faceanon-args "..."] [--keep DIR] [--base DIR]
 
-``--base DIR``: also run "blur@base" and "default@base", the same commands with faceanon imported
+Runs "blur-int8" and "default-int8" (not in the default list) are the blur and default runs with
+the int8 detector file (``DetectionConfig.precision``), through the library as the CLI would.
+``--base DIR``: also run "blur@base" / "default@base" (for those of blur / default in ``--runs``),
+the same commands with faceanon imported
 from DIR (e.g. ``git archive <commit> | tar -x -C DIR``: an earlier version, same run, same clip).
 
 The clip (built here, never committed): 1280x720 at 30 fps, a real photo background (scikit-image
@@ -213,12 +216,17 @@ def deface_exe() -> Path:
     return exe
 
 
-def copy_worker(clip: str, out: str) -> None:
-    from faceanon import media
+def copy_worker(clip: str, out: str, mode: str = "copy", precision: str = "fp32") -> None:
+    """Decode + encode through faceanon.media; with a mode, anonymize through the library on the way
+    (``pipeline.run``, as the CLI does) with the detector file of ``precision``."""
+    from faceanon import media, pipeline
 
     with media.open_source(clip) as src, media.open_sink(Path(out), src.info) as sink:
-        for frame in src:
-            sink.write(frame)
+        if mode == "copy":
+            for frame in src:
+                sink.write(frame)
+        else:
+            pipeline.run(src, pipeline.load_anonymizer(mode, device="cpu", precision=precision), sink)
 
 
 def main() -> None:
@@ -229,7 +237,7 @@ def main() -> None:
     ap.add_argument("--faceanon-args", default="", help="extra arguments for both faceanon runs")
     ap.add_argument("--keep", default=None, help="keep the clip and outputs in this folder")
     ap.add_argument("--base", default=None, help="also run faceanon imported from this source folder")
-    ap.add_argument("--copy-worker", nargs=2, help=argparse.SUPPRESS)
+    ap.add_argument("--copy-worker", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.copy_worker:
         copy_worker(*args.copy_worker)
@@ -247,10 +255,13 @@ def main() -> None:
             "deface": [str(deface_exe()), str(clip), "-o", str(d / "deface.mp4")],
             "blur": [faceanon, str(clip), "-o", str(d / "blur.mp4"), "--mode", "blur", "-q", "--overwrite", *extra],
             "default": [faceanon, str(clip), "-o", str(d / "default.mp4"), "-q", "--overwrite", *extra],
+            # The int8 detector file has no CLI flag: the same pipeline through the library.
+            **{f"{m}-int8": [sys.executable, __file__, "--copy-worker", str(clip), str(d / f"{m}-int8.mp4"),
+                             "auto" if m == "default" else m, "int8"] for m in ("blur", "default")},
         }
         runs = args.runs.split(",")
         if args.base:
-            for name in ("blur", "default"):
+            for name in [r for r in ("blur", "default") if r in runs]:
                 cmds[f"{name}@base"] = [a.replace(f"{name}.mp4", f"{name}_base.mp4") for a in cmds[name]]
                 runs.append(f"{name}@base")
         sizes = [round(float(b[3] - b[1])) for b in truth[0]]
