@@ -411,8 +411,8 @@ def test_exported_weights_load_in_the_pipeline_synthesizer(dataset_dir, tmp_path
     train(tiny_config(steps=1), PartsDataset(dataset_dir), tmp_path / "run", device="cpu")
     export(tmp_path / "run", tmp_path / "w")
     synth = synthesis.load_synthesizer(tmp_path / "w", device="cpu", seed=1)
-    faces, parts = synth(np.zeros((2, SIZE, SIZE, 3), np.uint8))
-    assert faces.shape == (2, SIZE, SIZE, 3) and parts.shape == (2, SIZE, SIZE)
+    faces, parts, masks = synth(np.zeros((2, SIZE, SIZE, 3), np.uint8))
+    assert faces.shape == (2, SIZE, SIZE, 3) and parts.shape == (2, SIZE, SIZE) and masks.min() == 1.0
 
 
 def test_cli_train_resume_export_and_user_errors(dataset_dir, tmp_path):
