@@ -249,6 +249,7 @@ def load_anonymizer(
     seed: int = 0,
     draw: bool = False,
     weights_dir: Path | None = None,
+    threads: int | None = None,
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
@@ -256,7 +257,8 @@ def load_anonymizer(
     weights raises :class:`faceanon.errors.WeightsError`. ``parts`` (synth): "donor" | "own" |
     "auto" (see :func:`faceanon.synthesis.load_synthesizer`); ``min_synth_px`` None picks the
     measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
-    independently (images); videos should keep it on.
+    independently (images); videos should keep it on. ``threads``: the detector's CPU threads
+    (None = onnxruntime's / OpenCV's default, all cores).
     """
     from faceanon import synthesis
     from faceanon.detection import load_detector
@@ -282,7 +284,7 @@ def load_anonymizer(
     if min_synth_px is None:
         min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
     detector = load_detector(DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile),
-                             backend=backend, device=device, weights_dir=weights_dir)
+                             backend=backend, device=device, weights_dir=weights_dir, threads=threads)
     return Anonymizer(
         detector,
         composite=CompositeConfig(

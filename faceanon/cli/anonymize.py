@@ -41,11 +41,25 @@ def _parse_size(value: str | None) -> tuple[int, int] | None:
     return w, h
 
 
+def input_kind(spec: str) -> str:
+    """:func:`faceanon.media.classify`, plus ``"bag"`` for ROS bags (a ROS 2 bag is a folder)."""
+    from faceanon import media
+    from faceanon.media import rosbag
+
+    return "bag" if rosbag.is_bag(spec) else media.classify(spec)
+
+
+def is_many(inputs: tuple[str, ...]) -> bool:
+    """Several inputs or a folder: a batch run (resumable, summary, --jobs / --ray)."""
+    return len(inputs) > 1 or any(input_kind(i) == "dir" for i in inputs)
+
+
 def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> list[Job]:
-    """Turn INPUT... and -o into (source, target) jobs, refusing what must not be done."""
+    """Turn INPUT... and -o into (source, target) jobs, refusing what must not be done. A single
+    input refuses an existing output without ``overwrite``; a batch leaves that to the resume rule."""
     from faceanon import media
 
-    kinds = [media.classify(i) for i in inputs]
+    kinds = [input_kind(i) for i in inputs]
     if "stdin" in kinds and len(inputs) > 1:
         raise ConfigError("'-' (stdin) cannot be combined with other inputs")
     many = len(inputs) > 1 or "dir" in kinds
@@ -69,6 +83,19 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
                 target = media.mirrored_output(f, root, out_root)
                 jobs.append(Job(str(f), str(target), media.classify(str(f)), str(f.relative_to(root))))
                 made.append(True)
+        elif kind == "bag":
+            from faceanon.media import rosbag
+
+            if not Path(spec).exists():
+                raise InputError(f"input {spec}: no such file")
+            if output is None:
+                target = str(rosbag.default_output(spec))
+            elif many or (Path(output).is_dir() and not rosbag.is_bag(output)):
+                target = str(Path(output) / rosbag.default_output(spec).name)
+            else:
+                target = output
+            jobs.append(Job(spec, target, kind, spec))
+            made.append(many)
         elif kind in STREAM_KINDS:
             if output is None:
                 raise ConfigError(f"{spec}: a camera, stream or stdin input needs -o OUT (a file, or - for stdout)")
@@ -89,8 +116,13 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
     for j, make_dirs in zip(jobs, made):
         if j.target == "-":
             continue
-        media.check_output(j.target, real_inputs, make_dirs=make_dirs)
-        if Path(j.target).exists() and not overwrite:
+        if j.kind == "bag":  # a ROS 2 bag is a folder: media.rosbag checks its own target
+            if make_dirs:
+                Path(j.target).parent.mkdir(parents=True, exist_ok=True)
+        else:
+            media.check_output(j.target, real_inputs, make_dirs=make_dirs)
+        # Several inputs or a folder resume instead (faceanon.batch: complete outputs are skipped).
+        if Path(j.target).exists() and not overwrite and not many:
             raise OutputError(f"{j.target} already exists (use --overwrite to replace it)")
     return jobs
 
@@ -122,10 +154,12 @@ class Progress:
         if self.bar is not None:
             self.bar.close()
         elapsed = time.perf_counter() - self.start
-        return self.frames / elapsed if elapsed > 0 else 0.0
+        self.fps = self.frames / elapsed if elapsed > 0 else 0.0
+        return self.fps
 
 
-def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
+def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> Progress:
+    """Anonymize one input into its target; returns its counters (frames, faces, held, fallbacks, fps)."""
     from faceanon import media, pipeline
 
     source = media.open_source(job.source, size=opts["size"], fps=opts["fps"], input_format=opts["input_format"])
@@ -148,6 +182,7 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
         extra += f", {progress.fallbacks} blurred ({why})" if progress.fallbacks else ""
         click.echo(f"faceanon: {job.label} -> {job.target}: {n} frames, {progress.faces} faces{extra}, "
                    f"{fps:.1f} fps", err=True)
+    return progress
 
 
 @click.command(context_settings={"help_option_names": ["-h", "--help"]})
@@ -185,25 +220,65 @@ def run_job(job: Job, anonymizer, opts: dict, quiet: bool) -> None:
               help="Format of '-' stdin input (default: y4m, detected from its header).")
 @click.option("--output-format", type=click.Choice(("y4m", "raw")), default=None,
               help="Format of '-o -' stdout output (default y4m).")
-@click.option("--overwrite", is_flag=True, help="Replace outputs that already exist.")
+@click.option("--topics", multiple=True, metavar="T1,T2",
+              help="ROS bags: the image topics to anonymize (default: every sensor_msgs/Image and "
+                   "CompressedImage topic); image topics not chosen are left out of the output.")
+@click.option("--overwrite", is_flag=True,
+              help="Replace outputs that already exist (a folder run otherwise skips the complete ones).")
+@click.option("--jobs", "-j", "n_jobs", type=int, default=None, metavar="N",
+              help="Folders / several inputs: clips in N parallel processes (default: one per CPU core).")
+@click.option("--threads", type=int, default=None, metavar="N",
+              help="CPU threads per clip (default: cores / --jobs; 1 per Ray task).")
+@click.option("--ray", "ray_address", default=None, metavar="auto|local|ADDRESS",
+              help="Folders / several inputs: one Ray task per clip on a cluster (auto: the cluster this "
+                   "node joined with `ray start`; local: start Ray here; or ray://HEAD:10001). Needs faceanon[ray].")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
 def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, r_thr, device, draw,
-              seed, no_audio, crf, codec, size, fps, input_format, output_format, overwrite, quiet):
+              seed, no_audio, crf, codec, size, fps, input_format, output_format, overwrite, topics, n_jobs,
+              threads, ray_address, quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
     (cam:0, /dev/video0), stream URLs (rtsp://, http://) or '-' for frames on stdin."""
+    from faceanon.cli.bag import parse_topics
     from faceanon.pipeline import load_anonymizer
 
     opts = {"size": _parse_size(size), "fps": fps, "input_format": input_format, "no_audio": no_audio,
-            "crf": crf, "codec": codec, "output_format": output_format}
+            "crf": crf, "codec": codec, "output_format": output_format, "topics": parse_topics(topics),
+            "overwrite": overwrite}
     jobs = plan_jobs(inputs, output, overwrite)
+    many = is_many(inputs)
+    if n_jobs is not None and ray_address is not None:
+        raise ConfigError("--jobs runs clips on this machine, --ray on a cluster: give one of them")
+    if many:
+        from faceanon import batch
+
+        batch.split_cores(n_jobs, len(jobs), threads)  # checks the values before anything loads
+        if threads is not None and ray_address is None:
+            batch.set_threads(threads)
     kw = {"parts": parts, **({} if r_thr is None else {"r_thr": r_thr}),
           **({} if min_synth is None else {"min_synth_px": min_synth})}
-    video_anon = load_anonymizer(mode, device=device, threshold=threshold, mask_scale=mask_scale,
-                                 detect_size=detect_size, tile=tile, seed=seed, draw=draw, **kw)
+    load = dict(device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, tile=tile,
+                seed=seed, draw=draw, **kw)
+    video_anon = load_anonymizer(mode, **load, threads=threads)
     if video_anon.mode == "synth" and getattr(video_anon.synthesizer, "donors", None) is None:
         click.echo("faceanon: warning: synthesizing from G's own part maps (--parts own, or no donor_parts.npz): "
                    "these keep more of each face's identity, see weights/README.md", err=True)
+    if many:
+        from faceanon import __version__
+        from faceanon.cli import batch as cli_batch
+
+        # What an output's completion record must match for a rerun to skip it.
+        settings = {"version": __version__, "mode": video_anon.mode, **load, "no_audio": no_audio, "crf": crf,
+                    "codec": codec, "topics": opts["topics"]}
+        settings.pop("device")
+        setup_arg = {"load": {**load, "mode": video_anon.mode}, "opts": opts, "settings": settings}
+        failures, total = cli_batch.run_many(
+            jobs, setup_arg=setup_arg, video_anonymizer=video_anon, overwrite=overwrite, n_jobs=n_jobs,
+            threads=threads, ray=ray_address, device=device, summary=cli_batch.summary_path(inputs, output, jobs),
+            quiet=quiet)
+        if failures:
+            fail(f"{failures} of {total} inputs failed (see above)", 2)
+        return
     image_anon = None
     failures = 0
     for job in jobs:
@@ -217,7 +292,12 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         else:
             anon = video_anon
         try:
-            run_job(job, anon, opts, quiet)
+            if job.kind == "bag":
+                from faceanon.cli.bag import run_bag
+
+                run_bag(job, video_anon, topics=opts["topics"], overwrite=overwrite, quiet=quiet)
+            else:
+                run_job(job, anon, opts, quiet)
         except FaceanonError as e:
             if len(jobs) == 1:
                 raise

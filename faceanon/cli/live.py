@@ -47,6 +47,8 @@ MODES = ("auto", "synth", "blur", "mosaic", "solid")
 @click.option("--exit-at-end", is_flag=True, help="Quit when a file SOURCE has ended (default: keep serving).")
 @click.option("--jpeg-quality", type=click.IntRange(10, 100), default=80, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the synthesized faces.")
+@click.option("--topic", default=None, metavar="TOPIC",
+              help="A ROS bag SOURCE: the image topic to play (default: the first image topic).")
 @user_errors
 def live(
     source: str,
@@ -66,10 +68,11 @@ def live(
     exit_at_end: bool,
     jpeg_quality: int,
     seed: int,
+    topic: str | None = None,
 ) -> None:
     """Anonymize SOURCE live and serve it to a ground-station web page.
 
-    SOURCE is a camera (cam:0, /dev/video0), an rtsp:// or http:// URL, or a video file (played at
+    SOURCE is a camera (cam:0, /dev/video0), an rtsp:// or http:// URL, a ROS bag (--topic) or a video file (played at
     its own frame rate). Only the newest frame is ever anonymized, so latency does not build up.
     No frame leaves the process before it was anonymized.
 
@@ -77,6 +80,7 @@ def live(
     faceanon live cam:0                         page at http://127.0.0.1:8080/
     faceanon live rtsp://drone/stream --serve 0.0.0.0:8080 --token s3cret --record patrol.mp4
     faceanon live clip.mp4 --loop --mode blur
+    faceanon live flight.bag --topic /camera/image_raw   a recorded ROS bag at its recorded rate
     """
     from faceanon.errors import InputError, OutputError
     from faceanon.live import LiveSession, is_live_spec, parse_address
@@ -96,6 +100,15 @@ def live(
             f"faceanon: warning: serving on {host} without --token: anyone who can reach this port sees the video",
             err=True,
         )
+    from faceanon.media import rosbag
+
+    bag = {}
+    if rosbag.is_bag(source):
+        # A recorded flight: frames of one image topic, each when its timestamp is due (the bag
+        # source paces itself by the recorded timestamps, so the reader does not pace again).
+        rosbag.BagSource(source, topic).close()  # a bad bag or topic fails now, in one line
+        bag = {"open_source": lambda spec: rosbag.BagSource(spec, topic), "pace": False}
+
     from faceanon.pipeline import load_anonymizer
 
     kw = {} if r_thr is None else {"r_thr": r_thr}
@@ -105,7 +118,7 @@ def live(
     )
     session = LiveSession(
         source, anonymizer, host=host, port=port, token=token, record=record, record_fps=record_fps, loop=loop,
-        jpeg_quality=jpeg_quality,
+        jpeg_quality=jpeg_quality, **bag,
     )
     # SIGTERM (systemd, docker stop) shuts down as cleanly as Ctrl-C.
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)
