@@ -3,6 +3,7 @@ tracker; every other message copied byte for byte with its timestamp and connect
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -230,3 +231,30 @@ def test_bag_detection_and_default_names(tmp_path):
         frames = list(s)
         assert s.info.width == 320 and abs(s.info.fps - 10) < 0.01
     assert len(frames) == N and np.array_equal(frames[2], face_frames(N)[2])
+
+
+def test_bag_source_plays_at_recorded_rate(tmp_path):
+    src = make_bag(tmp_path / "r.bag", "ros1")
+    with rosbag.BagSource(src, COMPRESSED) as s:
+        t = time.monotonic()
+        n = sum(1 for _ in s)
+        took = time.monotonic() - t
+    assert n == N and took >= (N - 1) * 0.1 - 0.02  # the camera was recorded at 10 Hz
+
+
+def test_live_replays_a_bag_anonymized(tmp_path):
+    src = make_bag(tmp_path / "live.bag", "ros1")
+    rec = tmp_path / "rec.mp4"
+    proc = run_cli("live", src, "--topic", IMAGE, "--serve", "127.0.0.1:0", "--mode", "blur", "--device", "cpu",
+                   "--exit-at-end", "--record", rec)
+    assert proc.returncode == 0, proc.stderr.decode()
+    from faceanon import media
+
+    with media.open_source(rec) as s:
+        frames = list(s)
+    originals = face_frames(N)
+    assert frames
+    last = frames[-1].astype(int)
+    # Whatever frame the recording ends on, its face is anonymized relative to every original.
+    assert min(np.abs(last[face_box(i)] - originals[i][face_box(i)].astype(int)).mean() for i in range(N)) > 15
+    one_error_line(run_cli("live", src, "--topic", "/nope", "--serve", "127.0.0.1:0", "--mode", "blur"))
