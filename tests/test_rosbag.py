@@ -258,3 +258,22 @@ def test_live_replays_a_bag_anonymized(tmp_path):
     # Whatever frame the recording ends on, its face is anonymized relative to every original.
     assert min(np.abs(last[face_box(i)] - originals[i][face_box(i)].astype(int)).mean() for i in range(N)) > 15
     one_error_line(run_cli("live", src, "--topic", "/nope", "--serve", "127.0.0.1:0", "--mode", "blur"))
+
+
+def test_eval_compares_two_bags_per_image_topic(tmp_path):
+    import json
+
+    src, out = _names("sqlite3", tmp_path)
+    make_bag(src, "sqlite3")
+    assert run_cli(src, "-o", out, "--mode", "blur", "-q").returncode == 0
+    report = tmp_path / "report"
+    proc = run_cli("eval", src, out, "-r", report, "--no-vo", "-q")
+    assert proc.returncode == 0, proc.stderr.decode()
+    rep = json.loads((report / "report.json").read_text())
+    items = {it["name"]: it for it in rep["items"]}
+    assert set(items) == {"cam_image_raw.mkv", "cam_image_compressed.mkv"}  # one item per image topic
+    raw = items["cam_image_raw.mkv"]
+    assert raw["frames"] == N and raw["faces"] >= N - 1
+    assert raw["background"]["verdict"] == "identical"  # raw images: only the faces changed
+    assert raw["orb"]["outside"]["matched_fraction"] > 0.95 > raw["orb"]["inside"]["matched_fraction"]
+    one_error_line(run_cli("eval", src, tmp_path / "missing.bag", "-r", report))

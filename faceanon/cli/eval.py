@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import shlex
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import click
@@ -188,6 +189,13 @@ def eval_cmd(paths, run_input, report_dir, output, overwrite, mode, device, thre
                             max_frames=max_frames, hog_upsample=hog_upsample,
                             hog_alone_min_margin=hog_min_margin, vo=vo, vo_stride=vo_stride,
                             focal=focal, crf=crf, codec_reference=codec_reference, noise_tolerance=noise_tolerance)
+    bags = None
+    if not run_input:
+        from faceanon.media import rosbag
+
+        if rosbag.is_bag(paths[0]) or rosbag.is_bag(paths[1]):
+            bags, paths = _export_bags(paths, quiet)
+            options = replace(options, codec_reference="off")  # the exported topics are lossless
     pairs = E.list_inputs(paths[0]) if run_input else E.match_inputs(paths[0], paths[1])
     report_path = Path(report_dir)
     _check_report_dir(report_path, [Path(p) for p in paths])
@@ -227,6 +235,31 @@ def eval_cmd(paths, run_input, report_dir, output, overwrite, mode, device, thre
     if fail_on_leak and rep["summary"]["leaks"]:
         click.echo(f"faceanon: error: {rep['summary']['leaks']} leak(s) found (see {md_path})", err=True)
         sys.exit(1)
+
+
+def _export_bags(paths, quiet: bool):
+    """Two ROS bags -> two temporary folders with one lossless video per image topic both bags
+    have (so every image topic is evaluated like a clip). Returns (the TemporaryDirectory, paths)."""
+    import tempfile
+
+    from faceanon.errors import InputError
+    from faceanon.media import rosbag
+
+    if not (rosbag.is_bag(paths[0]) and rosbag.is_bag(paths[1])):
+        raise ConfigError("eval compares a ROS bag only with another ROS bag")
+    original, anonymized = rosbag.image_topics(paths[0]), rosbag.image_topics(paths[1])
+    common = sorted(set(original) & set(anonymized))
+    if not common:
+        raise InputError(f"{paths[0]} and {paths[1]} have no image topic in common")
+    missing = sorted(set(original) - set(anonymized))
+    if missing and not quiet:
+        click.echo(f"faceanon: warning: image topics not in {paths[1]} (not evaluated): {', '.join(missing)}",
+                   err=True)
+    tmp = tempfile.TemporaryDirectory(prefix="faceanon-eval-bags-")
+    folders = (str(Path(tmp.name) / "original"), str(Path(tmp.name) / "anonymized"))
+    for bag, folder in zip(paths, folders):
+        rosbag.export_topics(bag, folder, common)
+    return tmp, folders
 
 
 def _run(pairs, input_path, output, overwrite, options, recognizer, report_path, bars, *, mode, device,

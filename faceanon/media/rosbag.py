@@ -557,3 +557,28 @@ class BagSource:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def topic_file_name(topic: str) -> str:
+    """``/camera/image_raw`` -> ``camera_image_raw`` (a file name for a topic's frames)."""
+    return "_".join(p for p in topic.split("/") if p) or "root"
+
+
+def export_topics(spec: str | os.PathLike, folder: str | os.PathLike,
+                  topics: list[str] | None = None) -> dict[str, Path]:
+    """Write each image topic of a bag (default: all) as a lossless video (FFV1 RGB in Matroska)
+    ``folder/<topic>.mkv``, one frame per message; returns topic -> file. For ``faceanon eval``."""
+    from faceanon.media.sinks import open_sink
+
+    out = Path(os.fspath(folder))
+    out.mkdir(parents=True, exist_ok=True)
+    chosen = topics if topics is not None else sorted(image_topics(spec))
+    files = {}
+    for topic in chosen:
+        target = out / (topic_file_name(topic) + ".mkv")
+        with BagSource(spec, topic, realtime=False) as src:
+            with open_sink(target, src.info, codec="ffv1", crf=None, preset=None, pix_fmt="bgr0") as sink:
+                for frame in src:
+                    sink.write(frame)
+        files[topic] = target
+    return files
