@@ -223,6 +223,17 @@ def test_ray_outputs_identical_to_jobs_1(tmp_path):
     assert set(_complete(out)) == set(FF_CLIPS)  # same completion records, so the same resume rule
 
 
+def test_ray_without_a_cluster_is_one_line(tmp_path):
+    pytest.importorskip("ray")
+    from test_cli import one_error_line
+
+    tree = ff_tree(tmp_path / "in", n_frames=2, bad=False)
+    env = {"RAY_ADDRESS": ""}
+    line = one_error_line(run_cli(tree, "-o", tmp_path / "out", "--mode", "blur", "--ray", "auto", env=env))
+    assert "ray start --head" in line
+    assert not (tmp_path / "out" / batch.SUMMARY_NAME).exists()
+
+
 def test_single_input_still_refuses_existing_output(tmp_path):
     clip = write_clip(tmp_path / "c.mp4", face_frames(3))
     out = tmp_path / "o.mp4"

@@ -127,6 +127,8 @@ def run_many(jobs, *, setup_arg: dict, video_anonymizer, overwrite: bool, n_jobs
     if plan.redo:
         say(f"faceanon: {plan.redo} existing output(s) not recorded as complete for these settings "
             "(interrupted, made with other settings, or changed since): redoing them")
+    if ray is not None and plan.todo:
+        batch.ray_connect(ray)  # a cluster that cannot be reached fails here, in one line
     results: dict[str, ClipResult] = {r.output: r for r in plan.skipped}
     bar = None if quiet or not plan.todo else tqdm(total=len(plan.todo), unit="clip", desc="faceanon",
                                                    file=sys.stderr, dynamic_ncols=True)
