@@ -74,7 +74,7 @@ def main() -> int:
     print(f"{args.clips} clips x {args.frames} frames (320x240), --mode {args.mode}, {os.cpu_count()} CPUs, "
           f"load average {os.getloadavg()[0]:.1f} at the end")
     print()
-    print("| --jobs | wall s | clips/min | frames/s | speed-up vs --jobs %d |" % jobs[0])
+    print(f"| --jobs | wall s | clips/min | frames/s | speed-up vs --jobs {jobs[0]} |")
     print("|---|---|---|---|---|")
     for j, wall in rows:
         print(f"| {j} | {wall:.1f} | {args.clips / wall * 60:.1f} | {frames / wall:.1f} | {base / wall:.2f} |")
