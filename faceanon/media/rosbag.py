@@ -129,15 +129,12 @@ class _Decoded:
     codec: str = ""  # for compressed images: ".jpg" | ".png"
 
 
-_BAYER_TO_RGB = {"bayer_rggb": "COLOR_BayerRG2RGB", "bayer_bggr": "COLOR_BayerBG2RGB",
-                 "bayer_gbrg": "COLOR_BayerGB2RGB", "bayer_grbg": "COLOR_BayerGR2RGB"}
-# (row, col) of the R, G, B samples in each 2x2 Bayer cell (OpenCV's names refer to the pattern's
-# second row, so they are taken from ROS's name, which is the first row).
+# The colours of each 2x2 Bayer cell, row by row, as ROS names the pattern (its first row).
 _BAYER_CELLS = {"bayer_rggb": "RGGB", "bayer_bggr": "BGGR", "bayer_gbrg": "GBRG", "bayer_grbg": "GRBG"}
 
 
 def _to_rgb8(native: np.ndarray, layout: str) -> Frame:
-
+    """The message's pixels as the (H, W, 3) uint8 RGB frame the anonymizer sees (16-bit: top byte)."""
     img = native
     if img.dtype != np.uint8:
         img = (img >> 8).astype(np.uint8)
