@@ -276,6 +276,7 @@ def load_anonymizer(
     seed: int = 0,
     draw: bool = False,
     weights_dir: Path | None = None,
+    threads: int | None = None,
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
@@ -285,7 +286,8 @@ def load_anonymizer(
     (default) or "int8" file (:class:`~faceanon.config.DetectionConfig`); ``min_synth_px`` None picks the
     measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
     independently (images); videos should keep it on. Only synth mode refines boxes (``r_thr``,
-    ``max_rounds``): the classic modes anonymize the detector's boxes.
+    ``max_rounds``): the classic modes anonymize the detector's boxes. ``threads``: the detector's
+    CPU threads (None = onnxruntime's / OpenCV's default, all cores).
     """
     from faceanon import synthesis
     from faceanon.detection import load_detector
@@ -314,7 +316,7 @@ def load_anonymizer(
         refine = RefineConfig(r_thr=refine.r_thr, max_rounds=0)
     if min_synth_px is None:
         min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
-    detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir)
+    detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir, threads=threads)
     return Anonymizer(
         detector,
         composite=CompositeConfig(
