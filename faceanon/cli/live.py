@@ -92,7 +92,9 @@ def live(
     host, port = parse_address(address)
     if not is_live_spec(source) and not os.path.exists(source.removeprefix("file://")):
         raise InputError(f"input {source}: no such file")  # before the seconds it takes to load models
-    if not is_live_spec(source):
+    from faceanon.media import rosbag
+
+    if not is_live_spec(source) and not rosbag.is_bag(source):
         from faceanon.media import open_source
 
         with open_source(source.removeprefix("file://")):  # a corrupt file: its one line, before torch loads
@@ -112,8 +114,6 @@ def live(
             "sees the video",
             err=True,
         )
-    from faceanon.media import rosbag
-
     bag = {}
     if rosbag.is_bag(source):
         # A recorded flight: frames of one image topic, each when its timestamp is due (the bag
