@@ -182,7 +182,7 @@ def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
 
 
 def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,
-                upscale: float = 1.0, max_sigma: float = 5.0) -> np.ndarray:
+                upscale: float = 1.0, max_sigma: float = 3.0) -> np.ndarray:
     """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and grain
     inside ``mask`` (> 0.5): an unsharp mask when it was upscaled (``upscale`` > 1), then grey grain
     so that its noise level (:func:`_noise_level`) matches that of ``original`` inside the mask (the

@@ -126,14 +126,16 @@ def oval(size: int, box, scale: float = 1.0) -> np.ndarray:
 
 
 def face_mask(labels: np.ndarray, box, grow: float = 0.03, oval_scale: float = 1.0) -> np.ndarray:
-    """(S, S) bool: the region the context G^s redraws — the face hull of ``labels`` united with the
-    oval of the detected ``box`` (crop pixels), grown by ``grow`` x S. Hair, ears, neck and background
+    """(S, S) bool: the region the context G^s redraws — the face hull of ``labels`` (inside 1.2 x the
+    oval) united with the oval of the detected ``box`` (crop pixels), grown by ``grow`` x S. Hair, ears, neck and background
     outside it are kept from the original. Always covers the detected oval (fail closed)."""
     s = labels.shape[0]
     m = oval(s, box, oval_scale)
     hull = face_hull(labels)
     if hull is not None:
-        m |= hull
+        # within a slightly larger oval: G labelling hair as skin up to the crop's edge would
+        # otherwise give the region a straight, square edge
+        m |= hull & oval(s, box, 1.2 * oval_scale)
     r = int(round(grow * s))
     if r > 0:
         m = cv2.dilate(m.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))) > 0

@@ -50,11 +50,12 @@ def cdir(tmp_path_factory):
 
 def test_face_mask_covers_the_detected_oval_and_the_face_hull():
     labels = np.zeros((S, S), np.uint8)
-    labels[4:12, 20:30] = L["skin"]  # a face region away from the box
-    box = (8, 10, 20, 26)
+    labels[0:20, 10:22] = L["skin"]  # G's face region, reaching the crop's top edge
+    box = (8, 8, 24, 28)
     m = partmaps.face_mask(labels, box, grow=0.0)
     assert m[partmaps.oval(S, box)].all()
-    assert m[4:12, 20:30].all()
+    assert m[8:20, 12:20].all()  # the hull inside the (1.2x) oval is redrawn ...
+    assert not m[0, 10] and not m[0, 21]  # ... but not out to the crop's edge (no square edge)
     assert not m[0, 0] and not m[31, 0]
     assert partmaps.face_mask(np.zeros_like(labels), box, grow=0.0).sum() == partmaps.oval(S, box).sum()
     assert partmaps.face_mask(labels, box, grow=0.1).sum() > m.sum()
@@ -97,7 +98,7 @@ def test_context_synthesizer_redraws_only_the_mask(cdir):
     faces, parts, masks = synth(crops, keys=[1, 2], boxes=boxes)
     assert faces.shape == crops.shape and masks.shape == (2, S, S)
     for k in range(2):
-        assert masks[k][partmaps.oval(S, boxes[k])].min() == 1.0 and masks[k][1:9, 1:9].min() == 1.0
+        assert masks[k][partmaps.oval(S, boxes[k])].min() == 1.0
         keep = masks[k] == 0
         assert keep.any() and np.array_equal(faces[k][keep], crops[k][keep])
 
