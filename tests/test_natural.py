@@ -295,13 +295,13 @@ class CountingGs(torch.nn.Module):
 def test_tracked_faces_are_smoothed_over_frames_and_forgotten_when_gone():
     synth = synthesis.Synthesizer(BlobG(), CountingGs(), input_size=S, bf16=False)
     crops = np.zeros((1, S, S, 3), np.uint8)
-    first = synth(crops, keys=[7])[0][0, 4, 4].astype(int)
-    second = synth(crops, keys=[7])[0][0, 4, 4].astype(int)
+    first = synth(crops, keys=[7])[0][0, 16, 16].astype(int)
+    second = synth(crops, keys=[7])[0][0, 16, 16].astype(int)
     assert abs(first[0] - 64) <= 1 and abs(second[0] - 127) <= 1  # (-0.5 + 0.5) / 2 -> 127, not 191
     synth(crops, keys=[8])  # track 7 not in this frame: its mean is dropped
     assert 7 not in synth._memory
-    assert abs(int(synth(crops, keys=[7])[0][0, 4, 4, 0]) - 191) <= 1  # a new track starts afresh
+    assert abs(int(synth(crops, keys=[7])[0][0, 16, 16, 0]) - 191) <= 1  # a new track starts afresh
     synth.forget()
     assert not synth._memory
     # independent images (no keys): no memory at all
-    assert abs(int(synth(crops)[0][0, 4, 4, 0]) - 191) <= 1 and not synth._memory
+    assert abs(int(synth(crops)[0][0, 16, 16, 0]) - 191) <= 1 and not synth._memory
