@@ -25,16 +25,17 @@ def face_region(face_box, mask_scale: float) -> IntBox:
     return geometry.to_int(geometry.square(geometry.expand(face_box, mask_scale)))
 
 
-def cut(frame: np.ndarray, box: IntBox) -> np.ndarray:
-    """Copy of ``frame[y1:y2, x1:x2]``; parts outside the frame are filled by edge replication."""
+def cut(frame: np.ndarray, box: IntBox, border: int = cv2.BORDER_REPLICATE) -> np.ndarray:
+    """Copy of ``frame[y1:y2, x1:x2]`` (an image or a label map); parts outside the frame are filled
+    by ``border`` (edge replication, or ``cv2.BORDER_CONSTANT``: zeros)."""
     h, w = frame.shape[:2]
     x1, y1, x2, y2 = box
     pad = (max(0, -y1), max(0, y2 - h), max(0, -x1), max(0, x2 - w))
     inner = frame[max(0, y1) : min(h, y2), max(0, x1) : min(w, x2)]
     if inner.size == 0:
-        return np.zeros((y2 - y1, x2 - x1, 3), np.uint8)
+        return np.zeros((y2 - y1, x2 - x1, *frame.shape[2:]), frame.dtype)
     if any(pad):
-        return cv2.copyMakeBorder(inner, *pad, borderType=cv2.BORDER_REPLICATE)
+        return cv2.copyMakeBorder(inner, *pad, borderType=border, value=0)
     return inner.copy()
 
 

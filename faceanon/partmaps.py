@@ -126,9 +126,10 @@ def oval(size: int, box, scale: float = 1.0) -> np.ndarray:
 
 
 def face_mask(labels: np.ndarray, box, grow: float = 0.03, oval_scale: float = 1.0) -> np.ndarray:
-    """(S, S) bool: the region the context G^s redraws — the face hull of ``labels`` (inside 1.2 x the
-    oval) united with the oval of the detected ``box`` (crop pixels), grown by ``grow`` x S. Hair, ears, neck and background
-    outside it are kept from the original. Always covers the detected oval (fail closed)."""
+    """(S, S) bool: the region the context G^s redraws — the face hull of ``labels`` (inside 1.2 x
+    the oval) united with the oval of the detected ``box`` (crop pixels), grown by ``grow`` x S.
+    Hair, ears, neck and background outside it are kept from the original. Always covers the
+    detected oval (fail closed)."""
     s = labels.shape[0]
     m = oval(s, box, oval_scale)
     hull = face_hull(labels)

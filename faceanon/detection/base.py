@@ -7,6 +7,7 @@ from typing import Protocol, runtime_checkable
 import cv2
 import numpy as np
 
+from faceanon import compositing
 from faceanon.types import Detections, Frame
 
 
@@ -59,14 +60,8 @@ def cut(frame: Frame, box, size: tuple[int, int]) -> tuple[Frame, np.ndarray]:
     b = np.asarray(box, np.float64).reshape(4)
     x1, y1 = int(np.floor(b[0])), int(np.floor(b[1]))
     x2, y2 = max(int(np.ceil(b[2])), x1 + 1), max(int(np.ceil(b[3])), y1 + 1)
-    ix1, iy1, ix2, iy2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
-    if ix2 <= ix1 or iy2 <= iy1:
-        region = np.zeros((y2 - y1, x2 - x1, 3), np.uint8)
-    else:
-        region = frame[iy1:iy2, ix1:ix2]
-        if (ix1, iy1, ix2, iy2) != (x1, y1, x2, y2):
-            region = cv2.copyMakeBorder(region, iy1 - y1, y2 - iy2, ix1 - x1, x2 - ix2,
-                                        cv2.BORDER_CONSTANT, value=(0, 0, 0))
+    inside = x1 >= 0 and y1 >= 0 and x2 <= w and y2 <= h
+    region = frame[y1:y2, x1:x2] if inside else compositing.cut(frame, (x1, y1, x2, y2), cv2.BORDER_CONSTANT)
     rw, rh = x2 - x1, y2 - y1
     if (rw, rh) != tuple(size):
         interp = cv2.INTER_AREA if rw * rh > size[0] * size[1] else cv2.INTER_LINEAR

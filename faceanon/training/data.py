@@ -23,7 +23,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from faceanon import geometry
+from faceanon import compositing, geometry
 from faceanon.errors import ConfigError, InputError
 from faceanon.training import augment
 from faceanon.types import N_PARTS, PART_LABELS
@@ -140,18 +140,6 @@ def celeba_label_map(root: Path, i: int, mask_size: int = 512) -> np.ndarray:
     return CELEBA_LUT[raw]
 
 
-def _cut(image: np.ndarray, box: tuple[int, int, int, int], border: int) -> np.ndarray:
-    h, w = image.shape[:2]
-    x1, y1, x2, y2 = box
-    pad = (max(0, -y1), max(0, y2 - h), max(0, -x1), max(0, x2 - w))
-    inner = image[max(0, y1): min(h, y2), max(0, x1): min(w, x2)]
-    if any(pad):
-        if border == cv2.BORDER_CONSTANT:
-            return cv2.copyMakeBorder(inner, *pad, borderType=border, value=0)
-        return cv2.copyMakeBorder(inner, *pad, borderType=border)
-    return inner.copy()
-
-
 def celeba_crop_box(image: np.ndarray, crop: str, crop_scale: float, detector: Any = None) -> tuple[int, ...] | None:
     """The square crop (x1, y1, x2, y2) of ``image`` to train on, in the pipeline's convention (the
     face box grown by ``crop_scale``, squared). ``crop="detector"`` uses the most confident face of
@@ -216,8 +204,8 @@ def prepare_celebamask_hq(root: str | Path, out: str | Path, size: int, *, crop:
                     progress(k + 1, len(indices))
                 continue
             labels = celeba_label_map(root, i)
-            face = _cut(rgb, box, cv2.BORDER_REPLICATE)
-            parts = _cut(labels, box, cv2.BORDER_CONSTANT)
+            face = compositing.cut(rgb, box)
+            parts = compositing.cut(labels, box, cv2.BORDER_CONSTANT)
             face, parts = _resize_pair(face, parts, size)
             cv2.imwrite(str(out / "parts" / f"{sid}.png"), parts)
             cv2.imwrite(str(out / "images" / f"{sid}.png"), cv2.cvtColor(face, cv2.COLOR_RGB2BGR))
