@@ -70,6 +70,8 @@ def main() -> int:
     ap.add_argument("--no-identity", action="store_true")
     ap.add_argument("--save", type=Path, help="folder for crop grids")
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's choice)")
+    ap.add_argument("--miou", type=Path, metavar="DATASET",
+                    help="only G's mIoU against FaceMesh on DATASET (e.g. data/real128_heldout) and exit")
     ap.add_argument("--speed", action="store_true",
                     help="only time G + G^s + blending per face (median of 20 frames, 1 and 2 threads) and exit")
     ap.add_argument("--stability", type=int, default=10, metavar="K",
@@ -80,6 +82,8 @@ def main() -> int:
 
         torch.set_num_threads(args.threads)
 
+    if args.miou:
+        return segmentation(args.miou, args.weights)
     frames = heldout_frames(args.n, args.scale)
     if args.speed:
         return speed(frames[:5], args.weights, args.parts)
@@ -168,6 +172,29 @@ def main() -> int:
         print("\n| weights | flicker in the face box, output / input (still camera, 24 frames) |\n|---|---|")
         for w in args.weights:
             print(f"| {w} | {stability(frames[:args.stability], boxes[:args.stability], w, args.parts):.3f} |")
+    return 0
+
+
+def segmentation(dataset: Path, weights_dirs) -> int:
+    """mIoU of G's arg-max maps against the FaceMesh maps of a part dataset, at G's size."""
+    import torch
+
+    from faceanon import synthesis
+    from faceanon.evaluation.segmentation import confusion, iou_table
+    from faceanon.training.data import PartsDataset
+
+    for w in weights_dirs:
+        synth = synthesis.load_synthesizer(Path(w), parts="own")
+        ds = PartsDataset(dataset, synth.input_size)
+        cm = 0
+        for i in range(len(ds)):
+            img, truth = ds.load(i)
+            with torch.inference_mode():
+                x = torch.from_numpy(img[None]).permute(0, 3, 1, 2).float() / 127.5 - 1
+                cm = cm + confusion(synth.G(x).argmax(1)[0].numpy().astype(np.uint8), truth)
+        t = iou_table(cm)
+        print(f"{w}: mIoU {t['mIoU']:.3f}, pixel acc {t['pixel_acc']:.3f} on {len(ds)} faces; "
+              + ", ".join(f"{k} {v:.2f}" for k, v in t.items() if k not in ("mIoU", "pixel_acc")))
     return 0
 
 
