@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from faceanon.errors import ConfigError
 
 MODES = ("synth", "blur", "mosaic", "solid")
+MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothing to work with
 TILE_MODES = ("auto", "on", "off")
 PRECISIONS = ("int8", "fp32")
 
@@ -110,6 +111,16 @@ class CompositeConfig:
     input_size: int = 64
     color_match: bool = True
     min_synth_px: int = 64
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ConfigError(f"unknown mode '{self.mode}' (choose from {', '.join(MODES)})")
+        if self.mask_scale < 1.0:
+            raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {self.mask_scale}")
+        if self.min_synth_px < MIN_SYNTH_PX:
+            raise ConfigError(f"--min-synth-size must be at least {MIN_SYNTH_PX} pixels, got {self.min_synth_px}")
+        if self.feather < 0 or self.input_size < 16:
+            raise ConfigError(f"feather must be >= 0 and input_size >= 16, got {self.feather}, {self.input_size}")
 
 
 @dataclass(frozen=True)

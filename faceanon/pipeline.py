@@ -13,6 +13,7 @@ This module never imports click or ``faceanon.training``.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor
@@ -23,13 +24,12 @@ import cv2
 import numpy as np
 
 from faceanon import compositing, geometry
-from faceanon.config import MODES, CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
+from faceanon.config import CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
 from faceanon.device import resolve_device
 from faceanon.errors import ConfigError
 from faceanon.tracking import Tracked, Tracker
 from faceanon.types import SKIN, Detections, Frame, check_frame
 
-MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothing to work with
 # Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
 # weights/README.md "identity by face height"): with G's own map the shipped G^s keeps too much of
 # faces under 64 px; with donor parts every one of 11 real faces stayed >= 0.6 from its original at
@@ -79,8 +79,6 @@ class Anonymizer:
         synthesizer=None,
         draw: bool = False,
     ):
-        if composite.mode not in MODES:
-            raise ConfigError(f"unknown mode '{composite.mode}' (choose from {', '.join(MODES)})")
         if composite.mode == "synth" and synthesizer is None:
             raise ConfigError("mode 'synth' needs a synthesizer (G and G^s)")
         self.detector = detector
@@ -294,16 +292,12 @@ def load_anonymizer(
 
     if mode == "auto":
         mode = "synth" if synthesis.generators_installed(weights_dir) else "blur"
-    if mode not in MODES:
-        raise ConfigError(f"unknown mode '{mode}' (choose from {', '.join(MODES)})")
     # The configs check their own values (one place each); build them before loading anything.
+    composite = CompositeConfig(mode=mode, mask_scale=mask_scale, feather=feather, color_match=color_match,
+                                min_synth_px=MIN_SYNTH_DONOR if min_synth_px is None else min_synth_px)
     detection = DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile, precision=precision)
     refine = RefineConfig(r_thr=r_thr, max_rounds=max_rounds)
     tracker = Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None
-    if mask_scale < 1.0:
-        raise ConfigError(f"--mask-scale must be at least 1.0 (the detected box), got {mask_scale}")
-    if min_synth_px is not None and min_synth_px < MIN_SYNTH_PX:
-        raise ConfigError(f"--min-synth-size must be at least {MIN_SYNTH_PX} pixels, got {min_synth_px}")
     device = resolve_device(device)
     synthesizer = None
     input_size = CompositeConfig.input_size
@@ -319,10 +313,7 @@ def load_anonymizer(
     detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir, threads=threads)
     return Anonymizer(
         detector,
-        composite=CompositeConfig(
-            mode=mode, mask_scale=mask_scale, feather=feather, input_size=input_size, color_match=color_match,
-            min_synth_px=min_synth_px,
-        ),
+        composite=dataclasses.replace(composite, input_size=input_size, min_synth_px=min_synth_px),
         refine=refine,
         tracker=tracker,
         synthesizer=synthesizer,
