@@ -26,21 +26,10 @@ L = {name: i for i, name in enumerate(PART_LABELS)}
 
 
 def context_weights(directory: Path) -> Path:
-    directory.mkdir(parents=True, exist_ok=True)
-    shutil.copy(ROOT / "weights" / "centerface.onnx", directory)
-    (directory / "manifest.json").write_text(json.dumps({"files": {
-        "centerface.onnx": weights.read_manifest(ROOT / "weights")["centerface.onnx"]}}))
-    torch.manual_seed(0)
-    nets = {
-        synthesis.G_FILE: ("resnet_generator", dict(in_channels=3, out_channels=N_PARTS, ngf=4, n_blocks=1)),
-        synthesis.G_S_FILE: ("context_spade_generator", dict(size=S, label_channels=N_PARTS, nf=4, spade_hidden=8)),
-    }
-    for name, (arch, args) in nets.items():
-        net = models.build(arch, **args)
-        state = {k: v.half() if v.is_floating_point() else v for k, v in net.state_dict().items()}
-        path = weights.save_checkpoint(directory / name, arch, args, state, input_size=S, labels=list(PART_LABELS))
-        weights.add_to_manifest(path, role="test", licence="test", source="tests/test_natural.py random init")
-    return directory
+    from test_synthesis import tiny_weights
+
+    return tiny_weights(directory, g_s=("context_spade_generator",
+                                        dict(size=S, label_channels=N_PARTS, nf=4, spade_hidden=8)))
 
 
 @pytest.fixture(scope="module")

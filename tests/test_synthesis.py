@@ -22,7 +22,9 @@ ROOT = Path(__file__).resolve().parent.parent
 S = 32
 
 
-def tiny_weights(directory: Path, z_dim: int = 4) -> Path:
+def tiny_weights(directory: Path, z_dim: int = 4, g_s: tuple[str, dict] | None = None) -> Path:
+    """A weights folder with the shipped detector and random-init G / G^s at S (``g_s``: another
+    (arch, args) for G^s, e.g. the context G^s)."""
     directory.mkdir(parents=True, exist_ok=True)
     shutil.copy(ROOT / "weights" / "centerface.onnx", directory)
     (directory / "manifest.json").write_text(json.dumps({"files": {
@@ -30,8 +32,8 @@ def tiny_weights(directory: Path, z_dim: int = 4) -> Path:
     torch.manual_seed(0)
     nets = {
         synthesis.G_FILE: ("resnet_generator", dict(in_channels=3, out_channels=N_PARTS, ngf=4, n_blocks=1)),
-        synthesis.G_S_FILE: ("spade_generator", dict(size=S, label_channels=N_PARTS, nf=4, z_dim=z_dim,
-                                                     spade_hidden=8)),
+        synthesis.G_S_FILE: g_s or ("spade_generator", dict(size=S, label_channels=N_PARTS, nf=4, z_dim=z_dim,
+                                                            spade_hidden=8)),
     }
     for name, (arch, args) in nets.items():
         net = models.build(arch, **args)
