@@ -228,6 +228,12 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     assert r.exit_code == 0, r.output
     synth = synthesis.load_synthesizer(out, parts="own")
     assert synth.context and synth.input_size == S
+    assert (out / "D_s.pt").is_file() and "D_s.pt" in weights.read_manifest(out)
+    # a new machine continues from the exported weights: same networks, same step
+    cont = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 4}), tmp_path / "run3", init=out, vgg=vgg)
+    assert cont.step == 4 and json.loads((tmp_path / "run3" / "config.json").read_text())["recipe"] == "natural"
+    with pytest.raises(natural.InputError):
+        natural.init_state(context_weights(tmp_path / "paper"))  # not a natural-recipe export
     entry = weights.read_manifest(out)["G_s.pt"]
     assert entry["steps"] == 3 and "research use" in entry["licence"]
     assert entry["sha256"] == weights.sha256_file(out / "G_s.pt")

@@ -67,16 +67,20 @@ def _parse_set(items: tuple[str, ...]) -> dict:
               help="CPU threads for torch (default: torch's choice). On a shared, busy CPU use 1: "
                    "OpenMP threads spinning against other jobs made steps ~30x slower here.")
 @click.option("--resume", is_flag=True, help="Continue RUN_DIR/checkpoints/last.pt exactly where it stopped.")
+@click.option("--init", "init", type=click.Path(), default=None,
+              help="natural: start from the G.pt, G_s.pt and D_s.pt exported into this weights folder (e.g. "
+                   "weights/), at their step, with fresh optimizers: continue the shipped weights on a new machine.")
 @click.option("--celeba-crop", "celeba_crop", type=click.Choice(["detector", "center"]), default="detector",
               show_default=True, help="CelebAMask-HQ only: face-detector crops, or centred crops (aligned photos).")
 @user_errors
-def train(recipe, data, out, config_file, sets, device, threads, resume, celeba_crop, **flags):
+def train(recipe, data, out, config_file, sets, device, threads, resume, init, celeba_crop, **flags):
     """Train G, F, D_X, D_Y, G^s and D^s_X,k with the paper's Algorithm 1.
 
     \b
     faceanon train --data data/faces64 --out runs/a --size 64 --steps 20000 --batch-size 4
     faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
     faceanon train --recipe natural --data data/real128 --out runs/nat64 --steps 20000 --threads 1
+    faceanon train --recipe natural --data data/real128 --out runs/nat64b --init weights --steps 6000
     """
     for d in data:
         existing(d, "folder", "--data")  # before the seconds torch takes to import
@@ -87,7 +91,8 @@ def train(recipe, data, out, config_file, sets, device, threads, resume, celeba_
     if recipe == "natural":
         if threads:
             torch.set_num_threads(threads)
-        _train_natural(data, out, sets, resume, flags)
+        existing(init, "folder", "--init")
+        _train_natural(data, out, sets, resume, init, flags)
         return
     if len(data) > 1:
         from faceanon.errors import ConfigError
@@ -146,7 +151,7 @@ def train(recipe, data, out, config_file, sets, device, threads, resume, celeba_
                f"export with: faceanon export {out}", err=True)
 
 
-def _train_natural(data, out, sets, resume, flags) -> None:
+def _train_natural(data, out, sets, resume, init, flags) -> None:
     from tqdm import tqdm
 
     from faceanon.training import natural
@@ -165,7 +170,8 @@ def _train_natural(data, out, sets, resume, flags) -> None:
                 bar.set_postfix({k: f"{v:.3f}" for k, v in logs.items() if k in ("G_s/l1", "G_s/vgg", "G/ce")})
             bar.refresh()
 
-        tr = natural.train(cfg, out, resume=resume, command=command, on_step=on_step)
+        tr = natural.train(cfg, out, resume=resume, init=Path(init) if init else None, command=command,
+                           on_step=on_step)
     click.echo(f"faceanon: {tr.step} steps done; checkpoint {Path(out) / 'checkpoints' / 'last.pt'}; "
                f"export with: faceanon export {out}", err=True)
 

@@ -285,22 +285,43 @@ def _build(arch_args):
     return build(arch, **args)
 
 
-def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, command: str = "",
-          on_step=None, vgg: VGG16Features | None = None) -> NaturalTrainer:
-    """Run (or continue) the natural recipe into ``out_dir``; checkpoints every ``checkpoint_every``."""
+def init_state(weights_dir: Path) -> dict[str, Any]:
+    """The exported G.pt, G_s.pt and D_s.pt of a natural run (fp16, sha256-checked) as a state to
+    continue training from: networks, config and step; fresh optimizers (the Adam moments are not
+    shipped)."""
+    g_s = weights.load_named("G_s.pt", weights_dir)
+    meta = g_s.get("meta", {})
+    if meta.get("recipe") != "natural":
+        raise InputError(f"{weights_dir}: G_s.pt is not from the natural recipe")
+    blobs = {"G_s": g_s, "G": weights.load_named("G.pt", weights_dir), "D_s": weights.load_named("D_s.pt", weights_dir)}
+    nets = {n: {k: (v.float() if torch.is_floating_point(v) else v) for k, v in b["state_dict"].items()}
+            for n, b in blobs.items()}
+    return {"config": meta["config"], "step": int(meta["steps"]), "wall": float(meta.get("wall_time_s", 0)),
+            "nets": nets}
+
+
+def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init: Path | None = None,
+          command: str = "", on_step=None, vgg: VGG16Features | None = None) -> NaturalTrainer:
+    """Run (or continue) the natural recipe into ``out_dir``; checkpoints every ``checkpoint_every``.
+    ``resume`` continues ``out_dir``'s own checkpoint exactly; ``init`` starts from the networks
+    exported into a weights folder (:func:`init_state`), with this ``cfg``'s steps and datasets."""
     out = Path(out_dir)
     (out / "checkpoints").mkdir(parents=True, exist_ok=True)
     (out / "samples").mkdir(exist_ok=True)
     last = out / "checkpoints" / "last.pt"
-    state = load_state(last) if resume else None
+    state = load_state(last) if resume else init_state(Path(init)) if init else None
     if state is not None:
-        steps = cfg.steps
-        cfg = NaturalConfig.from_dict({**state["config"], "steps": steps})
+        keep = {"steps": cfg.steps} if resume else {"steps": cfg.steps, "datasets": list(cfg.datasets)}
+        cfg = NaturalConfig.from_dict({**state["config"], **keep})
     samples = Samples(list(cfg.datasets), cfg.size)
     tr = NaturalTrainer(cfg, samples, vgg)
-    if state is not None:
+    if state is not None and resume:
         tr.load_state_dict(state)
-    else:
+    if state is not None and not resume:
+        for k, net in (("G_s", tr.G_s), ("D_s", tr.D_s), ("G", tr.G)):
+            net.load_state_dict(state["nets"][k])
+        tr.step, tr.wall = state["step"], state["wall"]
+    if not resume:
         sources = [_source_of(d) for d in cfg.datasets]
         (out / "config.json").write_text(json.dumps({"recipe": "natural", **asdict(cfg), "command": command,
                                                     "n_samples": len(samples), "data_sources": sources,
@@ -371,7 +392,8 @@ def export(run_dir: str | Path, out_dir: str | Path, *, checkpoint: str | Path |
             "recipe": "natural", "config": st["config"], "wall_time_s": round(float(st["wall"]), 1),
             "train_command": info.get("command", ""), "data_source": data_source}
     paths = []
-    for name, role, file in (("G", "segmentation", "G.pt"), ("G_s", "synthesis (context)", "G_s.pt")):
+    for name, role, file in (("G", "segmentation", "G.pt"), ("G_s", "synthesis (context)", "G_s.pt"),
+                             ("D_s", "discriminator D^s (training only: `faceanon train --init`)", "D_s.pt")):
         arch, args = cfg.arch_args()[name]
         sd = {k: (v.half() if torch.is_floating_point(v) else v) for k, v in st["nets"][name].items()}
         path = weights.save_checkpoint(out_dir / file, arch, args, sd, **meta, role=role,
