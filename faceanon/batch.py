@@ -90,20 +90,23 @@ def write_record(job: JobLike, settings: dict, result: ClipResult) -> None:
     rec = {"format": RECORD_FORMAT, "input": os.path.abspath(job.source), "input_stat": _stat(job.source),
            "output_stat": out, "settings": settings,
            "result": {k: v for k, v in result.as_record().items() if k not in ("input", "output", "status")}}
-    path = record_path(job.target)
-    tmp = path.with_name(path.name + ".tmp")
+    _write_atomically(record_path(job.target), json.dumps(rec, sort_keys=True),
+                      f"output {job.target}: cannot write its completion record")
+
+
+def _write_atomically(path: Path, text: str, what: str) -> None:
+    """``text`` into ``path`` through a hidden temporary file, fsynced and renamed; OutputError
+    (``what`` and the reason, one line) when it cannot be written, with no temporary file left."""
+    tmp = path.with_name(f".{path.name}.partial")
     try:
         with open(tmp, "w") as f:
-            json.dump(rec, f, sort_keys=True)
+            f.write(text)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
     except OSError as e:
-        try:
-            tmp.unlink()
-        except OSError:
-            pass
-        raise OutputError(f"output {job.target}: cannot write its completion record ({e.strerror or e})") from None
+        tmp.unlink(missing_ok=True)
+        raise OutputError(f"{what} ({e.strerror or e})") from None
 
 
 def completed(job: JobLike, settings: dict) -> ClipResult | None:
@@ -148,18 +151,7 @@ def plan_resume(jobs: Sequence[JobLike], settings: dict, overwrite: bool) -> Pla
 def write_summary(path: str | os.PathLike, results: Sequence[ClipResult]) -> Path:
     """``results`` as JSON lines (one record per clip), written atomically."""
     p = Path(path)
-    tmp = p.with_name(f".{p.name}.partial")
-    try:
-        with open(tmp, "w") as f:
-            for r in results:
-                f.write(json.dumps(r.as_record(), sort_keys=False) + "\n")
-        os.replace(tmp, p)
-    except OSError as e:
-        try:
-            tmp.unlink()
-        except OSError:
-            pass
-        raise OutputError(f"summary {p}: cannot write it ({e.strerror or e})") from None
+    _write_atomically(p, "".join(json.dumps(r.as_record()) + "\n" for r in results), f"summary {p}: cannot write it")
     return p
 
 
