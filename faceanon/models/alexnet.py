@@ -10,27 +10,23 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from faceanon.models.vgg import _SCALE, _SHIFT
+from faceanon.models.vgg import FrozenTrunk
 
 # (out, kernel, stride, padding, max-pool before) per conv
 LAYERS = ((64, 11, 4, 2, False), (192, 5, 1, 2, True), (384, 3, 1, 1, True), (256, 3, 1, 1, False),
           (256, 3, 1, 1, False))
 
 
-class AlexNetFeatures(nn.Module):
+class AlexNetFeatures(FrozenTrunk):
     def __init__(self) -> None:
-        super().__init__()
         convs, cin = [], 3
         for out, k, s, p, _ in LAYERS:
             convs.append(nn.Conv2d(cin, out, k, stride=s, padding=p))
             cin = out
-        self.convs = nn.ModuleList(convs)
-        self.register_buffer("shift", torch.tensor(_SHIFT).view(1, 3, 1, 1), persistent=False)
-        self.register_buffer("scale", torch.tensor(_SCALE).view(1, 3, 1, 1), persistent=False)
-        self.requires_grad_(False)
+        super().__init__(convs)
 
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        x = (x - self.shift) / self.scale
+        x = self.normalize(x)
         out = []
         for conv, (_, _, _, _, pool) in zip(self.convs, LAYERS):
             if pool:

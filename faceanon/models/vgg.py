@@ -20,7 +20,22 @@ _SHIFT = (-0.030, -0.088, -0.188)
 _SCALE = (0.458, 0.448, 0.450)
 
 
-class VGG16Features(nn.Module):
+class FrozenTrunk(nn.Module):
+    """A frozen ImageNet conv trunk: ``convs`` (a ModuleList) and the LPIPS input scaling of an RGB
+    image in [-1, 1] (:meth:`normalize`). Parameters never require grad."""
+
+    def __init__(self, convs: list[nn.Module]) -> None:
+        super().__init__()
+        self.convs = nn.ModuleList(convs)
+        self.register_buffer("shift", torch.tensor(_SHIFT).view(1, 3, 1, 1), persistent=False)
+        self.register_buffer("scale", torch.tensor(_SCALE).view(1, 3, 1, 1), persistent=False)
+        self.requires_grad_(False)
+
+    def normalize(self, x: torch.Tensor) -> torch.Tensor:
+        return (x - self.shift) / self.scale
+
+
+class VGG16Features(FrozenTrunk):
     """ψ: image (N, 3, H, W) float RGB in [-1, 1] → list of 5 feature maps (the ReLU output ending
     each conv block, before its max-pool), block b of shape (N, widths[b], H / 2**b, W / 2**b).
 
@@ -29,22 +44,18 @@ class VGG16Features(nn.Module):
     """
 
     def __init__(self, widths: tuple[int, ...] = VGG16_WIDTHS, depths: tuple[int, ...] = VGG16_DEPTHS) -> None:
-        super().__init__()
         if len(widths) != len(depths):
             raise ValueError("widths and depths must have the same length")
-        self.depths = tuple(depths)
         convs, cin = [], 3
         for w, d in zip(widths, depths, strict=True):
             for _ in range(d):
                 convs.append(nn.Conv2d(cin, w, 3, padding=1))
                 cin = w
-        self.convs = nn.ModuleList(convs)
-        self.register_buffer("shift", torch.tensor(_SHIFT).view(1, 3, 1, 1), persistent=False)
-        self.register_buffer("scale", torch.tensor(_SCALE).view(1, 3, 1, 1), persistent=False)
-        self.requires_grad_(False)
+        super().__init__(convs)
+        self.depths = tuple(depths)
 
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        x = (x - self.shift) / self.scale
+        x = self.normalize(x)
         out, i = [], 0
         for b, d in enumerate(self.depths):
             if b:
