@@ -228,6 +228,33 @@ def test_tile_edge_partial_boxes_are_dropped():
     assert len(det.detect(frame)) == 1
 
 
+@pytest.mark.parametrize("blob", [(300, 200, 330, 226),   # small, across the inner edges of 4 tiles
+                                   (150, 120, 450, 400)])  # larger than the overlap: the coarse pass
+def test_a_frame_above_the_pass_limit_runs_in_tiles_of_bounded_size(blob):
+    frame = blob_frame(blob, w=800, h=600)
+    fake = BlobDetector()
+    det = TiledDetector(fake, threshold=0.5, max_pass_pixels=200_000, pass_tile=320)
+    found = det.detect(frame)
+    assert max(h * w for h, w in fake.sizes) <= 320 * 320  # no network call on the whole frame
+    assert len(found) == 1
+    tol = 1e-3 if blob[2] - blob[0] < 80 else 3.0  # the coarse pass sees it at 0.4x
+    np.testing.assert_allclose(found.boxes[0], blob, atol=tol)
+    whole = TiledDetector(BlobDetector(), threshold=0.5).detect(frame)  # under the default limit
+    np.testing.assert_allclose(whole.boxes, [blob], atol=1e-3)
+
+
+@pytest.mark.weights
+def test_tiled_whole_pass_finds_the_small_and_the_large_real_face(net):
+    frame = background(1200, 900)
+    small = paste_face(frame, 28, 640, 450)  # on the tiles' inner edges (tiles of 512, step 384)
+    large = paste_face(frame, 300, 250, 380)
+    det = TiledDetector(CenterFaceDetector(net, threshold=0.02), threshold=0.5, max_pass_pixels=400_000,
+                        pass_tile=512)
+    found = det.detect(frame)
+    assert best_iou(small, found) > 0.5 and best_iou(large, found) > 0.5
+    assert len(found) == 2
+
+
 class WeakCentreDetector:
     """A weak (0.1) 20 px candidate at the image centre; strong (0.9) on small images (the recheck crops)."""
 

@@ -20,6 +20,13 @@ from faceanon.detection.base import Detector, cut, detect_many, from_crop
 from faceanon.detection.centerface import empty, resize
 from faceanon.types import Detections, Frame, check_frame
 
+MAX_PASS_PIXELS = 2560 * 1440
+"""The largest image the whole-frame pass runs on in one network call. A larger one (4K, a
+12-Mpixel drone still) runs at the same scale in tiles of ``PASS_TILE`` px plus one downscaled
+pass, so the same faces are found with the memory of a ~1.6-Mpixel pass (a 4000x3000 frame in
+one pass peaked at 3 GB, benchmarks/bench_memory.py)."""
+PASS_TILE = 1280
+
 COVERED = 0.7
 """A weak candidate with this share of its area inside a strong detection is not rechecked: all it
 could find lies in a region that is anonymized anyway."""
@@ -59,8 +66,11 @@ class TiledDetector:
                  detect_size: int | None = None, tiles: bool = False, tile_size: int = 640,
                  tile_overlap: float = 0.25, tile_scale: float = 2.0, recheck_below: float = 48.0,
                  recheck_max: int = 48, recheck_context: float = 3.0, recheck_size: int = 128,
-                 fine: Detector | None = None) -> None:
+                 fine: Detector | None = None, max_pass_pixels: int = MAX_PASS_PIXELS,
+                 pass_tile: int = PASS_TILE) -> None:
         self.inner = inner
+        self.max_pass_pixels = int(max_pass_pixels)
+        self.pass_tile = int(pass_tile)
         self.fine = inner if fine is None else fine
         self.threshold = float(threshold)
         self.nms_iou = float(nms_iou)
@@ -97,7 +107,7 @@ class TiledDetector:
         iw, ih = max(1, round(fw * s)), max(1, round(fh * s))
         image = resize(frame, iw, ih)
 
-        found = self.inner.detect(image)
+        found = self._whole(image)
         merged = found.select(found.scores >= self.threshold)
         # Small images (e.g. refine()'s crops) hold no face small enough to need the recheck.
         if max(iw, ih) >= 2 * self.recheck_size:
@@ -110,6 +120,34 @@ class TiledDetector:
             merged = merged.transformed(fw / iw, fh / ih)
             merged = Detections(geometry.clip(merged.boxes, fw, fh), merged.scores, merged.landmarks)
         return merged
+
+    def _whole(self, image: Frame) -> Detections:
+        """The whole-frame pass, weak candidates included. Above ``max_pass_pixels`` it runs as
+        native-scale tiles of ``pass_tile`` px overlapping by ``o`` = a quarter, plus one pass
+        downscaled to ``pass_tile`` on its longer side. A face up to 0.8 ``o`` tall lies whole, and
+        clear of the inner edges by 0.1 ``o``, in some tile; boxes within that margin of an inner
+        edge (cut faces) are dropped, and the coarse pass gives only the faces above 0.5 ``o`` (tile
+        boxes mostly inside one of those are pieces of it)."""
+        h, w = image.shape[:2]
+        if h * w <= self.max_pass_pixels:
+            return self.inner.detect(image)
+        t = self.pass_tile
+        o = 0.25 * t
+        s = t / max(h, w)
+        sw, sh = max(1, round(w * s)), max(1, round(h * s))
+        coarse = self.inner.detect(resize(image, sw, sh)).transformed(w / sw, h / sh)
+        big = coarse.select(coarse.boxes[:, 3] - coarse.boxes[:, 1] > 0.5 * o)
+        out, strong = big, big.boxes[big.scores >= self.threshold]
+        for b in geometry.tiles(w, h, t, 0.25):
+            tile = np.ascontiguousarray(image[b[1]:b[3], b[0]:b[2]])
+            d = from_crop(self.inner.detect(tile), b, (b[2] - b[0], b[3] - b[1]))
+            drop = _on_inner_edge(d.boxes, b, w, h, tol=0.1 * o)
+            if len(strong) and len(d):  # a piece of a large face (anonymized with it anyway)
+                drop |= _inside(d.boxes, strong) >= COVERED
+            out = out.concat(d.select(~drop))
+        if len(out) > 1:
+            out = out.select(geometry.nms(out.boxes, out.scores, self.nms_iou))
+        return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
     def _recheck(self, image: Frame, weak: Detections, strong: np.ndarray) -> Detections:
         _, _, _, bh = geometry.center_size(weak.boxes)
@@ -148,18 +186,16 @@ class TiledDetector:
             d = from_crop(d.select(d.scores >= self.threshold), np.asarray(b, np.float32), size)
             if len(d) == 0:
                 continue
-            fb = d.boxes
-            # A face cut by an inner tile edge is whole in the neighbouring tile (overlap), and its
-            # partial box here would survive NMS beside the whole one: drop it.
-            tol = 1.0
-            inner_edge = (
-                ((fb[:, 0] <= b[0] + tol) & (b[0] > 0))
-                | ((fb[:, 1] <= b[1] + tol) & (b[1] > 0))
-                | ((fb[:, 2] >= b[2] - tol) & (b[2] < w))
-                | ((fb[:, 3] >= b[3] - tol) & (b[3] < h))
-            )
-            out = out.concat(d.select(~inner_edge))
+            out = out.concat(d.select(~_on_inner_edge(d.boxes, b, w, h)))
         return out
+
+
+def _on_inner_edge(fb: np.ndarray, b, w: int, h: int, tol: float = 1.0) -> np.ndarray:
+    """(N,) boxes ``fb`` found in tile ``b`` of a ``w`` x ``h`` image that come within ``tol`` px of
+    one of the tile's inner edges. Such a face is whole in the neighbouring tile (overlap), and its partial box here
+    would survive NMS beside the whole one: callers drop it."""
+    return (((fb[:, 0] <= b[0] + tol) & (b[0] > 0)) | ((fb[:, 1] <= b[1] + tol) & (b[1] > 0))
+            | ((fb[:, 2] >= b[2] - tol) & (b[2] < w)) | ((fb[:, 3] >= b[3] - tol) & (b[3] < h)))
 
 
 def _inside(boxes: np.ndarray, others: np.ndarray) -> np.ndarray:
