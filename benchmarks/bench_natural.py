@@ -35,9 +35,12 @@ from faceanon.evaluation import realism
 from faceanon.pipeline import load_anonymizer
 
 
-def heldout_frames(n: int, scale: float) -> list[np.ndarray]:
+def heldout_frames(n: int, scale: float, photos: str = "heldout") -> list[np.ndarray]:
+    """The first ``n`` photos of CelebA's held-out split (000900-000999), or with ``photos="tune"``
+    of 000800-000899: training photos, for choosing settings without looking at the held-out ones."""
     root = registry.fetch_collection("celeba_999")
-    paths = sorted(p for p in root.glob("*.jpg") if int(p.stem) >= HELDOUT_FROM)[:n]
+    lo, hi = (HELDOUT_FROM, 10**9) if photos == "heldout" else (HELDOUT_FROM - 100, HELDOUT_FROM)
+    paths = sorted(p for p in root.glob("*.jpg") if lo <= int(p.stem) < hi)[:n]
     out = []
     for p in paths:
         f = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
@@ -66,6 +69,9 @@ def main() -> int:
     ap.add_argument("--weights", action="append", default=[], help="weights folder (repeatable)")
     ap.add_argument("--parts", default="auto")
     ap.add_argument("--n", type=int, default=100)
+    ap.add_argument("--photos", choices=["heldout", "tune"], default="heldout",
+                    help="tune: CelebA 000800-000899 (training photos) to choose settings on; "
+                         "report figures on heldout")
     ap.add_argument("--scale", type=float, default=1.0, help="downscale the photos (smaller faces)")
     ap.add_argument("--no-identity", action="store_true")
     ap.add_argument("--save", type=Path, help="folder for crop grids")
@@ -84,7 +90,7 @@ def main() -> int:
 
     if args.miou:
         return segmentation(args.miou, args.weights)
-    frames = heldout_frames(args.n, args.scale)
+    frames = heldout_frames(args.n, args.scale, args.photos)
     if args.speed:
         return speed(frames[:5], args.weights, args.parts)
     finder = load_anonymizer("blur", tracking=False, device="cpu")

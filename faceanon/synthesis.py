@@ -94,8 +94,10 @@ class Synthesizer:
         self.donors = donors
         self._count = 0
         # per track (key): running mean of G's class probabilities and of the drawn face, so a
-        # still face does not flicker with the sensor noise of each frame (context G^s only)
-        self.smoothing = 0.5
+        # still face does not flicker with the sensor noise of each frame (context G^s only). 0.8:
+        # flicker ratio 1.00 at 0.5 -> 0.78 on 6 tuning photos (bench_natural --photos tune); a face
+        # that turns follows within ~5 frames. Tracks move the crop, so motion does not smear it.
+        self.smoothing = 0.8
         self._memory: dict[int, tuple] = {}
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)

@@ -232,6 +232,15 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     # a new machine continues from the exported weights: same networks, same step
     cont = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 4}), tmp_path / "run3", init=out, vgg=vgg)
     assert cont.step == 4 and json.loads((tmp_path / "run3" / "config.json").read_text())["recipe"] == "natural"
+    # ... and at twice the size (the networks are fully convolutional), or refuses another width
+    big = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 3}), tmp_path / "run4", init=out, vgg=vgg,
+                        overrides={"size": 2 * S})
+    assert big.cfg.size == 2 * S and big.step == 3 and big.sample_grid().shape[0] >= 2 * S
+    shipped = natural.init_state(out)["nets"]["G_s"]
+    assert all(torch.equal(v, shipped[k]) for k, v in big.G_s.state_dict().items())
+    with pytest.raises(natural.InputError, match="does not fit"):
+        natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 4}), tmp_path / "run5", init=out, vgg=vgg,
+                      overrides={"nf": 8})
     with pytest.raises(natural.InputError):
         natural.init_state(context_weights(tmp_path / "paper"))  # not a natural-recipe export
     entry = weights.read_manifest(out)["G_s.pt"]

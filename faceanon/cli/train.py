@@ -69,7 +69,8 @@ def _parse_set(items: tuple[str, ...]) -> dict:
 @click.option("--resume", is_flag=True, help="Continue RUN_DIR/checkpoints/last.pt exactly where it stopped.")
 @click.option("--init", "init", type=click.Path(), default=None,
               help="natural: start from the G.pt, G_s.pt and D_s.pt exported into this weights folder (e.g. "
-                   "weights/), at their step, with fresh optimizers: continue the shipped weights on a new machine.")
+                   "weights/), at their step, with fresh optimizers: continue the shipped weights on a new machine. "
+                   "--size and --set given here win (--size 128 continues S = 64 weights at 128).")
 @click.option("--celeba-crop", "celeba_crop", type=click.Choice(["detector", "center"]), default="detector",
               show_default=True, help="CelebAMask-HQ only: face-detector crops, or centred crops (aligned photos).")
 @user_errors
@@ -81,6 +82,7 @@ def train(recipe, data, out, config_file, sets, device, threads, resume, init, c
     faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
     faceanon train --recipe natural --data data/real128 --out runs/nat64 --steps 20000 --threads 1
     faceanon train --recipe natural --data data/real128 --out runs/nat64b --init weights --steps 6000
+  faceanon train --recipe natural --data data/real128 --out runs/nat128 --init weights --size 128 --set vgg_size=128
     """
     for d in data:
         existing(d, "folder", "--data")  # before the seconds torch takes to import
@@ -159,9 +161,8 @@ def _train_natural(data, out, sets, resume, init, flags) -> None:
     names = {"size": "size", "steps": "steps", "batch_size": "batch_size", "seed": "seed", "nf": "nf",
              "spade_hidden": "spade_hidden", "ndf_s": "ndf", "ngf": "ngf_G", "n_blocks": "n_blocks_G",
              "log_every": "log_every", "image_every": "image_every", "checkpoint_every": "checkpoint_every"}
-    values = {"datasets": list(data), **_parse_set(sets)}
-    values.update({names[k]: v for k, v in flags.items() if v is not None and k in names})
-    cfg = natural.NaturalConfig.from_dict(values)
+    given = {**_parse_set(sets), **{names[k]: v for k, v in flags.items() if v is not None and k in names}}
+    cfg = natural.NaturalConfig.from_dict({"datasets": list(data), **given})
     command = shlex.join(["faceanon", *sys.argv[1:]])
     with tqdm(total=cfg.steps, desc="train (natural)", unit="step", file=sys.stderr) as bar:
         def on_step(step: int, logs: dict[str, float]) -> None:
@@ -171,7 +172,7 @@ def _train_natural(data, out, sets, resume, init, flags) -> None:
             bar.refresh()
 
         tr = natural.train(cfg, out, resume=resume, init=Path(init) if init else None, command=command,
-                           on_step=on_step)
+                           on_step=on_step, overrides=given)
     click.echo(f"faceanon: {tr.step} steps done; checkpoint {Path(out) / 'checkpoints' / 'last.pt'}; "
                f"export with: faceanon export {out}", err=True)
 

@@ -301,17 +301,21 @@ def init_state(weights_dir: Path) -> dict[str, Any]:
 
 
 def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init: Path | None = None,
-          command: str = "", on_step=None, vgg: VGG16Features | None = None) -> NaturalTrainer:
+          command: str = "", on_step=None, vgg: VGG16Features | None = None,
+          overrides: dict[str, Any] | None = None) -> NaturalTrainer:
     """Run (or continue) the natural recipe into ``out_dir``; checkpoints every ``checkpoint_every``.
     ``resume`` continues ``out_dir``'s own checkpoint exactly; ``init`` starts from the networks
-    exported into a weights folder (:func:`init_state`), with this ``cfg``'s steps and datasets."""
+    exported into a weights folder (:func:`init_state`), with this ``cfg``'s steps and datasets and
+    the fields in ``overrides`` (e.g. a larger ``size``: the networks are fully convolutional, so
+    weights trained at S = 64 continue at 128)."""
     out = Path(out_dir)
     (out / "checkpoints").mkdir(parents=True, exist_ok=True)
     (out / "samples").mkdir(exist_ok=True)
     last = out / "checkpoints" / "last.pt"
     state = load_state(last) if resume else init_state(Path(init)) if init else None
     if state is not None:
-        keep = {"steps": cfg.steps} if resume else {"steps": cfg.steps, "datasets": list(cfg.datasets)}
+        keep = {"steps": cfg.steps} if resume else {**(overrides or {}), "steps": cfg.steps,
+                                                     "datasets": list(cfg.datasets)}
         cfg = NaturalConfig.from_dict({**state["config"], **keep})
     samples = Samples(list(cfg.datasets), cfg.size)
     tr = NaturalTrainer(cfg, samples, vgg)
@@ -319,7 +323,11 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
         tr.load_state_dict(state)
     if state is not None and not resume:
         for k, net in (("G_s", tr.G_s), ("D_s", tr.D_s), ("G", tr.G)):
-            net.load_state_dict(state["nets"][k])
+            try:
+                net.load_state_dict(state["nets"][k])
+            except RuntimeError as e:
+                raise InputError(f"{init}: {k} does not fit this config (change only size, losses or "
+                                 f"rates with --init): {str(e).splitlines()[0]}") from None
         tr.step, tr.wall = state["step"], state["wall"]
     if not resume:
         sources = [_source_of(d) for d in cfg.datasets]
