@@ -82,7 +82,7 @@ def train(recipe, data, out, config_file, sets, device, threads, resume, init, c
     faceanon train --data data/faces64 --out runs/a --steps 40000 --resume
     faceanon train --recipe natural --data data/real128 --out runs/nat64 --steps 20000 --threads 1
     faceanon train --recipe natural --data data/real128 --out runs/nat64b --init weights --steps 6000
-  faceanon train --recipe natural --data data/real128 --out runs/nat128 --init weights --size 128 --set vgg_size=128
+    faceanon train --recipe natural --data data/real128 --out runs/nat128 --init weights --size 128 --set vgg_size=128
     """
     for d in data:
         existing(d, "folder", "--data")  # before the seconds torch takes to import
