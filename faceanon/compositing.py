@@ -178,8 +178,10 @@ def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
     """Robust noise level of the grey image: the median absolute high-pass value (grey minus a
     σ = 1 px blur) / 0.6745, so edges and texture (eyes, beard) do not count as noise."""
     grey = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY).astype(np.float32)
-    hp = grey - cv2.GaussianBlur(grey, (0, 0), sigmaX=1.0)
-    return float(np.median(np.abs(hp[where])) / 0.6745) if where.any() else 0.0
+    hp = np.abs(grey - cv2.GaussianBlur(grey, (0, 0), sigmaX=1.0))[where]
+    if hp.size > 8192:  # a regular subsample: the median of a large face's pixels hardly moves
+        hp = hp[:: hp.size // 4096]
+    return float(np.median(hp) / 0.6745) if hp.size else 0.0
 
 
 def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,

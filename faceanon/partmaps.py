@@ -84,7 +84,8 @@ def _similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     return np.array([[p, -q, tx], [q, p, ty]], np.float32)
 
 
-def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None) -> np.ndarray:
+def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None, *,
+                     hull: np.ndarray | None = None, donor_anchors: np.ndarray | None = None) -> np.ndarray:
     """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
     ears and neck (majority-filtered against G's dot pattern) and its face outline, with the eyes,
     brows, nose and mouth of ``donor`` (a synthetic face's map, any size).
@@ -94,12 +95,16 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
     and tilt kept) with the donor's own proportions: spacing, sizes and shapes are the donor's.
     Without both eyes and a mouth in either map they are scaled from the donor's face box (``box``,
     :func:`donor_box`; computed when not given) into the own face's box. When G's map has no face
-    region the donor map is used whole (the crop is centred on the detected face)."""
+    region the donor map is used whole (the crop is centred on the detected face).
+
+    ``hull`` (``own``'s :func:`face_hull`, all False for none) and ``donor_anchors`` (the donor's
+    :func:`anchors`) may be passed when already known; they are computed otherwise."""
     size = (own.shape[1], own.shape[0])
-    h_own = face_hull(own)
+    h_own = face_hull(own) if hull is None else hull if hull.any() else None
     if h_own is None:
         return cv2.resize(donor, size, interpolation=cv2.INTER_NEAREST)
-    a_own, a_donor = anchors(own, h_own), anchors(donor)
+    a_own = anchors(own, h_own)
+    a_donor = anchors(donor) if donor_anchors is None else donor_anchors
     if a_own is not None and a_donor is not None:
         m = _similarity(a_donor, a_own)
     else:
@@ -125,14 +130,16 @@ def oval(size: int, box, scale: float = 1.0) -> np.ndarray:
     return ((xx - cx) / rx) ** 2 + ((yy - cy) / ry) ** 2 <= 1.0
 
 
-def face_mask(labels: np.ndarray, box, grow: float = 0.03, oval_scale: float = 1.0) -> np.ndarray:
+def face_mask(labels: np.ndarray, box, grow: float = 0.03, oval_scale: float = 1.0, *,
+              hull: np.ndarray | None = None) -> np.ndarray:
     """(S, S) bool: the region the context G^s redraws — the face hull of ``labels`` (inside 1.2 x
     the oval) united with the oval of the detected ``box`` (crop pixels), grown by ``grow`` x S.
     Hair, ears, neck and background outside it are kept from the original. Always covers the
-    detected oval (fail closed)."""
+    detected oval (fail closed). ``hull``: ``labels``' :func:`face_hull` when already known (all
+    False for none)."""
     s = labels.shape[0]
     m = oval(s, box, oval_scale)
-    hull = face_hull(labels)
+    hull = face_hull(labels) if hull is None else hull if hull.any() else None
     if hull is not None:
         # within a slightly larger oval: G labelling hair as skin up to the crop's edge would
         # otherwise give the region a straight, square edge

@@ -13,7 +13,7 @@ import numpy as np
 
 from faceanon import weights
 from faceanon.errors import OutputError, WeightsError
-from faceanon.partmaps import donor_box, face_hull, face_mask, transplant_parts
+from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, transplant_parts
 from faceanon.types import N_PARTS
 
 G_FILE = "G.pt"
@@ -112,6 +112,7 @@ class Synthesizer:
         if donors is not None and tuple(donors.shape[1:]) != (self.input_size, self.input_size):
             raise WeightsError(f"donor part maps are {donors.shape[1:]}, the generators work at {self.input_size}")
         self._donor_boxes = [donor_box(d) for d in donors] if donors is not None else []
+        self._donor_anchors = [anchors(d) for d in donors] if donors is not None else []
         self._donors = donors
 
     def __call__(self, crops: np.ndarray, keys=None, boxes=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -139,6 +140,8 @@ class Synthesizer:
             if self.context and keys is not None:
                 probs = torch.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
             own = probs.argmax(1).byte().cpu().numpy()
+            none = np.zeros((s, s), bool)
+            hulls = [h if (h := face_hull(o)) is not None else none for o in own]  # once per face
             labels = own
             if self.donors is not None:
                 donor_keys = keys
@@ -146,14 +149,16 @@ class Synthesizer:
                     donor_keys = range(self._count, self._count + n)
                     self._count += n
                 picks = [int(k) % len(self.donors) for k in donor_keys]
-                labels = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d])
-                                   for o, d in zip(own, picks, strict=True)])
+                labels = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d], hull=h,
+                                                    donor_anchors=self._donor_anchors[d])
+                                   for o, d, h in zip(own, picks, hulls, strict=True)])
             onehot = torch.nn.functional.one_hot(torch.from_numpy(labels).long().to(self.device), N_PARTS)
             onehot = onehot.permute(0, 3, 1, 2).float()
             if self.context:
                 if boxes is None:
                     boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (n, 1))
-                masks = np.stack([face_mask(o, b) for o, b in zip(own, boxes, strict=True)]).astype(np.float32)
+                masks = np.stack([face_mask(o, b, hull=h)
+                                  for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
                 m = torch.from_numpy(masks).to(self.device)[:, None]
                 fake = self.G_s(onehot, x * (1 - m), m).float()
                 if keys is not None:

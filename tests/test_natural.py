@@ -301,7 +301,8 @@ def test_tracked_faces_are_smoothed_over_frames_and_forgotten_when_gone():
     crops = np.zeros((1, S, S, 3), np.uint8)
     first = synth(crops, keys=[7])[0][0, 16, 16].astype(int)
     second = synth(crops, keys=[7])[0][0, 16, 16].astype(int)
-    assert abs(first[0] - 64) <= 1 and abs(second[0] - 127) <= 1  # (-0.5 + 0.5) / 2 -> 127, not 191
+    mean = synth.smoothing * -0.5 + (1 - synth.smoothing) * 0.5  # the running mean, not the new 0.5
+    assert abs(first[0] - 64) <= 1 and abs(second[0] - (mean + 1) * 127.5) <= 1
     synth(crops, keys=[8])  # track 7 not in this frame: its mean is dropped
     assert 7 not in synth._memory
     assert abs(int(synth(crops, keys=[7])[0][0, 16, 16, 0]) - 191) <= 1  # a new track starts afresh
