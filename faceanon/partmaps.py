@@ -39,6 +39,13 @@ def majority(labels: np.ndarray, k: int) -> np.ndarray:
     return np.argmax(cv2.blur(onehot, (k, k), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
 
 
+def resize_labels(labels: np.ndarray, size: int) -> np.ndarray:
+    """A part map resized to (size, size): each label's indicator resized linearly, then the
+    arg-max, so part edges stay smooth instead of turning into nearest-neighbour steps."""
+    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
+    return np.argmax(cv2.resize(onehot, (size, size), interpolation=cv2.INTER_LINEAR), axis=-1).astype(np.uint8)
+
+
 def hull_box(hull: np.ndarray) -> tuple[int, int, int, int]:
     """(x0, y0, x1, y1), inclusive, of a face hull's pixels."""
     ys, xs = np.nonzero(hull)

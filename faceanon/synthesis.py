@@ -13,7 +13,7 @@ import numpy as np
 
 from faceanon import weights
 from faceanon.errors import OutputError, WeightsError
-from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, transplant_parts
+from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, resize_labels, transplant_parts
 from faceanon.types import N_PARTS
 
 G_FILE = "G.pt"
@@ -104,13 +104,17 @@ class Synthesizer:
 
     @property
     def donors(self) -> np.ndarray | None:
-        """(K, S, S) donor part maps, or None (G's own maps). Settable: e.g. one donor for all faces."""
+        """(K, S, S) donor part maps, or None (G's own maps). Settable: e.g. one donor for all faces.
+        Square maps of another size are resized to S (smoothly: per-label linear, then arg-max)."""
         return self._donors
 
     @donors.setter
     def donors(self, donors: np.ndarray | None) -> None:
-        if donors is not None and tuple(donors.shape[1:]) != (self.input_size, self.input_size):
-            raise WeightsError(f"donor part maps are {donors.shape[1:]}, the generators work at {self.input_size}")
+        if donors is not None:
+            if donors.ndim != 3 or donors.shape[1] != donors.shape[2]:
+                raise WeightsError(f"donor part maps must be (K, s, s), got {donors.shape}")
+            if donors.shape[1] != self.input_size:
+                donors = np.stack([resize_labels(d, self.input_size) for d in donors])
         self._donor_boxes = [donor_box(d) for d in donors] if donors is not None else []
         self._donor_anchors = [anchors(d) for d in donors] if donors is not None else []
         self._donors = donors

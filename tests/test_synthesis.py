@@ -261,7 +261,9 @@ def test_donor_parts_through_the_synthesizer(tmp_path):
     _, single, _ = donor(crops, keys=[0, 1])
     assert np.array_equal(single[0], partmaps.transplant_parts(own_parts[0], donors[1]))
     with pytest.raises(WeightsError, match="donor part maps"):
-        donor.donors = np.zeros((1, S + 1, S + 1), np.uint8)
+        donor.donors = np.zeros((1, S, S + 1), np.uint8)  # not square
+    donor.donors = partmaps.resize_labels(face_map(), 2 * S)[None]  # another size: resized to S
+    assert donor.donors.shape == (1, S, S) and (donor.donors[0] == face_map()).mean() > 0.95
     # the pipeline: auto picks donor parts and the measured smaller minimum size for them
     anon = load_anonymizer("synth", weights_dir=wdir, device="cpu", tracking=False)
     assert anon.synthesizer.donors is not None and anon.composite.min_synth_px == 48
@@ -283,8 +285,7 @@ def test_donor_file_errors(tmp_path):
     with pytest.raises(WeightsError, match="no face region"):
         synthesis.load_synthesizer(wdir)
     donors_in(wdir, [face_map(s=16, face=(2, 2, 14, 14), eyes_y=6, eye_dx=3, nose=(7, 10), mouth_y=11)])
-    with pytest.raises(WeightsError, match="work at"):
-        synthesis.load_synthesizer(wdir)
+    assert synthesis.load_synthesizer(wdir).donors.shape == (1, S, S)  # 16 px maps serve S-px generators
 
 
 def test_cli_data_donors_and_parts_option(tmp_path):
