@@ -75,11 +75,17 @@ def record_path(target: str | os.PathLike) -> Path:
 
 
 def _stat(path: str | os.PathLike) -> dict | None:
+    """Size and mtime of a file; of a folder (a ROS 2 bag), the total size and latest mtime of the
+    files in it."""
     try:
         st = os.stat(path)
+        if not os.path.isdir(path):
+            return {"size": st.st_size, "mtime_ns": st.st_mtime_ns}
+        files = [os.stat(os.path.join(d, n)) for d, _, names in os.walk(path) for n in names]
     except OSError:
         return None
-    return {"size": st.st_size, "mtime_ns": st.st_mtime_ns}
+    return {"size": sum(f.st_size for f in files), "mtime_ns": max([f.st_mtime_ns for f in files], default=0),
+            "files": len(files)}
 
 
 def write_record(job: JobLike, settings: dict, result: ClipResult) -> None:

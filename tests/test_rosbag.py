@@ -277,3 +277,26 @@ def test_eval_compares_two_bags_per_image_topic(tmp_path):
     assert raw["background"]["verdict"] == "identical"  # raw images: only the faces changed
     assert raw["orb"]["outside"]["matched_fraction"] > 0.95 > raw["orb"]["inside"]["matched_fraction"]
     one_error_line(run_cli("eval", src, tmp_path / "missing.bag", "-r", report))
+
+
+def test_folder_run_picks_up_bags_beside_videos_and_resumes(tmp_path):
+    root = tmp_path / "flights"
+    make_bag((root / "day1").mkdir(parents=True) or root / "day1" / "a.bag", "ros1")
+    make_bag(root / "day2" / "b", "mcap")  # a ROS 2 bag folder: one input, its .mcap not listed alone
+    from faceanon.media import list_media
+
+    listed = [p.relative_to(root).as_posix() for p in list_media(root, bags=True)]
+    assert listed == ["day1/a.bag", "day2/b"]
+    assert list_media(root) == []  # images and videos only, unless asked
+    out = tmp_path / "out"
+    proc = run_cli(root, "-o", out, "--mode", "blur", "--jobs", "1")
+    assert proc.returncode == 0, proc.stderr.decode()
+    for src, dst in ((root / "day1" / "a.bag", out / "day1" / "a.bag"), (root / "day2" / "b", out / "day2" / "b")):
+        before, conns_in = read_bag(src)
+        after, conns_out = read_bag(dst)
+        assert conns_in == conns_out and len(before) == len(after)
+        raws = [m[4] for m in after if m[0] == IMAGE]
+        img = np.asarray(raws[0].data, np.uint8).reshape(raws[0].height, raws[0].width, 3)
+        assert np.abs(img[face_box(0)].astype(int) - face_frames(1)[0][face_box(0)].astype(int)).mean() > 20
+    again = run_cli(root, "-o", out, "--mode", "blur", "--jobs", "1")
+    assert again.returncode == 0 and "2 of 2 outputs are already complete, skipped" in again.stderr.decode()

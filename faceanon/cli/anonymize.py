@@ -61,15 +61,18 @@ def plan_jobs(inputs: tuple[str, ...], output: str | None, overwrite: bool) -> l
         if kind == "dir":
             root = Path(spec)
             out_root = Path(output) if output else media.default_output(root)
-            files = media.list_media(root)
+            files = media.list_media(root, bags=True)
             if not files:
-                raise InputError(f"input {spec}: folder holds no images or videos")
+                raise InputError(f"input {spec}: folder holds no images, videos or ROS bags")
             for f in files:
                 # Don't re-anonymize our own outputs when -o lies inside the input folder.
                 if out_root.resolve() in f.resolve().parents:
                     continue
-                target = media.mirrored_output(f, root, out_root)
-                jobs.append(Job(str(f), str(target), media.classify(str(f)), str(f.relative_to(root))))
+                if input_kind(str(f)) == "bag":  # mirrored under the same name (ROS 2: a folder)
+                    jobs.append(Job(str(f), str(out_root / f.relative_to(root)), "bag", str(f.relative_to(root))))
+                else:
+                    target = media.mirrored_output(f, root, out_root)
+                    jobs.append(Job(str(f), str(target), media.classify(str(f)), str(f.relative_to(root))))
                 made.append(True)
         elif kind == "bag":
             from faceanon.media import rosbag

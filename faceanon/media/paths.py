@@ -22,6 +22,10 @@ VIDEO_EXTS = frozenset({".mp4", ".m4v", ".mov", ".mkv", ".webm", ".avi", ".wmv",
 """Extensions :func:`list_media` picks up as videos. A file passed by name is tried with ffmpeg whatever
 its extension."""
 
+BAG_SUFFIXES = (".bag", ".db3", ".mcap")
+"""ROS bag files (ROS 1 ``.bag``; ROS 2 ``.db3`` / ``.mcap``). A ROS 2 bag is usually a folder
+holding ``metadata.yaml`` and its storage files."""
+
 H264_CONTAINERS = {".mp4": "mp4", ".m4v": "mp4", ".mov": "mov", ".mkv": "matroska", ".avi": "avi",
                    ".ts": "mpegts", ".m2ts": "mpegts", ".mts": "mpegts", ".flv": "flv", ".3gp": "3gp"}
 """Video output extension -> ffmpeg muxer, for containers that take H.264 (any other ext -> .mp4)."""
@@ -58,8 +62,10 @@ def classify(spec: str | os.PathLike) -> str:
     return "video"
 
 
-def list_media(folder: str | os.PathLike) -> list[Path]:
+def list_media(folder: str | os.PathLike, *, bags: bool = False) -> list[Path]:
     """Every image and video under ``folder`` (recursive), by extension, sorted by relative path.
+    With ``bags``, ROS bags too: bag files by :data:`BAG_SUFFIXES`, and each ROS 2 bag folder (one
+    holding ``metadata.yaml``) as one entry, its storage files not listed on their own.
 
     Hidden files and folders (a leading ``.``, e.g. faceanon's own ``.x.partial.mp4`` temps) are
     skipped. Raises :class:`InputError` if ``folder`` is missing or not a folder.
@@ -69,9 +75,13 @@ def list_media(folder: str | os.PathLike) -> list[Path]:
         raise InputError(f"input folder {root}: no such folder")
     if not root.is_dir():
         raise InputError(f"input {root}: not a folder")
-    exts = IMAGE_EXTS | VIDEO_EXTS
+    exts = IMAGE_EXTS | VIDEO_EXTS | (frozenset(BAG_SUFFIXES) if bags else frozenset())
     found = []
     for dirpath, dirnames, filenames in os.walk(root, followlinks=False):
+        if bags and "metadata.yaml" in filenames and Path(dirpath) != root:
+            found.append(Path(dirpath))  # a ROS 2 bag: one input
+            dirnames[:] = []
+            continue
         dirnames[:] = [d for d in dirnames if not d.startswith(".")]
         for name in filenames:
             if name.startswith("."):

@@ -31,9 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from faceanon.errors import ConfigError, InputError, OutputError
+from faceanon.media.paths import BAG_SUFFIXES
 from faceanon.types import Frame
-
-BAG_SUFFIXES = (".bag", ".db3", ".mcap")
 RAW_IMAGE = ("sensor_msgs/msg/Image", "sensor_msgs/Image")
 COMPRESSED_IMAGE = ("sensor_msgs/msg/CompressedImage", "sensor_msgs/CompressedImage")
 
