@@ -33,6 +33,7 @@ import numpy as np
 from faceanon.errors import ConfigError, InputError, OutputError
 from faceanon.media.paths import BAG_SUFFIXES
 from faceanon.types import Frame
+
 RAW_IMAGE = ("sensor_msgs/msg/Image", "sensor_msgs/Image")
 COMPRESSED_IMAGE = ("sensor_msgs/msg/CompressedImage", "sensor_msgs/CompressedImage")
 
