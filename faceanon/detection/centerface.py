@@ -86,6 +86,9 @@ class OrtNet:
             raise DeviceError(f"unknown detector device {device!r} (cpu or cuda)")
         opts = ort.SessionOptions()
         opts.log_severity_level = 3  # the export's benign warnings are not the user's business
+        # No pre-planned memory pattern: with it a 1080p pass peaked ~290 MB higher, and the
+        # sizes change all the time (frames, refine and recheck crops); 1280x736 ran 2 % slower.
+        opts.enable_mem_pattern = False
         if threads is not None:
             opts.intra_op_num_threads = threads
         try:
