@@ -120,6 +120,19 @@ def color_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarra
     return cv2.cvtColor(np.clip(out, 0, 255).astype(np.uint8), cv2.COLOR_LAB2RGB)
 
 
+def tone_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``src`` shifted in Lab so that its mean where ``mask`` > 0.5 is ``ref``'s there: the redrawn
+    face keeps the original's overall skin tone and exposure (the rest of the body and the ears
+    still show them), while its own contrast, shading and features stay."""
+    m = mask > 0.5
+    if m.sum() < 16:
+        return src
+    s = cv2.cvtColor(src, cv2.COLOR_RGB2LAB).astype(np.float32)
+    r = cv2.cvtColor(ref, cv2.COLOR_RGB2LAB)
+    shift = r[m].mean(0) - s[m].mean(0)
+    return cv2.cvtColor(np.clip(np.rint(s + shift), 0, 255).astype(np.uint8), cv2.COLOR_LAB2RGB)
+
+
 BLUR_PX = 48  # faces larger than this are blurred downscaled to it (see blurred)
 
 

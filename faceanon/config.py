@@ -99,7 +99,8 @@ class CompositeConfig:
     mask_scale: the anonymized region is the face box grown by this factor.
     feather: edge feathering as a fraction of the region size.
     input_size: S, the generator's square input size (synth mode).
-    color_match: match the synthesized face's colour statistics to the original skin.
+    color_match: match the synthesized face's colour to the original: Lab mean and spread of the
+        skin (paper G^s); the Lab mean of the redrawn region, i.e. skin tone and exposure (context G^s).
     min_synth_px: in synth mode, faces shorter than this are blurred instead (fail closed: below
         it G^s keeps too much of a face's identity, weights/README.md). ``load_anonymizer`` always
         sets it by parts mode (pipeline.MIN_SYNTH_DONOR / MIN_SYNTH_OWN); 64 is the own-parts floor.

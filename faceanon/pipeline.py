@@ -224,6 +224,8 @@ class Anonymizer:
                 # G^s drew only the face region, lit and coloured by the kept background: paste its
                 # mask (feathered outward), with the frame's own grain and sharpness.
                 m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
+                if cfg.color_match:
+                    f_a = compositing.tone_match(f_a, crop, m)
                 grain = np.random.default_rng([synth.seed, int(key)]).standard_normal((2 * s, 2 * s))
                 f_a = compositing.match_grain(f_a, crop, m, grain, upscale=size[0] / s)
                 alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)

@@ -89,6 +89,10 @@ class OrtNet:
         # No pre-planned memory pattern: with it a 1080p pass peaked ~290 MB higher, and the
         # sizes change all the time (frames, refine and recheck crops); 1280x736 ran 2 % slower.
         opts.enable_mem_pattern = False
+        # Idle threads sleep instead of spinning: they would otherwise hold the cores while torch
+        # (G, G^s) runs next in the same process; 2-thread synthesis took 95 -> 65 ms per face
+        # with it off, the detector itself unchanged (1280x736: 112.3 vs 111.3 ms on 2 threads).
+        opts.add_session_config_entry("session.intra_op.allow_spinning", "0")
         if threads is not None:
             opts.intra_op_num_threads = threads
         try:
