@@ -79,7 +79,7 @@ def main() -> int:
     ap.add_argument("--miou", type=Path, metavar="DATASET",
                     help="only G's mIoU against FaceMesh on DATASET (e.g. data/real128_heldout) and exit")
     ap.add_argument("--speed", action="store_true",
-                    help="only time G + G^s + blending per face (median of 20 frames, 1 and 2 threads) and exit")
+                    help="only time G + G^s + blending per face (1 and 2 threads, configurations interleaved) and exit")
     ap.add_argument("--stability", type=int, default=10, metavar="K",
                     help="also measure flicker on K still-camera clips (0: skip)")
     args = ap.parse_args()
@@ -92,7 +92,7 @@ def main() -> int:
         return segmentation(args.miou, args.weights)
     frames = heldout_frames(args.n, args.scale, args.photos)
     if args.speed:
-        return speed(frames[:5], args.weights, args.parts)
+        return speed(frames[:6], args.weights, args.parts)
     finder = load_anonymizer("blur", tracking=False, device="cpu")
     boxes = []
     for f in frames:
@@ -204,22 +204,27 @@ def segmentation(dataset: Path, weights_dirs) -> int:
     return 0
 
 
-def speed(frames, weights_dirs, parts) -> int:
-    """Median ms per synthesized face of the pipeline's replace stage (G, G^s, blending, grain)."""
+def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
+    """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
+    grain, matte) for each weights folder at 1 and 2 torch threads. The configurations take turns
+    over ``rounds`` rounds of every frame (the first round is warm-up), so a slow spell of a shared
+    machine hits them all alike."""
     import torch
 
+    anons = {w: load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
+                                min_synth_px=24) for w in weights_dirs}
+    per: dict = {}
+    for rnd in range(rounds):
+        for w, anon in anons.items():
+            for threads in (1, 2):
+                torch.set_num_threads(threads)
+                for f in frames:
+                    r = anon.process(f)
+                    if rnd and len(r.regions):
+                        per.setdefault((w, threads), []).append(1000 * r.timings["replace"] / len(r.regions))
     print("| weights | threads | ms / face (median) |\n|---|---|---|")
-    for w in weights_dirs:
-        anon = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
-                               min_synth_px=24)
-        for threads in (1, 2):
-            torch.set_num_threads(threads)
-            per = []
-            for k in range(20):
-                r = anon.process(frames[k % len(frames)])
-                if k >= 3 and len(r.regions):
-                    per.append(1000 * r.timings["replace"] / len(r.regions))
-            print(f"| {w} | {threads} | {np.median(per):.1f} |")
+    for (w, threads), v in per.items():
+        print(f"| {w} | {threads} | {np.median(v):.1f} |")
     return 0
 
 
