@@ -33,17 +33,27 @@ def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
     return hull.astype(bool)
 
 
+def _known_hull(labels: np.ndarray, hull: np.ndarray | None) -> np.ndarray | None:
+    """``hull`` as given by a caller that computed it (all False: no face), else :func:`face_hull`."""
+    if hull is None:
+        return face_hull(labels)
+    return hull if hull.any() else None
+
+
+def _per_label(labels: np.ndarray, op) -> np.ndarray:
+    """``op`` applied to each label's indicator image (float32, H x W x N_PARTS), then the arg-max."""
+    return np.argmax(op(np.eye(N_PARTS, dtype=np.float32)[labels]), axis=-1).astype(np.uint8)
+
+
 def majority(labels: np.ndarray, k: int) -> np.ndarray:
     """k x k majority (mode) filter of a part map."""
-    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
-    return np.argmax(cv2.blur(onehot, (k, k), borderType=cv2.BORDER_REPLICATE), axis=-1).astype(np.uint8)
+    return _per_label(labels, lambda x: cv2.blur(x, (k, k), borderType=cv2.BORDER_REPLICATE))
 
 
 def resize_labels(labels: np.ndarray, size: int) -> np.ndarray:
     """A part map resized to (size, size): each label's indicator resized linearly, then the
     arg-max, so part edges stay smooth instead of turning into nearest-neighbour steps."""
-    onehot = np.eye(N_PARTS, dtype=np.float32)[labels]
-    return np.argmax(cv2.resize(onehot, (size, size), interpolation=cv2.INTER_LINEAR), axis=-1).astype(np.uint8)
+    return _per_label(labels, lambda x: cv2.resize(x, (size, size), interpolation=cv2.INTER_LINEAR))
 
 
 def hull_box(hull: np.ndarray) -> tuple[int, int, int, int]:
@@ -107,7 +117,7 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
     ``hull`` (``own``'s :func:`face_hull`, all False for none) and ``donor_anchors`` (the donor's
     :func:`anchors`) may be passed when already known; they are computed otherwise."""
     size = (own.shape[1], own.shape[0])
-    h_own = face_hull(own) if hull is None else hull if hull.any() else None
+    h_own = _known_hull(own, hull)
     if h_own is None:
         return cv2.resize(donor, size, interpolation=cv2.INTER_NEAREST)
     a_own = anchors(own, h_own)
@@ -146,7 +156,7 @@ def face_mask(labels: np.ndarray, box, grow: float = 0.03, oval_scale: float = 1
     False for none)."""
     s = labels.shape[0]
     m = oval(s, box, oval_scale)
-    hull = face_hull(labels) if hull is None else hull if hull.any() else None
+    hull = _known_hull(labels, hull)
     if hull is not None:
         # within a slightly larger oval: G labelling hair as skin up to the crop's edge would
         # otherwise give the region a straight, square edge

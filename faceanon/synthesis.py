@@ -144,8 +144,10 @@ class Synthesizer:
             if self.context and keys is not None:
                 probs = torch.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
             own = probs.argmax(1).byte().cpu().numpy()
-            none = np.zeros((s, s), bool)
-            hulls = [h if (h := face_hull(o)) is not None else none for o in own]  # once per face
+            hulls = [None] * n
+            if self.donors is not None or self.context:  # each face's hull once, for parts and mask
+                none = np.zeros((s, s), bool)
+                hulls = [h if (h := face_hull(o)) is not None else none for o in own]
             labels = own
             if self.donors is not None:
                 donor_keys = keys

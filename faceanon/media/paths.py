@@ -26,6 +26,15 @@ BAG_SUFFIXES = (".bag", ".db3", ".mcap")
 """ROS bag files (ROS 1 ``.bag``; ROS 2 ``.db3`` / ``.mcap``). A ROS 2 bag is usually a folder
 holding ``metadata.yaml`` and its storage files."""
 
+def is_bag(spec: str | os.PathLike) -> bool:
+    """Whether ``spec`` names a ROS bag: a ``.bag``/``.db3``/``.mcap`` file or a ROS 2 bag folder
+    (one holding ``metadata.yaml``). Looks at the file system only for folders."""
+    p = Path(os.fspath(spec))
+    if p.suffix.lower() in BAG_SUFFIXES and not p.is_dir():
+        return True
+    return p.is_dir() and (p / "metadata.yaml").is_file()
+
+
 H264_CONTAINERS = {".mp4": "mp4", ".m4v": "mp4", ".mov": "mov", ".mkv": "matroska", ".avi": "avi",
                    ".ts": "mpegts", ".m2ts": "mpegts", ".mts": "mpegts", ".flv": "flv", ".3gp": "3gp"}
 """Video output extension -> ffmpeg muxer, for containers that take H.264 (any other ext -> .mp4)."""
@@ -78,8 +87,8 @@ def list_media(folder: str | os.PathLike, *, bags: bool = False) -> list[Path]:
     exts = IMAGE_EXTS | VIDEO_EXTS | (frozenset(BAG_SUFFIXES) if bags else frozenset())
     found = []
     for dirpath, dirnames, filenames in os.walk(root, followlinks=False):
-        if bags and "metadata.yaml" in filenames and Path(dirpath) != root:
-            found.append(Path(dirpath))  # a ROS 2 bag: one input
+        if bags and Path(dirpath) != root and is_bag(dirpath):
+            found.append(Path(dirpath))  # a ROS 2 bag folder: one input
             dirnames[:] = []
             continue
         dirnames[:] = [d for d in dirnames if not d.startswith(".")]

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from faceanon.errors import ConfigError, InputError, OutputError
-from faceanon.media.paths import BAG_SUFFIXES
+from faceanon.media.paths import is_bag  # noqa: F401 - part of this module's API
 from faceanon.types import Frame
 
 RAW_IMAGE = ("sensor_msgs/msg/Image", "sensor_msgs/Image")
@@ -60,15 +60,6 @@ def rosbags_available() -> bool:
 def _need_rosbags() -> None:
     if not rosbags_available():
         raise ConfigError("ROS bags need the ros extra: pip install 'faceanon[ros]'")
-
-
-def is_bag(spec: str | os.PathLike) -> bool:
-    """Whether ``spec`` names a ROS bag: a ``.bag``/``.db3``/``.mcap`` file or a ROS 2 bag folder
-    (one holding ``metadata.yaml``). Looks at the file system only for folders."""
-    p = Path(os.fspath(spec))
-    if p.suffix.lower() in BAG_SUFFIXES and not p.is_dir():
-        return True
-    return p.is_dir() and (p / "metadata.yaml").is_file()
 
 
 def _is_ros1(p: Path) -> bool:
