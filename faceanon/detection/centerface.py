@@ -87,11 +87,10 @@ class OrtNet:
         opts = ort.SessionOptions()
         opts.log_severity_level = 3  # the export's benign warnings are not the user's business
         # No pre-planned memory pattern: with it a 1080p pass peaked ~290 MB higher, and the
-        # sizes change all the time (frames, refine and recheck crops); 1280x736 ran 2 % slower.
-        opts.enable_mem_pattern = False
-        # Idle threads sleep instead of spinning: they would otherwise hold the cores while torch
-        # (G, G^s) runs next in the same process; 2-thread synthesis took 95 -> 65 ms per face
-        # with it off, the detector itself unchanged (1280x736: 112.3 vs 111.3 ms on 2 threads).
+        # sizes change all the time (frames, refine and recheck crops). Idle threads sleep instead
+        # of spinning: they would otherwise hold the cores while torch (G, G^s) runs next in the
+        # same process (2-thread synthesis 95 -> 65 ms per face). Both together: a 1280x736 pass
+        # 2-4 % slower (benchmarks/bench_large_frames.py).
         opts.add_session_config_entry("session.intra_op.allow_spinning", "0")
         if threads is not None:
             opts.intra_op_num_threads = threads
