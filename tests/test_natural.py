@@ -212,6 +212,9 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     logs = [json.loads(line) for line in (tmp_path / "run" / "losses.jsonl").read_text().splitlines()]
     assert {"G_s/adv", "G_s/fm", "G_s/vgg", "G_s/l1", "D_s/real", "D_s/fake", "G/ce"} <= set(logs[0])
     assert (tmp_path / "run" / "samples" / "000002.png").is_file()
+    # a new run into the same folder is refused: the checkpoint is never overwritten by accident
+    with pytest.raises(natural.OutputError, match="--resume"):
+        natural.train(cfg, tmp_path / "run", vgg=vgg)
     # resume to 3 steps == a straight 3-step run
     natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 3}), tmp_path / "run", resume=True, vgg=vgg)
     straight = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 3}), tmp_path / "run2", vgg=vgg)

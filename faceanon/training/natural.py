@@ -31,7 +31,7 @@ import torch
 import torch.nn.functional as F
 
 from faceanon import partmaps, weights
-from faceanon.errors import ConfigError, InputError
+from faceanon.errors import ConfigError, InputError, OutputError
 from faceanon.models import build
 from faceanon.models.vgg import VGG16Features
 from faceanon.training.data import PartsDataset
@@ -312,6 +312,8 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
     (out / "checkpoints").mkdir(parents=True, exist_ok=True)
     (out / "samples").mkdir(exist_ok=True)
     last = out / "checkpoints" / "last.pt"
+    if not resume and last.exists():  # a run must never be overwritten by a new one by accident
+        raise OutputError(f"{out} already holds a training run; pass --resume to continue it or choose another --out")
     state = load_state(last) if resume else init_state(Path(init)) if init else None
     if state is not None:
         keep = {"steps": cfg.steps} if resume else {**(overrides or {}), "steps": cfg.steps,
