@@ -27,6 +27,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
+from faceanon.device import available_cores
 from faceanon.errors import ConfigError, FaceanonError, OutputError
 
 RECORD_FORMAT = "faceanon-output/1"
@@ -163,13 +164,6 @@ def write_summary(path: str | os.PathLike, results: Sequence[ClipResult]) -> Pat
 
 # ---------------------------------------------------------------------------------------------------
 # how many workers, how many threads each
-
-
-def available_cores() -> int:
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except (AttributeError, OSError):
-        return max(1, os.cpu_count() or 1)
 
 
 def split_cores(jobs: int | None, n_clips: int, threads: int | None = None,

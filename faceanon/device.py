@@ -1,8 +1,19 @@
-"""Picking the torch device from the user's ``--device`` (one rule for the pipeline and training)."""
+"""Picking the torch device from the user's ``--device`` (one rule for the pipeline and training),
+and how many CPU cores this process may use."""
 
 from __future__ import annotations
 
+import os
+
 from faceanon.errors import DeviceError
+
+
+def available_cores() -> int:
+    """CPU cores this process may run on (its affinity mask, e.g. a container's share)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
 
 
 def resolve_device(device: str = "auto") -> str:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections import deque
 from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -25,7 +26,7 @@ import numpy as np
 
 from faceanon import compositing, geometry
 from faceanon.config import CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
-from faceanon.device import resolve_device
+from faceanon.device import available_cores, resolve_device
 from faceanon.errors import ConfigError
 from faceanon.tracking import Tracked, Tracker
 from faceanon.types import SKIN, Detections, Frame, check_frame
@@ -78,6 +79,7 @@ class Anonymizer:
         tracker: Tracker | None = None,
         synthesizer=None,
         draw: bool = False,
+        detect_workers: int = 1,
     ):
         if composite.mode == "synth" and synthesizer is None:
             raise ConfigError("mode 'synth' needs a synthesizer (G and G^s)")
@@ -87,6 +89,7 @@ class Anonymizer:
         self.tracker = tracker
         self.synthesizer = synthesizer
         self.draw = draw
+        self.detect_workers = int(detect_workers)
 
     @property
     def mode(self) -> str:
@@ -277,6 +280,7 @@ def load_anonymizer(
     draw: bool = False,
     weights_dir: Path | None = None,
     threads: int | None = None,
+    detect_workers: int | None = None,
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
@@ -287,7 +291,8 @@ def load_anonymizer(
     measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
     independently (images); videos should keep it on. Only synth mode refines boxes (``r_thr``,
     ``max_rounds``): the classic modes anonymize the detector's boxes. ``threads``: the detector's
-    CPU threads (None = onnxruntime's / OpenCV's default, all cores).
+    CPU threads in all (None = all cores), shared by ``detect_workers`` frames detected at once
+    (None: :func:`detect_split`).
     """
     from faceanon import synthesis
     from faceanon.detection import load_detector
@@ -300,7 +305,10 @@ def load_anonymizer(
     detection = DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile, precision=precision)
     refine = RefineConfig(r_thr=r_thr, max_rounds=max_rounds)
     tracker = Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None
-    device = resolve_device(device)
+    if mode == "synth" or device not in ("auto", "cpu"):
+        # torch is imported only when it runs something (or to check an explicit --device cuda): the
+        # classic modes on "auto" / "cpu" start ~1.8 s sooner; the detector picks its own provider.
+        device = resolve_device(device)
     synthesizer = None
     input_size = CompositeConfig.input_size
     if mode == "synth":
@@ -312,9 +320,10 @@ def load_anonymizer(
         refine = RefineConfig(r_thr=refine.r_thr, max_rounds=0)
     if min_synth_px is None:
         min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
+    workers, threads = detect_split(threads, detect_workers)
     detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir, threads=threads)
     return Anonymizer(
-        detector,
+        detector, detect_workers=workers,
         composite=dataclasses.replace(composite, input_size=input_size, min_synth_px=min_synth_px),
         refine=refine,
         tracker=tracker,
@@ -323,32 +332,57 @@ def load_anonymizer(
     )
 
 
+def detect_split(threads: int | None, workers: int | None = None) -> tuple[int, int]:
+    """(frames detected at once, CPU threads each) for ``threads`` in all (None = all cores).
+
+    Two frames at a time with half the threads each beat one frame with all of them: on the
+    crowded 720p clip of benchmarks/bench_crowd.py, 2 cores, blur ran 60 frames in 7.1 s against
+    9.5 s (one CenterFace pass scales to a second thread by only ~1.5x, and ffmpeg and the main
+    thread take the slack). Each frame in flight holds its own activations (~100 MB at 720p)."""
+    total = threads or available_cores()
+    if workers is None:
+        workers = 2 if total >= 2 else 1
+    if workers < 1:
+        raise ConfigError(f"detect_workers must be at least 1, got {workers}")
+    return workers, max(1, total // workers)
+
+
 def run(
     source: Iterable[Frame],
     anonymizer: Anonymizer,
     sink,
     progress: Callable[[FrameResult], None] | None = None,
+    detect_workers: int | None = None,
 ) -> int:
     """Anonymize every frame of ``source`` into ``sink`` (``sink.write(frame)``); returns the count.
 
-    Stages overlap so both cores work: while frame t is tracked, replaced and pasted here,
-    frame t+1 is detected in a worker thread and frame t-1 is written in another (onnxruntime,
-    OpenCV, torch and the ffmpeg pipes release the GIL). Order and results are those of calling
-    :meth:`Anonymizer.process` frame by frame. The caller owns opening/closing source and sink (so
-    it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
+    Stages overlap so both cores work: while frame t is tracked, replaced and pasted here, frames
+    t+1 … t+``detect_workers`` are detected in worker threads (:meth:`Anonymizer.find` has no
+    state) and frame t-1 is written in another (onnxruntime, OpenCV, torch and the ffmpeg pipes
+    release the GIL). ``detect_workers`` None takes ``anonymizer.detect_workers``. Order and results
+    are those of calling :meth:`Anonymizer.process` frame by frame. The caller owns opening/closing
+    source and sink (so it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
     """
+    workers = max(1, int(detect_workers or anonymizer.detect_workers))
     anonymizer.reset()
     n = 0
     frames = iter(source)
-    with ThreadPoolExecutor(1, "faceanon-detect") as detect, ThreadPoolExecutor(1, "faceanon-write") as write:
-        try:
+    ahead: deque = deque()  # (frame, future of find(frame)), in stream order
+
+    def read_ahead() -> None:
+        while len(ahead) < workers:
             frame = next(frames, None)
-            ahead = None if frame is None else detect.submit(anonymizer.find, frame)
+            if frame is None:
+                return
+            ahead.append((frame, detect.submit(anonymizer.find, frame)))
+
+    with ThreadPoolExecutor(workers, "faceanon-detect") as detect, ThreadPoolExecutor(1, "faceanon-write") as write:
+        try:
+            read_ahead()
             written = None
-            while ahead is not None:
-                current, found = frame, ahead
-                frame = next(frames, None)
-                ahead = None if frame is None else detect.submit(anonymizer.find, frame)
+            while ahead:
+                current, found = ahead.popleft()
+                read_ahead()
                 result = anonymizer.finish(current, *found.result())
                 if written is not None:
                     written.result()
@@ -359,6 +393,6 @@ def run(
             if written is not None:
                 written.result()
         finally:
-            if ahead is not None:
-                ahead.cancel()
+            for _, future in ahead:
+                future.cancel()
     return n

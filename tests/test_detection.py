@@ -145,6 +145,16 @@ def test_centerface_finds_real_faces(nets, backend):
 
 
 @pytest.mark.weights
+def test_onnxruntime_session_is_built_for_changing_sizes_and_shared_cores(nets):
+    """No pre-planned memory pattern (1080p: 2-worker blur 777 -> 471 MB peak RSS, see
+    benchmarks/bench_memory.py) and idle threads that sleep (they would starve torch)."""
+    if "onnxruntime" not in nets:
+        pytest.skip("onnxruntime not installed")
+    sess = nets["onnxruntime"]._sess
+    assert sess.get_session_options().enable_mem_pattern is False
+    assert sess.get_session_options().get_session_config_entry("session.intra_op.allow_spinning") == "0"
+
+
 def test_backends_agree_and_batch_matches_single(nets):
     image = skimage_data.astronaut()
     boxes = []

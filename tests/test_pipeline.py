@@ -259,6 +259,56 @@ def test_run_overlapped_matches_process_frame_by_frame():
         run(iter(frames), make(), Failing())
 
 
+def test_run_with_several_detect_workers_keeps_stream_order():
+    """Frames detected at once finish in any order; tracking and output follow the stream."""
+    import time
+
+    from faceanon.pipeline import detect_split, run
+
+    class ByContent:  # the face's x is written in the frame's first pixel; 0 = no face
+        def detect(self, frame):
+            time.sleep(0.02 * ((int(frame[0, 0, 0]) * 7) % 3))  # later frames may finish first
+            x = int(frame[0, 0, 0])
+            if x == 0:
+                return Detections.empty()
+            return Detections([[x, 60, x + 60, 140]], [0.9])
+
+    frames = []
+    for i, x in enumerate([100, 106, 112, 0, 0, 130, 136, 0, 148, 154]):
+        f = textured(seed=i)
+        f[0, 0, 0] = x
+        frames.append(f)
+
+    class Sink:
+        def __init__(self):
+            self.frames = []
+
+        def write(self, f):
+            self.frames.append(f)
+
+    make = lambda: Anonymizer(ByContent(), composite=CompositeConfig(mode="blur"), refine=NO_REFINE,  # noqa: E731
+                              tracker=Tracker(TrackingConfig(hold_frames=2)))
+    one_by_one = make()
+    expected = [one_by_one.process(f).frame for f in frames]
+    for workers in (2, 3):
+        sink = Sink()
+        assert run(iter(frames), make(), sink, detect_workers=workers) == len(frames)
+        assert all(np.array_equal(a, b) for a, b in zip(sink.frames, expected, strict=True))
+    assert detect_split(2) == (2, 1) and detect_split(1) == (1, 1) and detect_split(16) == (2, 8)
+    assert detect_split(4, 1) == (1, 4)
+    with pytest.raises(ConfigError):
+        detect_split(2, 0)
+
+
+def test_classic_modes_start_without_torch():
+    """blur / mosaic / solid on the CPU never import torch (~1.8 s and ~190 MB of a short run)."""
+    code = ("import sys; from faceanon.pipeline import load_anonymizer; a = load_anonymizer('blur'); "
+            "a(__import__('numpy').zeros((64, 64, 3), 'uint8')); print('torch' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "False"
+
+
 def test_blur_of_a_large_face_leaves_no_detail_and_costs_no_more_than_its_area():
     import cv2
 

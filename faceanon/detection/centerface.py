@@ -91,6 +91,7 @@ class OrtNet:
         # of spinning: they would otherwise hold the cores while torch (G, G^s) runs next in the
         # same process (2-thread synthesis 95 -> 65 ms per face). Both together: a 1280x736 pass
         # 2-4 % slower (benchmarks/bench_large_frames.py).
+        opts.enable_mem_pattern = False
         opts.add_session_config_entry("session.intra_op.allow_spinning", "0")
         if threads is not None:
             opts.intra_op_num_threads = threads
