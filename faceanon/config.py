@@ -71,6 +71,9 @@ class RefineConfig:
     tight_px: faces at least this tall in the frame get no round: round 1's crop (``crop_scale`` x
         the face, resized to ``crop_size``) would show them at no more pixels than the frame
         already did, so the detector cannot tighten their box (None: crop_size / crop_scale).
+    min_px: faces shorter than this get no round either: the pipeline sets it below
+        ``CompositeConfig.min_synth_px``, since such faces are blurred over the detector's own box
+        and have no G to feed (0: refine every face).
     """
 
     r_thr: float = 0.35
@@ -78,6 +81,7 @@ class RefineConfig:
     crop_scale: float = 2.0
     crop_size: int = 192
     tight_px: float | None = None
+    min_px: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.r_thr <= 1.0:
@@ -89,6 +93,13 @@ class RefineConfig:
     @property
     def tight(self) -> float:
         return self.crop_size / self.crop_scale if self.tight_px is None else float(self.tight_px)
+
+
+SYNTH_EVERY = 2
+"""A tracked face is redrawn by G/G^s every this many frames (``--synth-every``); in between its
+last drawing is pasted into the current crop (:attr:`faceanon.synthesis.Synthesizer.every`). The
+drawing is a running mean with weight 0.8 on the past anyway, so a redraw moves it by a fifth of
+the change: on the crowded clip of benchmarks/bench_crowd.py the default mode ran 2.6 -> 4.3 fps."""
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ import cv2
 import numpy as np
 
 from faceanon import compositing, geometry
-from faceanon.config import CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
+from faceanon.config import SYNTH_EVERY, CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
 from faceanon.device import available_cores, resolve_device
 from faceanon.errors import ConfigError
 from faceanon.tracking import Tracked, Tracker
@@ -38,6 +38,7 @@ from faceanon.types import SKIN, Detections, Frame, check_frame
 MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
+REFINE_FLOOR = 0.75  # synth: faces shorter than this x min_synth_px get no refine round
 
 
 @dataclass
@@ -280,7 +281,8 @@ def load_anonymizer(
     draw: bool = False,
     weights_dir: Path | None = None,
     threads: int | None = None,
-    detect_workers: int | None = None,
+    detect_workers: int | None = 1,
+    synth_every: int = SYNTH_EVERY,
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
@@ -291,9 +293,15 @@ def load_anonymizer(
     measured default for that parts mode (faces shorter are blurred). ``tracking=False`` treats every frame
     independently (images); videos should keep it on. Only synth mode refines boxes (``r_thr``,
     ``max_rounds``): the classic modes anonymize the detector's boxes. ``threads``: the detector's
-    CPU threads in all (None = all cores), shared by ``detect_workers`` frames detected at once
-    (None: :func:`detect_split`).
+    CPU threads in all (None = all cores), shared by ``detect_workers`` frames detected at once in
+    :func:`run` (1: frame by frame with all the threads, best for calling the anonymizer on one
+    frame at a time; None: :func:`detect_split`'s choice for :func:`run`, which the CLI takes;
+    torch then gets one worker's share, as G/G^s run beside the detection). ``synth_every``: a
+    tracked face is redrawn every this many frames (1: every frame; see
+    :data:`faceanon.config.SYNTH_EVERY`).
     """
+    if synth_every < 1:
+        raise ConfigError(f"synth_every must be at least 1, got {synth_every}")
     from faceanon import synthesis
     from faceanon.detection import load_detector
 
@@ -320,7 +328,17 @@ def load_anonymizer(
         refine = RefineConfig(r_thr=refine.r_thr, max_rounds=0)
     if min_synth_px is None:
         min_synth_px = MIN_SYNTH_DONOR if getattr(synthesizer, "donors", None) is not None else MIN_SYNTH_OWN
+    if mode == "synth":
+        # Faces well below the synthesis floor are blurred over the detector's box: no refine rounds
+        # for them (a refined box is ~5-10 % tighter, so one of 0.75 x the floor stays below it).
+        refine = dataclasses.replace(refine, min_px=REFINE_FLOOR * min_synth_px)
+        synthesizer.every = int(synth_every)
     workers, threads = detect_split(threads, detect_workers)
+    if synthesizer is not None and workers > 1:
+        import torch
+
+        # Beside two detecting threads, torch on both cores made the crowd clip 4.3 -> 2.7 fps.
+        torch.set_num_threads(threads)
     detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir, threads=threads)
     return Anonymizer(
         detector, detect_workers=workers,

@@ -98,7 +98,12 @@ class Synthesizer:
         # flicker ratio 1.00 at 0.5 -> 0.78 on 6 tuning photos (bench_natural --photos tune); a face
         # that turns follows within ~5 frames. Tracks move the crop, so motion does not smear it.
         self.smoothing = 0.8
-        self._memory: dict[int, tuple] = {}
+        self._memory: dict[int, list] = {}
+        # A tracked face is redrawn every ``every``-th frame (staggered by key); in between its last
+        # drawn face, part map and mask are pasted into the current crop. With the running mean
+        # above, a redraw changes the face by only 1 - smoothing of the difference anyway.
+        self.every = 1
+        self._frame = 0
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
 
@@ -128,7 +133,6 @@ class Synthesizer:
         crop pixels, used by a context G^s (the redrawn region always covers their oval; default: the
         crop's centre 1/1.3). A context G^s returns the crop with only the face region redrawn and
         its mask; the paper's G^s returns a whole new crop and an all-ones mask."""
-        import torch
 
         crops = np.asarray(crops)
         n, s = crops.shape[0], self.input_size
@@ -136,14 +140,49 @@ class Synthesizer:
             raise ValueError(f"expected (N, {s}, {s}, 3) uint8 crops, got {crops.shape} {crops.dtype}")
         if n == 0:
             return np.zeros((0, s, s, 3), np.uint8), np.zeros((0, s, s), np.uint8), np.zeros((0, s, s), np.float32)
+        if self.context and keys is not None and self.every > 1:
+            return self._every_nth(crops, [int(k) for k in keys], boxes)
+        return self._draw(crops, keys, boxes)
+
+    def _every_nth(self, crops: np.ndarray, keys: list[int], boxes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`__call__` for tracked faces with ``every`` > 1: redraw the faces due this frame
+        (new tracks, and each track every ``every``-th frame), reuse the last drawing of the others."""
+        import torch
+
+        frame, self._frame = self._frame, self._frame + 1
+        self.forget(set(self._memory) - set(keys))
+        due = [i for i, k in enumerate(keys)
+               if self._memory.get(k, [None] * 3)[2] is None or (frame + k) % self.every == 0]
+        s = self.input_size
+        faces = np.empty((len(keys), s, s, 3), np.uint8)
+        labels = np.empty((len(keys), s, s), np.uint8)
+        masks = np.empty((len(keys), s, s), np.float32)
+        if due:
+            sub = None if boxes is None else np.asarray(boxes)[due]
+            faces[due], labels[due], masks[due] = self._draw(crops[due], [keys[i] for i in due], sub, forget=False)
+        for i, k in enumerate(keys):
+            if i in due:
+                continue
+            _, drawn, (labels[i], masks[i]) = self._memory[k]
+            x = torch.from_numpy(crops[i]).permute(2, 0, 1).float() / 127.5 - 1.0
+            m = torch.from_numpy(masks[i])[None]
+            fake = m * drawn.to(x.device) + (1 - m) * x
+            faces[i] = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(1, 2, 0).cpu().numpy()
+        return faces, labels, masks
+
+    def _draw(self, crops: np.ndarray, keys=None, boxes=None, forget: bool = True):
+        """Run G and G^s on every crop (the body of :meth:`__call__`)."""
+        import torch
+
+        n, s = crops.shape[0], self.input_size
         with torch.inference_mode(), self._autocast():
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
             probs = self.G(x.contiguous(memory_format=torch.channels_last)).float().softmax(1)
-            if keys is not None:  # tracks not in this frame have ended: their means go
+            if keys is not None and forget:  # tracks not in this frame have ended: their means go
                 self.forget(set(self._memory) - {int(k) for k in keys})
             if self.context and keys is not None:
                 probs = torch.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
-            own = probs.argmax(1).byte().cpu().numpy()
+            own = probs.permute(0, 2, 3, 1).cpu().numpy().argmax(-1).astype(np.uint8)  # numpy's: 4x torch's here
             hulls = [None] * n
             if self.donors is not None or self.context:  # each face's hull once, for parts and mask
                 none = np.zeros((s, s), bool)
@@ -169,6 +208,8 @@ class Synthesizer:
                 fake = self.G_s(onehot, x * (1 - m), m).float()
                 if keys is not None:
                     fake = torch.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
+                    for k, lab, mk in zip(keys, labels, masks, strict=True):
+                        self._memory[int(k)][2] = (lab, mk)  # for the frames that reuse this drawing
                 fake = m * fake + (1 - m) * x
             else:
                 masks = np.ones((n, s, s), np.float32)
@@ -180,7 +221,7 @@ class Synthesizer:
     def _remember(self, key: int, slot: int, value):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
         drawn face), weight ``1 - smoothing`` on the new frame."""
-        mem = self._memory.setdefault(key, [None, None])
+        mem = self._memory.setdefault(key, [None, None, None])
         old = mem[slot]
         if old is not None and old.shape == value.shape:
             value = self.smoothing * old + (1 - self.smoothing) * value

@@ -404,6 +404,12 @@ def test_refine_skips_faces_the_crop_would_not_enlarge():
     np.testing.assert_array_equal(r.box, [150, 150, 250, 250])
     r = refine(fake, frame, (150, 150, 230, 230), RefineConfig(max_rounds=3))
     assert r.rounds >= 1 and fake.calls >= 1
+    # ... and none for a face below min_px (the pipeline blurs those over the detector's box)
+    fake.calls = 0
+    r = refine(fake, frame, (150, 150, 180, 180), RefineConfig(max_rounds=3, min_px=36))
+    assert r.rounds == 0 and fake.calls == 0
+    r = refine(fake, frame, (150, 150, 190, 190), RefineConfig(max_rounds=3, min_px=36))
+    assert r.rounds >= 1
 
 
 def test_refine_at_the_frame_edge_with_fake():

@@ -313,3 +313,41 @@ def test_tracked_faces_are_smoothed_over_frames_and_forgotten_when_gone():
     assert not synth._memory
     # independent images (no keys): no memory at all
     assert abs(int(synth(crops)[0][0, 16, 16, 0]) - 191) <= 1 and not synth._memory
+
+
+class BatchLog(torch.nn.Module):
+    """Stand-in context G^s that records how many faces each call draws; draws call number / 10."""
+
+    takes_context = True
+
+    def __init__(self):
+        super().__init__()
+        self.sizes = []
+
+    def forward(self, seg, context, mask):
+        self.sizes.append(seg.shape[0])
+        return torch.full((seg.shape[0], 3, seg.shape[2], seg.shape[3]), len(self.sizes) / 10)
+
+
+def test_every_nth_frame_redraws_due_faces_and_reuses_the_last_drawing_between():
+    g_s = BatchLog()
+    synth = synthesis.Synthesizer(BlobG(), g_s, input_size=S, bf16=False)
+    synth.smoothing = 0.0  # each drawing as drawn, to see which one is pasted
+    synth.every = 2
+    rng = np.random.default_rng(0)
+    out = []
+    for _ in range(4):
+        crops = rng.integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+        faces, parts, masks = synth(crops, keys=[2, 3])
+        keep = masks == 0
+        assert keep.any() and np.array_equal(faces[keep], crops[keep])  # outside: this frame's crop
+        assert masks[:, 16, 16].min() == 1.0
+        out.append(faces[:, 16, 16, 0].astype(int))  # the crop's centre: always redrawn
+    # frame 0: both new; then each track every 2nd frame, staggered by key (one face per call)
+    assert g_s.sizes == [2, 1, 1, 1]
+    drawn = [round((v + 1) * 127.5) for v in (0.1, 0.2, 0.3, 0.4)]
+    assert [o.tolist() for o in out] == [[drawn[0], drawn[0]], [drawn[0], drawn[1]],
+                                         [drawn[2], drawn[1]], [drawn[2], drawn[3]]]
+    synth(np.zeros((1, S, S, 3), np.uint8), keys=[5])  # 2 and 3 ended: a track coming back is redrawn
+    synth(np.zeros((1, S, S, 3), np.uint8), keys=[2])
+    assert g_s.sizes[-1] == 1 and len(g_s.sizes) == 6

@@ -15,7 +15,7 @@ from pathlib import Path
 import click
 
 from faceanon.cli.common import fail, user_errors
-from faceanon.config import MODES
+from faceanon.config import MODES, SYNTH_EVERY
 from faceanon.errors import ConfigError, FaceanonError, InputError, OutputError
 
 STREAM_KINDS = ("camera", "url", "stdin")
@@ -246,6 +246,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
               help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
+@click.option("--synth-every", "synth_every", type=click.IntRange(min=1), default=SYNTH_EVERY, show_default=True,
+              metavar="N", help="synth mode, video: G/G^s redraw each tracked face every N frames; in between "
+                               "its last drawing is pasted into the current crop (1: every frame, slowest).")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")
@@ -278,9 +281,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                    "node joined with `ray start`; local: start Ray here; or ray://HEAD:10001). Needs faceanon[ray].")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
-def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, r_thr, device, draw,
-              seed, no_audio, crf, codec, size, fps, input_format, output_format, strict, keep_metadata, topics,
-              overwrite, n_jobs, threads, ray_address, quiet):
+def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, synth_every, r_thr,
+              device, draw, seed, no_audio, crf, codec, size, fps, input_format, output_format, strict, keep_metadata,
+              topics, overwrite, n_jobs, threads, ray_address, quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
     (cam:0, /dev/video0), stream URLs (rtsp://, http://), ROS bags, or '-' for frames on stdin."""
     from faceanon.cli.bag import parse_topics
@@ -299,7 +302,7 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         batch.split_cores(n_jobs, len(jobs), threads)  # checks the values before anything loads
         if threads is not None and ray_address is None:
             batch.set_threads(threads)
-    kw = {"parts": parts, **({} if r_thr is None else {"r_thr": r_thr}),
+    kw = {"parts": parts, "synth_every": synth_every, **({} if r_thr is None else {"r_thr": r_thr}),
           **({} if min_synth is None else {"min_synth_px": min_synth})}
     load = dict(device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, tile=tile,
                 seed=seed, draw=draw, **kw)
@@ -310,7 +313,7 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         if "video" not in loaded:
             from faceanon.pipeline import load_anonymizer
 
-            anon = load_anonymizer(mode, **load, threads=threads)
+            anon = load_anonymizer(mode, **load, threads=threads, detect_workers=None)
             if anon.mode == "synth" and getattr(anon.synthesizer, "donors", None) is None:
                 click.echo("faceanon: warning: synthesizing from G's own part maps (--parts own, or no "
                            "donor_parts.npz): these keep more of each face's identity, see weights/README.md",

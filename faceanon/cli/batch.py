@@ -52,7 +52,7 @@ def setup(arg: dict, video_anonymizer=None) -> None:
     if video_anonymizer is None:
         from faceanon.pipeline import load_anonymizer
 
-        video_anonymizer = load_anonymizer(**arg["load"])
+        video_anonymizer = load_anonymizer(**arg["load"], threads=arg.get("threads"), detect_workers=None)
     _STATE["video"] = video_anonymizer
     _STATE["image"] = None
 
@@ -62,7 +62,8 @@ def _image_anonymizer():
         from faceanon.pipeline import load_anonymizer
 
         # Images are independent: no tracker, so nothing is held over from another file.
-        _STATE["image"] = load_anonymizer(**{**_STATE["load"], "mode": _STATE["video"].mode}, tracking=False)
+        _STATE["image"] = load_anonymizer(**{**_STATE["load"], "mode": _STATE["video"].mode}, tracking=False,
+                                          threads=_STATE.get("threads"))
     return _STATE["image"]
 
 

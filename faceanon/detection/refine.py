@@ -13,7 +13,8 @@ least R_thr of f_D, because its generators work best on an image "full of one fa
   Hence the loop zooms in on the face round by round, and stops once the detector's box no longer
   shrinks by more than ~1 - 1/_SLACK between rounds: then ratio >= R_thr (or ``max_rounds`` ends).
 * No round for a face at least ``RefineConfig.tight`` px tall: round 1's crop would show it at no
-  more pixels than the frame does, so re-detecting adds no detail to tighten its box with.
+  more pixels than the frame does, so re-detecting adds no detail to tighten its box with; nor for
+  one shorter than ``RefineConfig.min_px`` (the pipeline blurs those over the detector's box).
 * Never lose a face: a round in which the detector finds nothing matching (IoU < ``_MIN_IOU``) ends
   the loop and the last box found (the coarse one if no round succeeded) is kept.
 """
@@ -111,8 +112,9 @@ def _refine_many(detector: Detector, frame: Frame, boxes: np.ndarray, scores: np
     ratio = [0.0] * n
     crop = [first_crop(b, config) for b in cur]
     planned = list(crop)
-    # A face already as tall as round 1 would show it gets no round (RefineConfig.tight_px).
-    active = [i for i in range(n) if config.max_rounds > 0 and cur[i][3] - cur[i][1] < config.tight]
+    # A face already as tall as round 1 would show it gets no round (RefineConfig.tight_px), nor
+    # one too small to be synthesized (RefineConfig.min_px).
+    active = [i for i in range(n) if config.max_rounds > 0 and config.min_px <= cur[i][3] - cur[i][1] < config.tight]
     for _ in range(max(0, int(config.max_rounds))):
         if not active:
             break
