@@ -74,6 +74,22 @@ def test_processes_isolate_failures_and_crashes(tmp_path):
     assert sum(k == "result" for k, _ in events) == 5
 
 
+def test_a_clip_of_a_folder_run_ticks_the_overall_bar_once_per_frame(tmp_path):
+    from faceanon.cli import batch as cli_batch
+    from faceanon.cli.anonymize import plan_jobs
+
+    clip = tmp_path / "clip.mp4"
+    write_clip(clip, face_frames(7))
+    (job,) = plan_jobs((str(clip),), str(tmp_path / "out.mp4"), False)
+    opts = {"size": None, "fps": None, "input_format": None, "no_audio": True, "crf": 18, "codec": "libx264",
+            "output_format": None, "strict": False, "keep_metadata": False, "topics": None, "overwrite": False}
+    cli_batch.setup({"load": {"mode": "blur", "device": "cpu"}, "opts": opts, "settings": {}, "threads": 2})
+    ticks = []
+    result = cli_batch.process_clip(job, ticks.append)
+    assert result.status == "done" and result.frames == 7
+    assert sum(ticks) == 7
+
+
 def test_split_cores_never_oversubscribes():
     assert batch.split_cores(None, 10, cores=8) == (8, 1)
     assert batch.split_cores(2, 10, cores=8) == (2, 4)

@@ -37,6 +37,11 @@ class _Counting:
         self._tick(1)
         return result
 
+    def finish(self, frame, faces, timings):  # pipeline.run's last step per frame
+        result = self._anonymizer.finish(frame, faces, timings)
+        self._tick(1)
+        return result
+
     def __call__(self, frame):
         return self.process(frame).frame
 
