@@ -20,6 +20,7 @@ from faceanon import geometry
 IntBox = tuple[int, int, int, int]
 
 
+
 def face_region(face_box, mask_scale: float) -> IntBox:
     """The square region anonymized for one face: the face box grown by ``mask_scale``."""
     return geometry.to_int(geometry.square(geometry.expand(face_box, mask_scale)))
@@ -197,25 +198,56 @@ def _noise_level(img: np.ndarray, where: np.ndarray) -> float:
     return float(np.median(hp) / 0.6745) if hp.size else 0.0
 
 
+def _detail(img: np.ndarray, where: np.ndarray) -> float:
+    """Variance of the Laplacian of the grey image inside ``where`` (edges, texture, grain)."""
+    grey = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    return float(cv2.Laplacian(grey, cv2.CV_32F)[where].var())
+
+
+def match_sharpness(face: np.ndarray, original: np.ndarray, mask: np.ndarray, max_amount: float) -> np.ndarray:
+    """``face`` (a synthesized crop resized to the frame) sharpened inside ``mask`` until its detail
+    (:func:`_detail`, over the mask's inner part) reaches that of ``original`` there, by an unsharp
+    mask (σ = 1 px) of amount ``a = sqrt(want / have) - 1`` (the high band grows by 1 + a), at most
+    ``max_amount`` (the caller's cap; see :func:`sharpen_cap`). A face upscaled from the generator's
+    S px is softer than the frame; only one number of the original (how sharp it is) is read,
+    nothing of its shape."""
+    inner = cv2.erode((mask > 0.5).astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
+    if inner.sum() < 16:
+        return face
+    have, want = _detail(face, inner), _detail(original, inner)
+    if have <= 1e-6 or want <= have:
+        return face
+    amount = min(max_amount, float(np.sqrt(want / have)) - 1.0)
+    out = face.astype(np.float32)
+    high = out - cv2.GaussianBlur(out, (0, 0), sigmaX=1.0)
+    out += amount * high * np.clip(mask, 0, 1)[..., None]
+    return np.clip(np.rint(out), 0, 255).astype(np.uint8)
+
+
+def sharpen_cap(upscale: float) -> float:
+    """The largest :func:`match_sharpness` amount for a synthesis upscaled ``upscale`` x to the frame:
+    none at or below its own size. Chosen on the tuning photos (bench_natural --photos tune, faces
+    upscaled ~1-1.5x): matching the original's detail in full (cap 1.0) raised the detail ratio
+    0.49 -> 0.53 but the KID ratio 0.070 -> 0.108 (0.5: 0.514 / 0.085), so sharpening is kept for
+    the upscaling it makes up for."""
+    return min(0.8, 0.3 * (upscale - 1.0)) if upscale > 1.0 else 0.0
+
+
 def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,
-                upscale: float = 1.0, max_sigma: float = 3.0) -> np.ndarray:
-    """``face`` (a synthesized crop resized to the frame) given the frame's own sharpness and grain
-    inside ``mask`` (> 0.5): an unsharp mask when it was upscaled (``upscale`` > 1), then grey grain
-    so that its noise level (:func:`_noise_level`) matches that of ``original`` inside the mask (the
-    original face's own fine grain; capped at ``max_sigma`` grey levels). The grain is ``pattern`` (any size, standard
-    normal; fixed per tracked face) resized to the crop, so it moves with the face like skin texture
-    instead of flickering from frame to frame. A 64-128 px synthesized face on a sharp, noisy frame
-    otherwise looks pasted on."""
+                max_sigma: float = 3.0) -> np.ndarray:
+    """``face`` (a synthesized crop resized to the frame) given the frame's own grain inside
+    ``mask`` (> 0.5): grey grain so that its noise level (:func:`_noise_level`) matches that of
+    ``original`` inside the mask (the original face's own fine grain; capped at ``max_sigma`` grey
+    levels). The grain is ``pattern`` (any size, standard normal; fixed per tracked face) resized to
+    the crop, so it moves with the face like skin texture instead of flickering from frame to frame.
+    A 64-128 px synthesized face on a sharp, noisy frame otherwise looks pasted on."""
     where = mask > 0.5
     if where.sum() < 16:
         return face
     out = face.astype(np.float32)
-    if upscale > 1.25:
-        soft = cv2.GaussianBlur(out, (0, 0), sigmaX=0.5 * upscale)
-        out = out + min(0.8, 0.3 * (upscale - 1)) * (out - soft)
     # the original face's own fine-grain level (robust: edges do not count), capped
     target = min(max_sigma, _noise_level(original, where))
-    have = _noise_level(np.clip(out, 0, 255).astype(np.uint8), where)
+    have = _noise_level(face, where)
     if target > have:
         h, w = face.shape[:2]
         grain = cv2.resize(pattern.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR)

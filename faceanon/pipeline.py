@@ -181,8 +181,10 @@ class Anonymizer:
         fallbacks = sum(1 for i in range(len(tracked)) if cfg.mode == "synth" and i not in to_synth)
         if to_synth:
             try:
-                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth],
-                                               [tracked[i].track_id for i in to_synth])
+                # Without a tracker the faces are of independent images: no track ids, so nothing
+                # (running means, reused drawings, donor, z) carries over from one image to the next.
+                keys = None if self.tracker is None else [tracked[i].track_id for i in to_synth]
+                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth], keys)
                 for i, job in zip(to_synth, synthesized):
                     jobs[i] = job
             except Exception:
@@ -205,9 +207,10 @@ class Anonymizer:
         feather = self.composite.feather * (region[2] - region[0])
         return region, content, compositing.box_alpha(region, box, feather)
 
-    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int]):
+    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int] | None):
         """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background. ``keys``
-        (track ids) fix each face's noise z, so a tracked face keeps its new identity."""
+        (track ids; None for independent images) fix each face's noise z, donor and grain, so a
+        tracked face keeps its new identity."""
         cfg = self.composite
         synth = self.synthesizer
         s = synth.input_size
@@ -219,7 +222,8 @@ class Anonymizer:
                             for b, r in zip(boxes, regions)])
         faces, parts, masks = synth(small, keys, boxes_s)
         jobs = []
-        for box, region, crop, face, part, mask, key in zip(boxes, regions, crops, faces, parts, masks, keys):
+        grain_keys = keys if keys is not None else range(len(boxes))
+        for box, region, crop, face, part, mask, key in zip(boxes, regions, crops, faces, parts, masks, grain_keys):
             size = (region[2] - region[0], region[3] - region[1])
             f_a = _resize(face, size)
             feather = cfg.feather * size[0]
@@ -231,7 +235,8 @@ class Anonymizer:
                 if cfg.color_match:
                     f_a = compositing.tone_match(f_a, crop, m)
                 grain = np.random.default_rng([synth.seed, int(key)]).standard_normal((2 * s, 2 * s))
-                f_a = compositing.match_grain(f_a, crop, m, grain, upscale=size[0] / s)
+                f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
+                f_a = compositing.match_grain(f_a, crop, m, grain)
                 alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
                 jobs.append((region, f_a, alpha))
                 continue

@@ -13,7 +13,7 @@ import numpy as np
 
 from faceanon import weights
 from faceanon.errors import OutputError, WeightsError
-from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, resize_labels, transplant_parts
+from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, oval, resize_labels, transplant_parts
 from faceanon.types import N_PARTS
 
 G_FILE = "G.pt"
@@ -151,15 +151,23 @@ class Synthesizer:
 
         frame, self._frame = self._frame, self._frame + 1
         self.forget(set(self._memory) - set(keys))
-        due = [i for i, k in enumerate(keys)
-               if self._memory.get(k, [None] * 3)[2] is None or (frame + k) % self.every == 0]
         s = self.input_size
+        if boxes is None:
+            boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (len(keys), 1))
+
+        def is_due(i: int, k: int) -> bool:
+            last = self._memory.get(k, [None] * 3)[2]
+            # redraw on schedule, and whenever the last drawing's mask does not cover this frame's
+            # detected oval (fail closed: no pixel of the oval may come from the crop itself)
+            return last is None or (frame + k) % self.every == 0 or not (last[1][oval(s, boxes[i])] >= 1.0).all()
+
+        due = [i for i, k in enumerate(keys) if is_due(i, k)]
         faces = np.empty((len(keys), s, s, 3), np.uint8)
         labels = np.empty((len(keys), s, s), np.uint8)
         masks = np.empty((len(keys), s, s), np.float32)
         if due:
-            sub = None if boxes is None else np.asarray(boxes)[due]
-            faces[due], labels[due], masks[due] = self._draw(crops[due], [keys[i] for i in due], sub, forget=False)
+            faces[due], labels[due], masks[due] = self._draw(crops[due], [keys[i] for i in due],
+                                                             np.asarray(boxes)[due], forget=False)
         for i, k in enumerate(keys):
             if i in due:
                 continue

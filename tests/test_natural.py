@@ -126,6 +126,27 @@ def test_match_grain_adds_the_frames_noise_and_only_inside_the_mask():
     assert np.array_equal(compositing.match_grain(noisy, noisy, mask, pattern), noisy)
 
 
+def test_match_sharpness_restores_detail_inside_the_mask_only_and_up_to_its_cap():
+    import cv2
+
+    sharp = np.ascontiguousarray(skdata.astronaut()[40:200, 150:310])
+    soft = cv2.GaussianBlur(sharp, (0, 0), sigmaX=1.5)
+    mask = np.zeros(sharp.shape[:2], np.float32)
+    mask[30:130, 30:130] = 1
+    inner = mask > 0.5
+
+    def detail(img):
+        return compositing._detail(img, inner)
+
+    out = compositing.match_sharpness(soft, sharp, mask, 0.8)
+    assert detail(soft) < detail(out) <= detail(sharp) * 1.05
+    assert np.array_equal(out[:20], soft[:20])  # outside the mask: untouched
+    assert detail(compositing.match_sharpness(soft, sharp, mask, 0.2)) < detail(out)  # the cap holds
+    assert np.array_equal(compositing.match_sharpness(soft, sharp, mask, 0.0), soft)
+    assert np.array_equal(compositing.match_sharpness(sharp, soft, mask, 0.8), sharp)  # never blurs
+    assert compositing.sharpen_cap(1.0) == 0.0 and 0 < compositing.sharpen_cap(2.0) <= 0.8
+
+
 def test_grow_alpha_never_below_the_mask():
     m = np.zeros((40, 40), np.float32)
     m[10:30, 10:30] = 1
@@ -351,3 +372,24 @@ def test_every_nth_frame_redraws_due_faces_and_reuses_the_last_drawing_between()
     synth(np.zeros((1, S, S, 3), np.uint8), keys=[5])  # 2 and 3 ended: a track coming back is redrawn
     synth(np.zeros((1, S, S, 3), np.uint8), keys=[2])
     assert g_s.sizes[-1] == 1 and len(g_s.sizes) == 6
+    # off schedule, a face whose oval the last drawing's mask does not cover is redrawn (fail closed)
+    synth.every = 1000
+    crops = np.zeros((1, S, S, 3), np.uint8)
+    synth(crops, keys=[9], boxes=np.array([[8, 8, 24, 24]], np.float32))
+    synth(crops, keys=[9], boxes=np.array([[8, 8, 24, 24]], np.float32))
+    n = len(g_s.sizes)
+    _, _, masks = synth(crops, keys=[9], boxes=np.array([[0, 0, 31, 31]], np.float32))
+    assert len(g_s.sizes) == n + 1 and masks[0][partmaps.oval(S, (0, 0, 31, 31))].min() == 1.0
+
+
+def test_independent_images_share_nothing(cdir):
+    """tracking=False: no running mean, reused drawing, donor or z carries over between images."""
+    rng = np.random.default_rng(3)
+    a, b = skdata.astronaut(), np.ascontiguousarray(np.flip(skdata.astronaut(), 1))
+    b = np.clip(b.astype(int) + rng.integers(-20, 20, b.shape), 0, 255).astype(np.uint8)
+    kw = dict(tracking=False, device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    anon = load_anonymizer("synth", **kw)
+    anon.process(a)
+    after_a = anon.process(b).frame
+    fresh = load_anonymizer("synth", **kw).process(b).frame
+    assert np.array_equal(after_a, fresh)
