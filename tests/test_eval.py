@@ -160,6 +160,18 @@ def test_vo_identical_videos_agree_and_follow_the_true_motion():
     assert vs_truth["translation_error_deg"]["median"] < 10.0
 
 
+def test_vo_of_a_still_camera_reports_no_pose_instead_of_failing():
+    """A still camera (tripod, the crowd benchmark clip) gives no baseline: OpenCV's essential-matrix
+    solver raised on it and took `faceanon eval` down with a traceback."""
+    rng = np.random.default_rng(0)
+    frame = skimage.data.coffee()
+    K = np.array([[400.0, 0, 300], [0, 400.0, 200], [0, 0, 1]])
+    vo = perception.VisualOdometry(K, stride=1)
+    for _ in range(3):
+        vo.add(np.clip(frame + rng.normal(0, 1, frame.shape), 0, 255).astype(np.uint8))
+    assert vo.trajectory.steps == [None, None]
+
+
 def test_rotation_and_angle_helpers():
     a = np.radians(30)
     R = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])

@@ -295,7 +295,12 @@ def relative_pose(a: OrbFeatures, b: OrbFeatures, K: np.ndarray, *, min_matches:
     pb = pb.reshape(-1, 2).astype(np.float64)
     if len(pa) < min_matches:
         return None
-    E, inl = cv2.findEssentialMat(pa, pb, K, method=cv2.RANSAC, prob=0.999, threshold=threshold)
+    if float(np.median(np.linalg.norm(pa - pb, axis=1))) < 0.1:
+        return None  # a still camera: no baseline, the pose is undetermined (and OpenCV's solver fails)
+    try:
+        E, inl = cv2.findEssentialMat(pa, pb, K, method=cv2.RANSAC, prob=0.999, threshold=threshold)
+    except cv2.error:  # degenerate point sets (all on a line, nearly no motion)
+        return None
     if E is None or E.shape[0] < 3:
         return None
     # distanceThresh: the default (50 baselines) drops every point of a far scene seen over the
