@@ -20,7 +20,6 @@ from faceanon import geometry
 IntBox = tuple[int, int, int, int]
 
 
-
 def face_region(face_box, mask_scale: float) -> IntBox:
     """The square region anonymized for one face: the face box grown by ``mask_scale``."""
     return geometry.to_int(geometry.square(geometry.expand(face_box, mask_scale)))
@@ -211,6 +210,8 @@ def match_sharpness(face: np.ndarray, original: np.ndarray, mask: np.ndarray, ma
     ``max_amount`` (the caller's cap; see :func:`sharpen_cap`). A face upscaled from the generator's
     S px is softer than the frame; only one number of the original (how sharp it is) is read,
     nothing of its shape."""
+    if max_amount <= 0.0:  # not upscaled: most video faces, drawn at S and shrunk to the frame
+        return face
     inner = cv2.erode((mask > 0.5).astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
     if inner.sum() < 16:
         return face

@@ -132,7 +132,8 @@ class Synthesizer:
         running generator and takes donors in turn. ``boxes``: (N, 4) the detected face boxes in
         crop pixels, used by a context G^s (the redrawn region always covers their oval; default: the
         crop's centre 1/1.3). A context G^s returns the crop with only the face region redrawn and
-        its mask; the paper's G^s returns a whole new crop and an all-ones mask."""
+        its mask; the paper's G^s returns a whole new crop and an all-ones mask. With keys and
+        ``every`` > 1 a context G^s redraws only the faces due this frame (see :meth:`_every_nth`)."""
 
         crops = np.asarray(crops)
         n, s = crops.shape[0], self.input_size
@@ -140,8 +141,10 @@ class Synthesizer:
             raise ValueError(f"expected (N, {s}, {s}, 3) uint8 crops, got {crops.shape} {crops.dtype}")
         if n == 0:
             return np.zeros((0, s, s, 3), np.uint8), np.zeros((0, s, s), np.uint8), np.zeros((0, s, s), np.float32)
+        if self.context and boxes is None:  # the crop's centre 1/1.3, as the pipeline cuts faces
+            boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (n, 1))
         if self.context and keys is not None and self.every > 1:
-            return self._every_nth(crops, [int(k) for k in keys], boxes)
+            return self._every_nth(crops, [int(k) for k in keys], np.asarray(boxes))
         return self._draw(crops, keys, boxes)
 
     def _every_nth(self, crops: np.ndarray, keys: list[int], boxes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -152,8 +155,6 @@ class Synthesizer:
         frame, self._frame = self._frame, self._frame + 1
         self.forget(set(self._memory) - set(keys))
         s = self.input_size
-        if boxes is None:
-            boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (len(keys), 1))
 
         def is_due(i: int, k: int) -> bool:
             last = self._memory.get(k, [None] * 3)[2]
@@ -161,21 +162,20 @@ class Synthesizer:
             # detected oval (fail closed: no pixel of the oval may come from the crop itself)
             return last is None or (frame + k) % self.every == 0 or not (last[1][oval(s, boxes[i])] >= 1.0).all()
 
-        due = [i for i, k in enumerate(keys) if is_due(i, k)]
+        flags = [is_due(i, k) for i, k in enumerate(keys)]
+        due = [i for i, f in enumerate(flags) if f]
+        reused = [i for i, f in enumerate(flags) if not f]
         faces = np.empty((len(keys), s, s, 3), np.uint8)
         labels = np.empty((len(keys), s, s), np.uint8)
         masks = np.empty((len(keys), s, s), np.float32)
         if due:
-            faces[due], labels[due], masks[due] = self._draw(crops[due], [keys[i] for i in due],
-                                                             np.asarray(boxes)[due], forget=False)
-        for i, k in enumerate(keys):
-            if i in due:
-                continue
-            _, drawn, (labels[i], masks[i]) = self._memory[k]
+            faces[due], labels[due], masks[due] = self._draw(crops[due], [keys[i] for i in due], boxes[due],
+                                                             forget=False)
+        for i in reused:
+            _, drawn, (labels[i], masks[i]) = self._memory[keys[i]]
             x = torch.from_numpy(crops[i]).permute(2, 0, 1).float() / 127.5 - 1.0
             m = torch.from_numpy(masks[i])[None]
-            fake = m * drawn.to(x.device) + (1 - m) * x
-            faces[i] = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(1, 2, 0).cpu().numpy()
+            faces[i] = _to_uint8((m * drawn.cpu() + (1 - m) * x)[None])[0]
         return faces, labels, masks
 
     def _draw(self, crops: np.ndarray, keys=None, boxes=None, forget: bool = True):
@@ -208,8 +208,6 @@ class Synthesizer:
             onehot = torch.nn.functional.one_hot(torch.from_numpy(labels).long().to(self.device), N_PARTS)
             onehot = onehot.permute(0, 3, 1, 2).float()
             if self.context:
-                if boxes is None:
-                    boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (n, 1))
                 masks = np.stack([face_mask(o, b, hull=h)
                                   for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
                 m = torch.from_numpy(masks).to(self.device)[:, None]
@@ -223,12 +221,13 @@ class Synthesizer:
                 masks = np.ones((n, s, s), np.float32)
                 fake = (self.G_s(onehot, z=self._noise(n, keys).to(self.device)) if self.z_dim
                         else self.G_s(onehot)).float()
-            faces = ((fake.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
+            faces = _to_uint8(fake)
         return faces, labels, masks
 
     def _remember(self, key: int, slot: int, value):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
-        drawn face), weight ``1 - smoothing`` on the new frame."""
+        drawn face), weight ``1 - smoothing`` on the new frame. Slot 2 holds the last drawing's
+        (part map, mask), set by :meth:`_draw` for :meth:`_every_nth`."""
         mem = self._memory.setdefault(key, [None, None, None])
         old = mem[slot]
         if old is not None and old.shape == value.shape:
@@ -264,6 +263,11 @@ class Synthesizer:
         g = torch.Generator(device="cpu")
         return torch.stack([torch.randn(self.z_dim, generator=g.manual_seed(self.seed * 1_000_003 + k))
                             for k in keys])
+
+
+def _to_uint8(images) -> np.ndarray:
+    """(N, 3, S, S) torch images in [-1, 1] -> (N, S, S, 3) uint8 RGB."""
+    return ((images.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
 
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,

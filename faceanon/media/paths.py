@@ -26,6 +26,7 @@ BAG_SUFFIXES = (".bag", ".db3", ".mcap")
 """ROS bag files (ROS 1 ``.bag``; ROS 2 ``.db3`` / ``.mcap``). A ROS 2 bag is usually a folder
 holding ``metadata.yaml`` and its storage files."""
 
+
 def is_bag(spec: str | os.PathLike) -> bool:
     """Whether ``spec`` names a ROS bag: a ``.bag``/``.db3``/``.mcap`` file or a ROS 2 bag folder
     (one holding ``metadata.yaml``). Looks at the file system only for folders."""
