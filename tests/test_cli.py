@@ -213,6 +213,8 @@ def test_weights_sha256_mismatch(clip, tmp_path):
 def test_bad_option_values(clip, tmp_path):
     one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--threshold", "1.5"))
     one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mask-scale", "0.5"))
+    assert "--synth-every" in one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--synth-every", "0"))
+    assert not (tmp_path / "x.mp4").exists()
 
 
 def test_ctrl_c_leaves_no_output(tmp_path):

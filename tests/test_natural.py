@@ -236,6 +236,17 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     # a new run into the same folder is refused: the checkpoint is never overwritten by accident
     with pytest.raises(natural.OutputError, match="--resume"):
         natural.train(cfg, tmp_path / "run", vgg=vgg)
+    from click.testing import CliRunner
+
+    from faceanon.cli import main
+
+    before = (tmp_path / "run" / "checkpoints" / "last.pt").read_bytes()
+    r = CliRunner().invoke(main, ["train", "--recipe", "natural", "--data", str(ds), "--out", str(tmp_path / "run"),
+                                  "--steps", "5"])
+    assert r.exit_code == 3 and [ln for ln in r.output.splitlines() if ln.strip()] == [
+        f"faceanon: error: {tmp_path / 'run'} already holds a training run; pass --resume to continue it or "
+        "choose another --out"]
+    assert (tmp_path / "run" / "checkpoints" / "last.pt").read_bytes() == before
     # resume to 3 steps == a straight 3-step run
     natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 3}), tmp_path / "run", resume=True, vgg=vgg)
     straight = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 3}), tmp_path / "run2", vgg=vgg)

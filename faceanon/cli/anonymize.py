@@ -246,7 +246,7 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
               help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
-@click.option("--synth-every", "synth_every", type=click.IntRange(min=1), default=SYNTH_EVERY, show_default=True,
+@click.option("--synth-every", "synth_every", type=int, default=SYNTH_EVERY, show_default=True,
               metavar="N", help="synth mode, video: G/G^s redraw each tracked face every N frames; in between "
                                "its last drawing is pasted into the current crop (1: every frame, slowest).")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
@@ -292,6 +292,8 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
     opts = {"size": None if size is None else parse_size(size), "fps": fps, "input_format": input_format,
             "no_audio": no_audio, "crf": crf, "codec": codec, "output_format": output_format, "strict": strict,
             "keep_metadata": keep_metadata, "topics": parse_topics(topics), "overwrite": overwrite}
+    if synth_every < 1:
+        raise ConfigError(f"--synth-every must be at least 1, got {synth_every}")
     jobs = plan_jobs(inputs, output, overwrite)
     many = is_many(inputs)
     if n_jobs is not None and ray_address is not None:

@@ -164,15 +164,23 @@ def _train_natural(data, out, sets, resume, init, flags) -> None:
     given = {**_parse_set(sets), **{names[k]: v for k, v in flags.items() if v is not None and k in names}}
     cfg = natural.NaturalConfig.from_dict({"datasets": list(data), **given})
     command = shlex.join(["faceanon", *sys.argv[1:]])
-    with tqdm(total=cfg.steps, desc="train (natural)", unit="step", file=sys.stderr) as bar:
-        def on_step(step: int, logs: dict[str, float]) -> None:
-            bar.n = step
-            if step % cfg.log_every == 0:
-                bar.set_postfix({k: f"{v:.3f}" for k, v in logs.items() if k in ("G_s/l1", "G_s/vgg", "G/ce")})
-            bar.refresh()
+    bars: list = []  # opened at the first step, so a refused run prints its one error line only
 
+    def on_step(step: int, logs: dict[str, float]) -> None:
+        if not bars:
+            bars.append(tqdm(total=cfg.steps, initial=step - 1, desc="train (natural)", unit="step", file=sys.stderr))
+        bar = bars[0]
+        bar.n = step
+        if step % cfg.log_every == 0:
+            bar.set_postfix({k: f"{v:.3f}" for k, v in logs.items() if k in ("G_s/l1", "G_s/vgg", "G/ce")})
+        bar.refresh()
+
+    try:
         tr = natural.train(cfg, out, resume=resume, init=Path(init) if init else None, command=command,
                            on_step=on_step, overrides=given)
+    finally:
+        for bar in bars:
+            bar.close()
     click.echo(f"faceanon: {tr.step} steps done; checkpoint {Path(out) / 'checkpoints' / 'last.pt'}; "
                f"export with: faceanon export {out}", err=True)
 
