@@ -99,7 +99,7 @@ SYNTH_EVERY = 2
 """A tracked face is redrawn by G/G^s every this many frames (``--synth-every``); in between its
 last drawing is pasted into the current crop (:attr:`faceanon.synthesis.Synthesizer.every`). The
 drawing is a running mean with weight 0.8 on the past anyway, so a redraw moves it by a fifth of
-the change: on the crowded clip of benchmarks/bench_crowd.py the default mode ran 2.6 -> 4.3 fps."""
+the change: on the crowded clip the default mode ran 2.98 -> 4.17 fps (benchmarks/bench_stream.py)."""
 
 
 @dataclass(frozen=True)

@@ -342,7 +342,7 @@ def load_anonymizer(
     if synthesizer is not None and workers > 1:
         import torch
 
-        # Beside two detecting threads, torch on both cores made the crowd clip 4.3 -> 2.7 fps.
+        # Beside two detecting threads, torch on both cores: crowd clip 4.17 -> 2.73 fps (bench_stream.py).
         torch.set_num_threads(threads)
     detector = load_detector(detection, backend=backend, device=device, weights_dir=weights_dir, threads=threads)
     return Anonymizer(
@@ -359,9 +359,9 @@ def detect_split(threads: int | None, workers: int | None = None) -> tuple[int, 
     """(frames detected at once, CPU threads each) for ``threads`` in all (None = all cores).
 
     Two frames at a time with half the threads each beat one frame with all of them: on the
-    crowded 720p clip of benchmarks/bench_crowd.py, 2 cores, blur ran 60 frames in 7.1 s against
-    9.5 s (one CenterFace pass scales to a second thread by only ~1.5x, and ffmpeg and the main
-    thread take the slack). Each frame in flight holds its own activations (~100 MB at 720p)."""
+    crowded 720p clip, 2 cores, blur ran at 9.82 fps against 6.22 (benchmarks/bench_stream.py; one
+    CenterFace pass scales to a second thread by only ~1.5x, and ffmpeg and the main thread take
+    the slack). Each frame in flight holds its own activations (~100 MB at 720p)."""
     total = threads or available_cores()
     if workers is None:
         workers = 2 if total >= 2 else 1
