@@ -3,8 +3,9 @@ synthesis schedule; fps of the run (model loading excluded) and ms per frame of 
 
     python benchmarks/bench_stream.py CLIP [--runs blur:1x2,blur:2x1,synth:2x1:t1:e2,...]
 
-A run is ``MODE:WxT[:tN][:eK]``: W frames detected at once with T onnxruntime threads each, N torch
-threads (default T), synthesis every K-th frame per tracked face (default the pipeline's). Each run
+A run is ``MODE:WxT[:tN][:eK][:pP]``: W frames detected at once with T detector threads each, N
+torch threads (default T), synthesis every K-th frame per tracked face (default the pipeline's),
+detector precision P (``DetectionConfig.precision``: auto, bf16, fp32, int8; default auto). Each run
 is its own process (torch's thread count is per process), back to back on the same clip. The
 crowded clip of ``bench_crowd.py --keep DIR`` (DIR/crowd.mp4) is the one the README quotes.
 Stage times are summed per frame over all threads, so detect + refine may exceed 1000 / fps.
@@ -18,18 +19,21 @@ import subprocess
 import sys
 import time
 
-DEFAULT_RUNS = "blur:1x2,blur:2x2,blur:2x1,synth:2x1:t2:e2,synth:2x1:t1:e1,synth:2x1:t1:e2,synth:2x1:t1:e3"
+DEFAULT_RUNS = ("blur:2x1:pfp32,blur:1x2,blur:2x2,blur:2x1,"
+                "synth:2x1:t1:e2:pfp32,synth:2x1:t1:e1,synth:2x1:t1:e2,synth:2x1:t1:e3")
 
 
 def parse(run: str) -> dict:
     mode, split, *rest = run.split(":")
     workers, threads = (int(v) for v in split.split("x"))
-    out = {"mode": mode, "workers": workers, "threads": threads, "torch": threads, "every": None}
+    out = {"mode": mode, "workers": workers, "threads": threads, "torch": threads, "every": None, "precision": "auto"}
     for r in rest:
         if r.startswith("t"):
             out["torch"] = int(r[1:])
         elif r.startswith("e"):
             out["every"] = int(r[1:])
+        elif r.startswith("p"):
+            out["precision"] = r[1:]
     return out
 
 
@@ -42,7 +46,7 @@ def worker(clip: str, cfg: dict) -> dict:
 
     extra = {} if cfg["every"] is None else {"synth_every": cfg["every"]}
     anon = pipeline.load_anonymizer(cfg["mode"], threads=cfg["workers"] * cfg["threads"],
-                                    detect_workers=cfg["workers"], **extra)
+                                    detect_workers=cfg["workers"], precision=cfg["precision"], **extra)
     torch.set_num_threads(cfg["torch"])  # load_anonymizer sets one worker's share; the run says which
     stages: dict[str, float] = {}
     counted = [0]

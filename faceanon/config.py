@@ -11,7 +11,7 @@ from faceanon.errors import ConfigError
 MODES = ("synth", "blur", "mosaic", "solid")
 MIN_SYNTH_PX = 16  # the smallest min_synth_px accepted: below it G^s has nothing to work with
 TILE_MODES = ("auto", "on", "off")
-PRECISIONS = ("int8", "fp32")
+PRECISIONS = ("auto", "bf16", "fp32", "int8")
 
 
 @dataclass(frozen=True)
@@ -20,10 +20,14 @@ class DetectionConfig:
 
     threshold: minimum detector score, strictly between 0 and 1 (0 would take every heatmap cell
         for a face, 1 would find none).
-    precision: "fp32" runs weights/centerface.onnx; "int8" runs the whole-frame pass on
+    precision: "auto" is "bf16" where that runs (OpenVINO installed, CPU with bf16 kernels, no CUDA
+        detector), else "fp32". "bf16" runs weights/centerface.onnx through OpenVINO in bf16
+        (AMX / AVX512-BF16): 2.6x faster than fp32 and no face fewer at any height
+        (benchmarks/bench_small_faces.py, README "Speed"). "fp32" runs the same file in float32
+        (onnxruntime or cv2.dnn); "int8" runs the whole-frame pass on
         weights/centerface_int8.onnx (static QDQ, per channel: faster on CPUs with VNNI/AMX) and the
         small crops on fp32. Not the default: it finds fewer 16-20 px faces
-        (benchmarks/bench_small_faces.py, README "Speed"). opencv and CUDA always run fp32.
+        (benchmarks/bench_small_faces.py). opencv and CUDA always run fp32.
     detect_size: run the detector on the frame downscaled so its longer side is this many pixels
         (None = native resolution); boxes are mapped back to full resolution.
     tile: how hard to look for small (distant) faces. "auto": one whole-frame pass plus a recheck
@@ -37,7 +41,7 @@ class DetectionConfig:
     """
 
     threshold: float = 0.5
-    precision: str = "fp32"
+    precision: str = "auto"
     detect_size: int | None = None
     tile: str = "auto"  # auto | on | off
     tile_size: int = 640

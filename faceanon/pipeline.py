@@ -322,10 +322,12 @@ def load_anonymizer(
         # torch is imported only when it runs something (or to check an explicit --device cuda): the
         # classic modes on "auto" / "cpu" start ~1.8 s sooner; the detector picks its own provider.
         device = resolve_device(device)
+    workers, threads = detect_split(threads, detect_workers)
     synthesizer = None
     input_size = CompositeConfig.input_size
     if mode == "synth":
-        synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts)
+        synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts,
+                                                 threads=threads if workers > 1 else None)
         input_size = synthesizer.input_size
     if mode != "synth":
         # Repeated tight detection (Algorithm 2 step 2) exists to give G a crop full of one face;
@@ -338,7 +340,6 @@ def load_anonymizer(
         # for them (a refined box is ~5-10 % tighter, so one of 0.75 x the floor stays below it).
         refine = dataclasses.replace(refine, min_px=REFINE_FLOOR * min_synth_px)
         synthesizer.every = int(synth_every)
-    workers, threads = detect_split(threads, detect_workers)
     if synthesizer is not None and workers > 1:
         import torch
 

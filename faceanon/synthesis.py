@@ -7,12 +7,13 @@ crop's identity never reaches G^s except through the part map, which carries sha
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import numpy as np
 
 from faceanon import weights
-from faceanon.errors import OutputError, WeightsError
+from faceanon.errors import DeviceError, OutputError, WeightsError
 from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, oval, resize_labels, transplant_parts
 from faceanon.types import N_PARTS
 
@@ -20,6 +21,7 @@ G_FILE = "G.pt"
 G_S_FILE = "G_s.pt"
 DONORS_FILE = "donor_parts.npz"
 PARTS_MODES = ("donor", "own")
+ENGINES = ("torch", "openvino")
 
 
 
@@ -81,7 +83,8 @@ class Synthesizer:
     """
 
     def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0,
-                 donors: np.ndarray | None = None, bf16: bool = True):
+                 donors: np.ndarray | None = None, bf16: bool = True, engine: str = "torch",
+                 threads: int | None = None):
         import torch
 
         self.G = G.to(device).eval().to(memory_format=torch.channels_last)
@@ -91,6 +94,16 @@ class Synthesizer:
         self.input_size = int(input_size)
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
+        if engine not in ENGINES:
+            raise DeviceError(f"unknown synthesis engine {engine!r} (choose from {', '.join(ENGINES)})")
+        if engine == "openvino" and device != "cpu":
+            raise DeviceError("the openvino synthesis engine runs on the CPU only")
+        # What runs G and G^s: the modules themselves (torch, bf16 autocast on the CPU), or their
+        # OpenVINO compiles (bf16 when ``bf16`` and the CPU has the kernels; ~2.8x torch's speed).
+        self.engine = engine
+        self._run_G, self._run_G_s = self.G, self.G_s
+        if engine == "openvino":
+            self._run_G, self._run_G_s = self._compile(bf16, threads)
         self.donors = donors
         self._count = 0
         # per track (key): running mean of G's class probabilities and of the drawn face, so a
@@ -106,6 +119,31 @@ class Synthesizer:
         self._frame = 0
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
+
+    def _compile(self, bf16: bool, threads: int | None):
+        """OpenVINO compiles of G and G^s, each called like the module (torch tensors in and out)."""
+        import torch
+
+        from faceanon.inference import OpenVinoModel, bf16_supported
+        from faceanon.models.spade import remove_spectral_norm
+
+        s, n = self.input_size, N_PARTS
+        precision = "bf16" if bf16 and bf16_supported() else "fp32"
+        x, seg, mask = torch.zeros(1, 3, s, s), torch.zeros(1, n, s, s), torch.ones(1, 1, s, s)
+        if self.context:
+            g_s_inputs = (seg, x, mask)
+        else:
+            g_s_inputs = (seg, torch.zeros(1, self.z_dim)) if self.z_dim else (seg,)
+        # traced without spectral-norm parametrizations (folded into plain weights: the same
+        # eval-mode network; OpenVINO has no rule for the power iteration's vdot)
+        compiled = [OpenVinoModel.from_torch(remove_spectral_norm(copy.deepcopy(module).cpu()), inputs,
+                                             precision=precision, threads=threads)
+                    for module, inputs in ((self.G, (x,)), (self.G_s, g_s_inputs))]
+
+        def call(model):
+            return lambda *tensors: torch.from_numpy(model(*(t.float().cpu().numpy() for t in tensors))[0])
+
+        return call(compiled[0]), call(compiled[1])
 
     @property
     def donors(self) -> np.ndarray | None:
@@ -185,7 +223,7 @@ class Synthesizer:
         n, s = crops.shape[0], self.input_size
         with torch.inference_mode(), self._autocast():
             x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
-            probs = self.G(x.contiguous(memory_format=torch.channels_last)).float().softmax(1)
+            probs = self._run_G(x.contiguous(memory_format=torch.channels_last)).float().softmax(1)
             if keys is not None and forget:  # tracks not in this frame have ended: their means go
                 self.forget(set(self._memory) - {int(k) for k in keys})
             if self.context and keys is not None:
@@ -211,7 +249,7 @@ class Synthesizer:
                 masks = np.stack([face_mask(o, b, hull=h)
                                   for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
                 m = torch.from_numpy(masks).to(self.device)[:, None]
-                fake = self.G_s(onehot, x * (1 - m), m).float()
+                fake = self._run_G_s(onehot, x * (1 - m), m).float()
                 if keys is not None:
                     fake = torch.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
                     for k, lab, mk in zip(keys, labels, masks, strict=True):
@@ -219,8 +257,8 @@ class Synthesizer:
                 fake = m * fake + (1 - m) * x
             else:
                 masks = np.ones((n, s, s), np.float32)
-                fake = (self.G_s(onehot, z=self._noise(n, keys).to(self.device)) if self.z_dim
-                        else self.G_s(onehot)).float()
+                fake = (self._run_G_s(onehot, self._noise(n, keys).to(self.device)) if self.z_dim
+                        else self._run_G_s(onehot)).float()
             faces = _to_uint8(fake)
         return faces, labels, masks
 
@@ -271,11 +309,14 @@ def _to_uint8(images) -> np.ndarray:
 
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
-                     parts: str = "auto") -> Synthesizer:
+                     parts: str = "auto", engine: str = "auto", threads: int | None = None) -> Synthesizer:
     """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified).
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
-    paper) or "auto" (donor when the donor file is installed)."""
+    paper) or "auto" (donor when the donor file is installed). ``engine`` (see
+    :class:`Synthesizer`): "auto" is "openvino" on the CPU when OpenVINO has bf16 kernels here
+    (:func:`faceanon.inference.bf16_supported`), else "torch". ``threads``: OpenVINO's threads
+    (None: all cores; torch's own count is the caller's)."""
     from faceanon.weights import load_generator
 
     if not generators_installed(directory):
@@ -300,4 +341,9 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         raise WeightsError(f"--parts donor needs {DONORS_FILE} in the weights folder "
                            "(make it with `faceanon data donors`), or use --parts own")
     donors = load_donors(directory) if parts == "donor" else None
-    return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors)
+    if engine == "auto":
+        from faceanon.inference import bf16_supported
+
+        engine = "openvino" if device == "cpu" and bf16_supported() else "torch"
+    return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors, engine=engine,
+                       threads=threads)

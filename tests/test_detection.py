@@ -14,7 +14,7 @@ import cv2
 import numpy as np
 import pytest
 
-from faceanon import geometry, weights
+from faceanon import geometry, inference, weights
 from faceanon.config import DetectionConfig, RefineConfig
 from faceanon.detection import (
     CenterFaceDetector,
@@ -27,7 +27,9 @@ from faceanon.detection import (
     refine,
     refine_all,
 )
+from faceanon.detection.load import resolve_precision
 from faceanon.errors import ConfigError, WeightsError
+from faceanon.inference import bf16_supported
 from faceanon.types import Detections
 
 skimage_data = pytest.importorskip("skimage.data")
@@ -492,10 +494,55 @@ def test_factory_builds_what_the_config_says():
     auto = load_detector(DetectionConfig(threshold=0.6))
     assert isinstance(auto, TiledDetector) and auto.threshold == 0.6
     assert auto.inner.threshold <= 0.6
-    assert ("onnxruntime" in auto.inner.name) == onnxruntime_available()
+    expected = "openvino:bf16" if bf16_supported() else "onnxruntime" if onnxruntime_available() else "opencv"
+    assert expected in auto.inner.name
+    fp32 = load_detector(DetectionConfig(precision="fp32"))
+    assert ("onnxruntime" in fp32.inner.name) == onnxruntime_available()
+
+
+def test_precision_auto_is_bf16_only_where_openvino_runs_it():
+    assert resolve_precision("auto", "opencv") == resolve_precision("auto", "onnxruntime") == "fp32"
+    assert resolve_precision("auto", "auto", cuda=True) == "fp32"  # the CUDA detector runs fp32
+    assert resolve_precision("auto", "auto") == ("bf16" if bf16_supported() else "fp32")
+    for explicit in ("fp32", "int8", "bf16"):
+        assert resolve_precision(explicit, "opencv") == explicit
+    with pytest.raises(ConfigError, match="openvino backend"):
+        load_detector(DetectionConfig(precision="bf16"), backend="opencv")
+    if inference.available():
+        with pytest.raises(ConfigError, match="int8"):
+            load_detector(DetectionConfig(precision="int8"), backend="openvino")
 
 
 # --- the shipped ONNX files ----------------------------------------------------------------------
+
+
+@pytest.mark.weights
+@pytest.mark.skipif(not bf16_supported(), reason="OpenVINO with bf16 kernels is not available here")
+def test_bf16_detector_finds_what_fp32_finds_from_concurrent_threads():
+    """OpenVINO bf16 against onnxruntime fp32 on real photos, whole frame and small-face recheck;
+    two threads at once (each runs its own compiled copy) give the answers of one at a time."""
+    import concurrent.futures
+
+    photos = [skimage_data.astronaut(), np.ascontiguousarray(cv2.imread(str(DATA / "obama.jpg"))[:, :, ::-1])]
+    # one small face too: the astronaut shrunk into a 1280x720 frame (recheck path)
+    small = np.full((720, 1280, 3), 90, np.uint8)
+    small[300:300 + 128, 600:600 + 128] = cv2.resize(photos[0], (128, 128), interpolation=cv2.INTER_AREA)
+    photos.append(small)
+    bf16 = load_detector(DetectionConfig(precision="bf16"))
+    fp32 = load_detector(DetectionConfig(precision="fp32"),
+                         backend="onnxruntime" if onnxruntime_available() else "opencv")
+    assert "openvino:bf16" in bf16.inner.name
+    for photo in photos:
+        a, b = bf16.detect(photo), fp32.detect(photo)
+        assert len(a) == len(b) >= 1
+        for box in b.boxes:
+            assert best_iou(box, a) > 0.9
+        assert np.abs(np.sort(a.scores) - np.sort(b.scores)).max() < 0.05
+    alone = [bf16.detect(p) for p in photos * 2]
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        together = list(pool.map(bf16.detect, photos * 2))
+    for x, y in zip(alone, together, strict=True):
+        np.testing.assert_allclose(x.boxes, y.boxes, atol=1e-3)
 
 
 @pytest.mark.weights

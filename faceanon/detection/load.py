@@ -5,15 +5,16 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-from faceanon import weights
+from faceanon import inference, weights
 from faceanon.config import DetectionConfig
 from faceanon.detection.base import Detector
-from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OrtNet
+from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OpenVinoNet, OrtNet
 from faceanon.detection.tiled import TiledDetector
 from faceanon.errors import ConfigError, DeviceError
+from faceanon.inference import bf16_supported
 
 WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx"}
-BACKENDS = ("auto", "opencv", "onnxruntime")
+BACKENDS = ("auto", "opencv", "onnxruntime", "openvino")
 CANDIDATE_THRESHOLD = 0.02
 """Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
 1080p 17 of 18 20-px faces score >= 0.02 (15 of 18 >= 0.05), with ~30 background candidates per frame
@@ -37,6 +38,16 @@ def _cuda_provider() -> bool:
     return "CUDAExecutionProvider" in ort.get_available_providers()
 
 
+def resolve_precision(precision: str, backend: str = "auto", cuda: bool = False) -> str:
+    """``DetectionConfig.precision`` "auto" -> "bf16" where OpenVINO can run it (backend "auto" or
+    "openvino", no CUDA detector, a CPU with bf16 kernels), else "fp32"; other values unchanged."""
+    if precision != "auto":
+        return precision
+    if backend in ("auto", "openvino") and not cuda and bf16_supported():
+        return "bf16"
+    return "fp32"
+
+
 def load_detector(config: DetectionConfig, backend: str = "auto", device: str = "cpu",
                   threads: int | None = None, weights_dir: Path | None = None) -> Detector:
     """Build the configured face detector (CenterFace from ``weights/``, sha256-checked:
@@ -44,7 +55,9 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
     file for the whole-frame pass and the fp32 one for the small crops).
 
     ``backend``: "opencv" (cv2.dnn, CPU, no extra dependency), "onnxruntime" (needs the ``fast``
-    extra) or "auto" (onnxruntime when installed and measured faster, else opencv).
+    extra), "openvino" (``fast`` extra; CPU only, bf16 or fp32) or "auto": OpenVINO when the
+    precision resolves to bf16 (:func:`resolve_precision`), else onnxruntime when installed, else
+    opencv.
     ``device``: "cpu", "cuda" or "auto". With "cuda"/"auto" the onnxruntime CUDA provider is used
     when the installed onnxruntime has it; "auto" otherwise runs on the CPU, "cuda" with an explicit
     ``backend="onnxruntime"`` raises :class:`DeviceError`, and "cuda" with backend "auto" falls back
@@ -66,15 +79,30 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
     want_cuda = device in ("cuda", "auto") and _cuda_provider()
     if backend == "onnxruntime" and device == "cuda" and not want_cuda:
         raise DeviceError("--device cuda: the installed onnxruntime has no CUDA provider (install onnxruntime-gpu)")
+    if backend == "openvino" and not inference.available():
+        raise ConfigError("detector backend openvino is not installed (pip install 'faceanon[fast]')")
+    precision = resolve_precision(config.precision, backend, want_cuda)
+    if precision == "bf16" and backend not in ("auto", "openvino"):
+        raise ConfigError(f"detector precision bf16 runs on the openvino backend, not {backend}")
+    if precision == "bf16" and not inference.available():
+        raise ConfigError("detector precision bf16 needs OpenVINO (pip install 'faceanon[fast]')")
+    if precision == "int8" and backend == "openvino":
+        raise ConfigError("the int8 detector file runs on the onnxruntime backend, not openvino")
     if backend == "auto":
-        backend = "onnxruntime" if onnxruntime_available() else "opencv"
+        if precision == "bf16":
+            backend = "openvino"
+        else:
+            backend = "onnxruntime" if onnxruntime_available() else "opencv"
     fine = None
-    if backend == "onnxruntime":
+    if backend == "openvino":
+        net = OpenVinoNet(weights.resolve(WEIGHTS["fp32"], weights_dir),
+                          precision="bf16" if precision == "bf16" else "fp32", threads=threads)
+    elif backend == "onnxruntime":
         ort_device = "cuda" if want_cuda else "cpu"
         net = OrtNet(weights.resolve(WEIGHTS["fp32"], weights_dir), device=ort_device, threads=threads)
         # int8 QDQ is a CPU (VNNI/AMX) speed-up for the whole-frame pass; the CUDA provider runs
         # the float file, and so do the small crops (see TiledDetector's ``fine``).
-        if config.precision == "int8" and not want_cuda:
+        if precision == "int8" and not want_cuda:
             fine = net
             net = OrtNet(weights.resolve(WEIGHTS["int8"], weights_dir), device=ort_device, threads=threads)
     else:

@@ -1,0 +1,155 @@
+"""OpenVINO on the CPU: one compiled network, callable from any thread, numpy in and out.
+
+Why: on this project's CPUs (AMX / AVX512-BF16) OpenVINO's bf16 kernels run our networks 2.6-2.9x
+faster than the alternatives on one thread (benchmarks/bench_detector.py, bench_natural.py
+--speed): CenterFace at 1280x736 64 against onnxruntime's 170 ms; G 2.2 against 6.3 ms and G^s
+8.4 against 23.6 ms per 128 px face against torch's own bf16 autocast.
+
+A network comes from an ONNX file (:meth:`OpenVinoModel.from_onnx`) or a torch module
+(:meth:`OpenVinoModel.from_torch`: traced once; the result is cached on disk under
+``$FACEANON_CACHE/openvino``, keyed by a hash of the module's weights and the input shapes, so a
+second start-up reads it back in ~0.1 s instead of tracing for ~2 s). A compiled model runs one
+request at a time, so each calling thread compiles its own (two detecting threads sharing one
+would take turns); threads are not pinned to cores, as torch and ffmpeg run beside.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import threading
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from faceanon.errors import DeviceError, WeightsError
+
+PRECISIONS = ("bf16", "fp32")
+CACHE_KEEP = 8
+"""Traced networks kept in the cache (the most recently used; each shipped G^s is ~12 MB)."""
+
+
+def available() -> bool:
+    """Whether OpenVINO is installed (the ``fast`` extra)."""
+    return importlib.util.find_spec("openvino") is not None
+
+
+def bf16_supported() -> bool:
+    """Whether OpenVINO is installed and its CPU plugin has bf16 kernels on this CPU."""
+    if not available():
+        return False
+    import openvino as ov
+
+    return "BF16" in ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES")
+
+
+class OpenVinoModel:
+    """A network compiled for the CPU in ``precision`` ("bf16" or "fp32") with ``threads`` threads
+    per calling thread (None: OpenVINO's choice). ``model(*arrays) -> list of float32 arrays``, in
+    the network's output order; ``model.run(dict)`` takes inputs by name.
+    """
+
+    def __init__(self, model, *, precision: str = "bf16", threads: int | None = None, name: str = "") -> None:
+        import openvino as ov
+
+        if precision not in PRECISIONS:
+            raise DeviceError(f"OpenVINO runs networks in bf16 or fp32, not {precision!r}")
+        if precision == "bf16" and not bf16_supported():
+            raise DeviceError("this CPU has no bf16 kernels for OpenVINO; use fp32")
+        self._core = ov.Core()
+        self._model = model
+        self._config = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bf16" else "f32",
+                        "PERFORMANCE_HINT": "LATENCY", "ENABLE_CPU_PINNING": False}
+        if threads is not None:
+            self._config["INFERENCE_NUM_THREADS"] = int(threads)
+        self._local = threading.local()
+        self.precision = precision
+        self.name = name or f"openvino:{precision}"
+        self._request()  # compile now: a bad network fails at load time, not on the first frame
+
+    @classmethod
+    def from_onnx(cls, path: Path, **kwargs) -> OpenVinoModel:
+        import openvino as ov
+
+        try:
+            model = ov.Core().read_model(str(path))
+        except Exception as e:  # OpenVINO raises its own RuntimeError subclasses
+            raise WeightsError(f"OpenVINO cannot read {path}: {type(e).__name__}: {e}") from None
+        return cls(model, **kwargs)
+
+    @classmethod
+    def from_torch(cls, module, example_inputs: tuple, *, cache: Path | None = None, **kwargs) -> OpenVinoModel:
+        """Trace ``module`` (eval mode, float32) on ``example_inputs`` (torch tensors; their first
+        dimension, the batch, stays free). The traced network is cached as OpenVINO IR in ``cache``
+        (default ``$FACEANON_CACHE/openvino``; None-able by passing a folder that cannot be written:
+        a cache that fails is skipped, never an error)."""
+        import openvino as ov
+        import torch
+
+        from faceanon.registry import cache_dir
+
+        shapes = [tuple(t.shape[1:]) for t in example_inputs]
+        path = Path(cache or cache_dir() / "openvino") / f"{_fingerprint(module, shapes)}.xml"
+        model = None
+        if path.is_file():
+            try:
+                model = ov.Core().read_model(str(path))
+                path.touch()  # most recently used: kept by _prune
+            except Exception:  # a damaged cache entry: trace again below and overwrite it
+                model = None
+        if model is None:
+            with torch.no_grad(), warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # the tracer's notes on our shape checks are not the user's business
+                model = ov.convert_model(module.float().eval(), example_input=tuple(example_inputs))
+            model.reshape({model.inputs[i]: ov.PartialShape([-1, *s]) for i, s in enumerate(shapes)})
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                # one temporary name per process and thread: folder workers trace at once
+                tmp = path.with_suffix(f".{os.getpid()}-{threading.get_ident()}.tmp.xml")
+                ov.save_model(model, str(tmp), compress_to_fp16=False)
+                tmp.with_suffix(".bin").replace(path.with_suffix(".bin"))
+                tmp.replace(path)
+                _prune(path.parent)
+            except OSError:
+                pass
+        return cls(model, **kwargs)
+
+    def _request(self):
+        request = getattr(self._local, "request", None)
+        if request is None:
+            compiled = self._core.compile_model(self._model, "CPU", self._config)
+            request = self._local.request = compiled.create_infer_request()
+        return request
+
+    def run(self, inputs: dict) -> dict[str, np.ndarray]:
+        """Inputs by name -> {output name: array} (copies: the request reuses its buffers)."""
+        request = self._request()
+        request.infer(inputs)
+        return {o.get_any_name(): request.get_tensor(o).data.copy() for o in request.model_outputs}
+
+    def __call__(self, *arrays: np.ndarray) -> list[np.ndarray]:
+        request = self._request()
+        request.infer([np.ascontiguousarray(a, dtype=np.float32) for a in arrays])
+        return [request.get_tensor(o).data.copy() for o in request.model_outputs]
+
+
+def _fingerprint(module, shapes) -> str:
+    """sha256 of the module's architecture (its repr), weights and input shapes, and the OpenVINO version."""
+    import openvino as ov
+
+    h = hashlib.sha256(f"{type(module).__module__}|{module!r}|{shapes}|{ov.__version__}".encode())
+    for name, tensor in module.state_dict().items():
+        h.update(name.encode())
+        h.update(tensor.detach().float().contiguous().cpu().numpy().tobytes())
+    return h.hexdigest()[:32]
+
+
+def _prune(folder: Path, keep: int = CACHE_KEEP) -> None:
+    """Delete all but the ``keep`` most recently used cache entries (.xml + .bin) in ``folder``."""
+    entries = sorted((p for p in folder.glob("*.xml") if not p.name.endswith(".tmp.xml")),
+                     key=lambda p: p.stat().st_mtime, reverse=True)
+    for old in entries[keep:]:
+        old.unlink(missing_ok=True)
+        old.with_suffix(".bin").unlink(missing_ok=True)
