@@ -79,7 +79,7 @@ def main() -> int:
     ap.add_argument("--miou", type=Path, metavar="DATASET",
                     help="only G's mIoU against FaceMesh on DATASET (e.g. data/real128_heldout) and exit")
     ap.add_argument("--speed", action="store_true",
-                    help="only time G + G^s + blending per face (1 and 2 threads, configurations interleaved) and exit")
+                    help="only time G + G^s + blending per face (engines x 1 and 2 threads, interleaved) and exit")
     ap.add_argument("--stability", type=int, default=10, metavar="K",
                     help="also measure flicker on K still-camera clips (0: skip)")
     args = ap.parse_args()
@@ -206,25 +206,33 @@ def segmentation(dataset: Path, weights_dirs) -> int:
 
 def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
     """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
-    grain, matte) for each weights folder at 1 and 2 torch threads. The configurations take turns
-    over ``rounds`` rounds of every frame (the first round is warm-up), so a slow spell of a shared
-    machine hits them all alike."""
+    grain, matte) for each weights folder, synthesis engine (torch bf16 autocast, OpenVINO when
+    installed) and 1 and 2 threads. The configurations take turns over ``rounds`` rounds of every
+    frame (the first round is warm-up), so a slow spell of a shared machine hits them all alike."""
     import torch
 
-    anons = {w: load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
-                                min_synth_px=24) for w in weights_dirs}
+    from faceanon import inference, synthesis
+
+    engines = ("torch", "openvino") if inference.available() else ("torch",)
+    anons = {}
+    for w in weights_dirs:
+        for engine in engines:
+            for threads in (1, 2):
+                anon = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
+                                       min_synth_px=24)
+                anon.synthesizer = synthesis.load_synthesizer(Path(w), parts=parts, engine=engine, threads=threads)
+                anons[w, engine, threads] = anon
     per: dict = {}
     for rnd in range(rounds):
-        for w, anon in anons.items():
-            for threads in (1, 2):
-                torch.set_num_threads(threads)
-                for f in frames:
-                    r = anon.process(f)
-                    if rnd and len(r.regions):
-                        per.setdefault((w, threads), []).append(1000 * r.timings["replace"] / len(r.regions))
-    print("| weights | threads | ms / face (median) |\n|---|---|---|")
-    for (w, threads), v in per.items():
-        print(f"| {w} | {threads} | {np.median(v):.1f} |")
+        for key, anon in anons.items():
+            torch.set_num_threads(key[2])
+            for f in frames:
+                r = anon.process(f)
+                if rnd and len(r.regions):
+                    per.setdefault(key, []).append(1000 * r.timings["replace"] / len(r.regions))
+    print("| weights | engine | threads | ms / face (median) |\n|---|---|---|---|")
+    for (w, engine, threads), v in per.items():
+        print(f"| {w} | {engine} | {threads} | {np.median(v):.1f} |")
     return 0
 
 

@@ -26,6 +26,12 @@ import numpy as np
 
 from faceanon.errors import DeviceError, WeightsError
 
+# OpenVINO's model conversion reports usage to Google Analytics from a forked process unless told
+# not to. A privacy tool sends nothing about its runs, and a fork of this multithreaded process
+# (detector, torch and ffmpeg threads) deadlocked in the child (seen: 100+ children stuck in
+# OpenVINO destructors, and a later subprocess spawn hung). Set before openvino is imported.
+os.environ["OPENVINO_TELEMETRY_OPTOUT"] = "1"
+
 PRECISIONS = ("bf16", "fp32")
 CACHE_KEEP = 8
 """Traced networks kept in the cache (the most recently used; each shipped G^s is ~12 MB)."""

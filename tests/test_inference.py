@@ -114,3 +114,21 @@ def test_cache_keeps_the_most_recently_used_entries(tmp_path):
         inference.OpenVinoModel.from_torch(net, (torch.zeros(1, 3, 8, 8),), cache=tmp_path, precision="fp32")
     assert len(list(tmp_path.glob("*.xml"))) == len(list(tmp_path.glob("*.bin"))) == inference.CACHE_KEEP
     assert not list(tmp_path.glob("*.tmp.*"))
+
+
+def test_tracing_sends_no_telemetry_and_forks_nothing(tmp_path, monkeypatch):
+    """OpenVINO's converter reports usage from forked processes unless opted out; a fork of this
+    multithreaded process deadlocked. faceanon.inference opts out before openvino is imported."""
+    import multiprocessing
+    import os
+    import time
+
+    started = []
+    monkeypatch.setattr(multiprocessing.Process, "start", lambda self: started.append(self))
+    net = tiny_net()
+    with torch.no_grad():
+        net[0].bias.fill_(0.123)  # not in any cache: traced here
+    inference.OpenVinoModel.from_torch(net, (torch.zeros(1, 3, 8, 8),), cache=tmp_path, precision="fp32")
+    time.sleep(0.5)  # the reports are sent from a thread pool
+    assert os.environ["OPENVINO_TELEMETRY_OPTOUT"] == "1"
+    assert started == []
