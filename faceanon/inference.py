@@ -15,6 +15,7 @@ would take turns); threads are not pinned to cores, as torch and ffmpeg run besi
 
 from __future__ import annotations
 
+import collections
 import hashlib
 import importlib.util
 import os
@@ -33,6 +34,10 @@ from faceanon.errors import DeviceError, WeightsError
 os.environ["OPENVINO_TELEMETRY_OPTOUT"] = "1"
 
 PRECISIONS = ("bf16", "fp32")
+STATIC_AFTER = 8
+"""Calls with one single-item input shape after which it gets its own static compile (per thread)."""
+STATIC_MAX = 4
+"""Static compiles per thread, at most (each holds its own activations)."""
 CACHE_KEEP = 8
 """Traced networks kept in the cache (the most recently used; each shipped G^s is ~12 MB)."""
 
@@ -64,6 +69,7 @@ class OpenVinoModel:
             raise DeviceError(f"OpenVINO runs networks in bf16 or fp32, not {precision!r}")
         if precision == "bf16" and not bf16_supported():
             raise DeviceError("this CPU has no bf16 kernels for OpenVINO; use fp32")
+        self._ov = ov
         self._core = ov.Core()
         self._model = model
         self._config = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bf16" else "f32",
@@ -122,22 +128,44 @@ class OpenVinoModel:
                 pass
         return cls(model, **kwargs)
 
-    def _request(self):
-        request = getattr(self._local, "request", None)
-        if request is None:
-            compiled = self._core.compile_model(self._model, "CPU", self._config)
-            request = self._local.request = compiled.create_infer_request()
+    def _request(self, shapes: tuple | None = None):
+        """This thread's infer request for inputs of ``shapes``: the dynamic-shape compile, or, for
+        one of the first ``STATIC_MAX`` single-item shapes (batch 1) to be seen ``STATIC_AFTER``
+        times, a compile for exactly that shape. Video repeats the frame size every frame: on the
+        crowded 720p clip a whole-frame CenterFace pass took 65 against 76 ms dynamic, one thread
+        (batches of crops compiled static were slower than dynamic: 24 against 12 ms of rechecks
+        per frame, so they stay dynamic). Static compiles are never dropped, so shapes that come
+        and go cannot make it compile over and over."""
+        local = self._local
+        if not hasattr(local, "dynamic"):
+            local.dynamic = self._core.compile_model(self._model, "CPU", self._config).create_infer_request()
+            local.static, local.seen = {}, collections.Counter()
+        if shapes is None:
+            return local.dynamic
+        request = local.static.get(shapes)
+        if request is not None:
+            return request
+        if len(local.static) >= STATIC_MAX or shapes[0][0] != 1:
+            return local.dynamic
+        local.seen[shapes] += 1
+        if local.seen[shapes] < STATIC_AFTER:
+            return local.dynamic
+        model = self._model.clone()
+        model.reshape({model.inputs[i]: self._ov.PartialShape(list(s)) for i, s in enumerate(shapes)})
+        request = local.static[shapes] = self._core.compile_model(model, "CPU", self._config).create_infer_request()
         return request
 
     def run(self, inputs: dict) -> dict[str, np.ndarray]:
         """Inputs by name -> {output name: array} (copies: the request reuses its buffers)."""
-        request = self._request()
+        names = [i.get_any_name() for i in self._model.inputs]
+        request = self._request(tuple(tuple(inputs[n].shape) for n in names))
         request.infer(inputs)
         return {o.get_any_name(): request.get_tensor(o).data.copy() for o in request.model_outputs}
 
     def __call__(self, *arrays: np.ndarray) -> list[np.ndarray]:
-        request = self._request()
-        request.infer([np.ascontiguousarray(a, dtype=np.float32) for a in arrays])
+        arrays = [np.ascontiguousarray(a, dtype=np.float32) for a in arrays]
+        request = self._request(tuple(a.shape for a in arrays))
+        request.infer(arrays)
         return [request.get_tensor(o).data.copy() for o in request.model_outputs]
 
 

@@ -132,3 +132,20 @@ def test_tracing_sends_no_telemetry_and_forks_nothing(tmp_path, monkeypatch):
     time.sleep(0.5)  # the reports are sent from a thread pool
     assert os.environ["OPENVINO_TELEMETRY_OPTOUT"] == "1"
     assert started == []
+
+
+def test_a_repeated_single_item_shape_gets_a_static_compile_with_the_same_answers(tmp_path):
+    net = tiny_net()
+    model = inference.OpenVinoModel.from_torch(net, (torch.zeros(1, 3, 8, 8),), cache=tmp_path, precision="fp32")
+    x = torch.rand(1, 3, 24, 20)
+    batch = torch.rand(3, 3, 24, 20)
+    with torch.no_grad():
+        want, want_batch = net(x).numpy(), net(batch).numpy()
+    for _ in range(inference.STATIC_AFTER + 2):
+        np.testing.assert_allclose(model(x.numpy())[0], want, atol=1e-5)
+        np.testing.assert_allclose(model(batch.numpy())[0], want_batch, atol=1e-5)
+    assert list(model._local.static) == [((1, 3, 24, 20),)]  # batches stay on the dynamic compile
+    for size in range(9, 9 + inference.STATIC_MAX + 2):  # never more than STATIC_MAX static compiles
+        for _ in range(inference.STATIC_AFTER):
+            model(np.zeros((1, 3, size, size), np.float32))
+    assert len(model._local.static) == inference.STATIC_MAX
