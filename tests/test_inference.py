@@ -134,9 +134,14 @@ def test_tracing_sends_no_telemetry_and_forks_nothing(tmp_path, monkeypatch):
     assert started == []
 
 
-def test_a_repeated_single_item_shape_gets_a_static_compile_with_the_same_answers(tmp_path):
+def test_a_repeated_single_item_shape_gets_a_static_compile_with_the_same_answers():
+    import openvino as ov
+
     net = tiny_net()
-    model = inference.OpenVinoModel.from_torch(net, (torch.zeros(1, 3, 8, 8),), cache=tmp_path, precision="fp32")
+    with torch.no_grad():
+        traced = ov.convert_model(net, example_input=(torch.zeros(1, 3, 8, 8),))
+    traced.reshape({traced.inputs[0]: ov.PartialShape([-1, 3, -1, -1])})  # any batch and size, as CenterFace
+    model = inference.OpenVinoModel(traced, precision="fp32")
     x = torch.rand(1, 3, 24, 20)
     batch = torch.rand(3, 3, 24, 20)
     with torch.no_grad():
