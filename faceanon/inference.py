@@ -15,8 +15,8 @@ would take turns); threads are not pinned to cores, as torch and ffmpeg run besi
 
 from __future__ import annotations
 
-import collections
 import hashlib
+import math
 import importlib.util
 import os
 import threading
@@ -34,10 +34,10 @@ from faceanon.errors import DeviceError, WeightsError
 os.environ["OPENVINO_TELEMETRY_OPTOUT"] = "1"
 
 PRECISIONS = ("bf16", "fp32")
-STATIC_AFTER = 8
-"""Calls with one single-item input shape after which it gets its own static compile (per thread)."""
+STATIC_MIN_PIXELS = 512 * 512
+"""A single image (batch 1) this large gets a compile for its exact shape (a whole frame)."""
 STATIC_MAX = 4
-"""Static compiles per thread, at most (each holds its own activations)."""
+"""Static compiles per thread, at most (each holds its own activations; never dropped)."""
 CACHE_KEEP = 8
 """Traced networks kept in the cache (the most recently used; each shipped G^s is ~12 MB)."""
 
@@ -129,26 +129,24 @@ class OpenVinoModel:
         return cls(model, **kwargs)
 
     def _request(self, shapes: tuple | None = None):
-        """This thread's infer request for inputs of ``shapes``: the dynamic-shape compile, or, for
-        one of the first ``STATIC_MAX`` single-item shapes (batch 1) to be seen ``STATIC_AFTER``
-        times, a compile for exactly that shape. Video repeats the frame size every frame: on the
-        crowded 720p clip a whole-frame CenterFace pass took 65 against 76 ms dynamic, one thread
-        (batches of crops compiled static were slower than dynamic: 24 against 12 ms of rechecks
-        per frame, so they stay dynamic). Static compiles are never dropped, so shapes that come
-        and go cannot make it compile over and over."""
+        """This thread's infer request for inputs of ``shapes``: a compile for exactly that shape
+        when it is one whole image (batch 1, at least ``STATIC_MIN_PIXELS``; the first
+        ``STATIC_MAX`` such shapes), else the dynamic-shape compile. Video repeats its frame size:
+        on the crowded 720p clip a whole-frame CenterFace pass took 65 ms static against 76
+        dynamic, one thread, and since the dynamic request then only ever runs crops it never holds
+        a whole frame's activations (~115 MB at 1080p) beside the static one. Batches of crops
+        stay dynamic (compiled static they were slower: 24 against 12 ms of rechecks per frame)."""
         local = self._local
         if not hasattr(local, "dynamic"):
             local.dynamic = self._core.compile_model(self._model, "CPU", self._config).create_infer_request()
-            local.static, local.seen = {}, collections.Counter()
+            local.static = {}
         if shapes is None:
             return local.dynamic
         request = local.static.get(shapes)
         if request is not None:
             return request
-        if len(local.static) >= STATIC_MAX or shapes[0][0] != 1:
-            return local.dynamic
-        local.seen[shapes] += 1
-        if local.seen[shapes] < STATIC_AFTER:
+        first = shapes[0]
+        if len(first) < 3 or first[0] != 1 or math.prod(first[2:]) < STATIC_MIN_PIXELS or len(local.static) >= STATIC_MAX:
             return local.dynamic
         model = self._model.clone()
         model.reshape({model.inputs[i]: self._ov.PartialShape(list(s)) for i, s in enumerate(shapes)})

@@ -134,7 +134,7 @@ def test_tracing_sends_no_telemetry_and_forks_nothing(tmp_path, monkeypatch):
     assert started == []
 
 
-def test_a_repeated_single_item_shape_gets_a_static_compile_with_the_same_answers():
+def test_whole_images_get_a_static_compile_with_the_same_answers():
     import openvino as ov
 
     net = tiny_net()
@@ -142,15 +142,14 @@ def test_a_repeated_single_item_shape_gets_a_static_compile_with_the_same_answer
         traced = ov.convert_model(net, example_input=(torch.zeros(1, 3, 8, 8),))
     traced.reshape({traced.inputs[0]: ov.PartialShape([-1, 3, -1, -1])})  # any batch and size, as CenterFace
     model = inference.OpenVinoModel(traced, precision="fp32")
-    x = torch.rand(1, 3, 24, 20)
-    batch = torch.rand(3, 3, 24, 20)
+    x = torch.rand(1, 3, 512, 520)  # a whole image
+    batch, crop = torch.rand(3, 3, 512, 520), torch.rand(1, 3, 64, 64)
     with torch.no_grad():
-        want, want_batch = net(x).numpy(), net(batch).numpy()
-    for _ in range(inference.STATIC_AFTER + 2):
-        np.testing.assert_allclose(model(x.numpy())[0], want, atol=1e-5)
-        np.testing.assert_allclose(model(batch.numpy())[0], want_batch, atol=1e-5)
-    assert list(model._local.static) == [((1, 3, 24, 20),)]  # batches stay on the dynamic compile
-    for size in range(9, 9 + inference.STATIC_MAX + 2):  # never more than STATIC_MAX static compiles
-        for _ in range(inference.STATIC_AFTER):
-            model(np.zeros((1, 3, size, size), np.float32))
+        want = [net(t).numpy() for t in (x, batch, crop)]
+    for _ in range(3):
+        for t, w in zip((x, batch, crop), want, strict=True):
+            np.testing.assert_allclose(model(t.numpy())[0], w, atol=1e-5)
+    assert list(model._local.static) == [((1, 3, 512, 520),)]  # batches and small crops: dynamic
+    for size in range(513, 513 + inference.STATIC_MAX + 2):  # never more than STATIC_MAX static compiles
+        model(np.zeros((1, 3, size, 512), np.float32))
     assert len(model._local.static) == inference.STATIC_MAX
