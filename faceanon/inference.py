@@ -1,14 +1,15 @@
 """OpenVINO on the CPU: one compiled network, callable from any thread, numpy in and out.
 
-Why: on this project's CPUs (AMX / AVX512-BF16) OpenVINO's bf16 kernels run our networks 2.6-2.9x
-faster than the alternatives on one thread (benchmarks/bench_detector.py, bench_natural.py
---speed): CenterFace at 1280x736 64 against onnxruntime's 170 ms; G 2.2 against 6.3 ms and G^s
-8.4 against 23.6 ms per 128 px face against torch's own bf16 autocast.
+Why: on this project's CPUs (AMX / AVX512-BF16) OpenVINO's bf16 kernels run our networks ~2-2.5x
+faster than the alternatives: CenterFace at 1280x720 in 64 ms against onnxruntime fp32's 141 on
+one thread (``benchmarks/bench_detector.py --threads 1``), and a synthesized face (G, donor parts,
+G^s, blending) in 22.5 / 21.2 ms against torch bf16 autocast's 52.0 / 40.4 on one / two threads
+(``benchmarks/bench_natural.py --speed``).
 
 A network comes from an ONNX file (:meth:`OpenVinoModel.from_onnx`) or a torch module
 (:meth:`OpenVinoModel.from_torch`: traced once; the result is cached on disk under
 ``$FACEANON_CACHE/openvino``, keyed by a hash of the module's weights and the input shapes, so a
-second start-up reads it back in ~0.1 s instead of tracing for ~2 s). A compiled model runs one
+second start-up reads it back in ~0.3 s instead of tracing for ~4 s). A compiled model runs one
 request at a time, so each calling thread compiles its own (two detecting threads sharing one
 would take turns); threads are not pinned to cores, as torch and ffmpeg run beside.
 """
@@ -16,8 +17,8 @@ would take turns); threads are not pinned to cores, as torch and ffmpeg run besi
 from __future__ import annotations
 
 import hashlib
-import math
 import importlib.util
+import math
 import os
 import threading
 import warnings
@@ -146,7 +147,8 @@ class OpenVinoModel:
         if request is not None:
             return request
         first = shapes[0]
-        if len(first) < 3 or first[0] != 1 or math.prod(first[2:]) < STATIC_MIN_PIXELS or len(local.static) >= STATIC_MAX:
+        whole_image = len(first) >= 3 and first[0] == 1 and math.prod(first[2:]) >= STATIC_MIN_PIXELS
+        if not whole_image or len(local.static) >= STATIC_MAX:
             return local.dynamic
         model = self._model.clone()
         model.reshape({model.inputs[i]: self._ov.PartialShape(list(s)) for i, s in enumerate(shapes)})
