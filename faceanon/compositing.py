@@ -227,11 +227,17 @@ def match_sharpness(face: np.ndarray, original: np.ndarray, mask: np.ndarray, ma
 
 def sharpen_cap(upscale: float) -> float:
     """The largest :func:`match_sharpness` amount for a synthesis upscaled ``upscale`` x to the frame:
-    none at or below its own size. Chosen on the tuning photos (bench_natural --photos tune, faces
-    upscaled ~1-1.5x): matching the original's detail in full (cap 1.0) raised the detail ratio
-    0.49 -> 0.53 but the KID ratio 0.070 -> 0.108 (0.5: 0.514 / 0.085), so sharpening is kept for
-    the upscaling it makes up for."""
-    return min(0.8, 0.3 * (upscale - 1.0)) if upscale > 1.0 else 0.0
+    none at or below its own size (a face drawn at S and shrunk keeps its detail), else
+    ``SHARPEN_BASE + SHARPEN_SLOPE * (upscale - 1)``, at most 0.8. Chosen on the tuning photos
+    (``bench_natural.py --photos tune``, faces upscaled ~1.2x, OpenVINO engine), base / slope ->
+    KID ratio, detail, flicker: 0 / 0.3 (before) 0.024, 0.470, 1.64; 0.1 / 0.3 0.021, 0.501, 1.67;
+    0.2 / 0.3 0.019, 0.534, 1.69; 0.8 / 0 0.011, 0.584, 1.75. Sharper is more real here, but each
+    step adds flicker (the amount follows each frame's noise), so the middle one."""
+    return min(0.8, SHARPEN_BASE + SHARPEN_SLOPE * (upscale - 1.0)) if upscale > 1.0 else 0.0
+
+
+SHARPEN_BASE = 0.2
+SHARPEN_SLOPE = 0.3
 
 
 def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,
