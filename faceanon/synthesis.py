@@ -8,6 +8,7 @@ crop's identity never reaches G^s except through the part map, which carries sha
 from __future__ import annotations
 
 import copy
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -344,6 +345,13 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
     if engine == "auto":
         from faceanon.inference import bf16_supported
 
-        engine = "openvino" if device == "cpu" and bf16_supported() else "torch"
+        if device == "cpu" and bf16_supported():
+            try:
+                return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors,
+                                   engine="openvino", threads=threads)
+            except Exception as e:  # OpenVINO is a speed-up only: torch runs the same networks
+                warnings.warn(f"OpenVINO could not compile G / G^s ({type(e).__name__}: {e}); running them in torch",
+                              RuntimeWarning, stacklevel=2)
+        engine = "torch"
     return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors, engine=engine,
                        threads=threads)

@@ -153,3 +153,24 @@ def test_whole_images_get_a_static_compile_with_the_same_answers():
     for size in range(513, 513 + inference.STATIC_MAX + 2):  # never more than STATIC_MAX static compiles
         model(np.zeros((1, 3, size, 512), np.float32))
     assert len(model._local.static) == inference.STATIC_MAX
+
+
+def test_auto_falls_back_when_openvino_cannot_compile(monkeypatch):
+    """OpenVINO is a speed-up only: when it fails, "auto" runs the same networks in fp32 / torch
+    (with a warning); asked for by name, the failure is raised."""
+    from faceanon.config import DetectionConfig
+    from faceanon.detection import load_detector
+    from faceanon.detection.load import resolve_precision
+
+    if resolve_precision("auto") != "bf16":
+        pytest.skip("precision auto is not bf16 on this machine")
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("no kernels today")
+
+    monkeypatch.setattr(inference.OpenVinoModel, "__init__", broken)
+    with pytest.warns(RuntimeWarning, match="running it in fp32"):
+        det = load_detector(DetectionConfig())
+    assert "openvino" not in det.inner.name
+    with pytest.raises(RuntimeError, match="no kernels"):
+        load_detector(DetectionConfig(precision="bf16"))

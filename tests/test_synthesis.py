@@ -325,3 +325,21 @@ def test_cli_data_donors_and_parts_option(tmp_path):
     blocker.write_text("x")
     res = runner.invoke(main, ["data", "donors", str(root), "--n", "3", "--out", str(blocker / "sub")])
     assert res.exit_code == 3 and "cannot create" in res.output
+
+
+def test_engine_auto_falls_back_to_torch_when_openvino_fails(tmp_path, monkeypatch):
+    from faceanon import inference
+
+    if not inference.bf16_supported():
+        pytest.skip("engine auto is torch on this machine anyway")
+    wdir = tiny_weights(tmp_path / "w")
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("no kernels today")
+
+    monkeypatch.setattr(inference.OpenVinoModel, "from_torch", broken)
+    with pytest.warns(RuntimeWarning, match="running them in torch"):
+        synth = synthesis.load_synthesizer(wdir)
+    assert synth.engine == "torch"
+    faces = synth(np.zeros((1, synth.input_size, synth.input_size, 3), np.uint8))[0]
+    assert faces.shape == (1, synth.input_size, synth.input_size, 3)

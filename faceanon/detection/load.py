@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import warnings
 from pathlib import Path
 
 from faceanon import inference, weights
@@ -46,6 +47,19 @@ def resolve_precision(precision: str, backend: str = "auto", cuda: bool = False)
     if backend in ("auto", "openvino") and not cuda and bf16_supported():
         return "bf16"
     return "fp32"
+
+
+def _openvino(path: Path, precision: str, threads: int | None, named: bool) -> OpenVinoNet | None:
+    """The OpenVINO network, or None (with a warning) when it cannot be compiled and the precision
+    was only "auto"'s choice; a precision asked for by name raises instead."""
+    try:
+        return OpenVinoNet(path, precision="bf16" if precision == "bf16" else "fp32", threads=threads)
+    except Exception as e:
+        if named:
+            raise
+        warnings.warn(f"OpenVINO could not compile the detector ({type(e).__name__}: {e}); running it in fp32",
+                      RuntimeWarning, stacklevel=3)
+        return None
 
 
 def load_detector(config: DetectionConfig, backend: str = "auto", device: str = "cpu",
@@ -95,9 +109,11 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
             backend = "onnxruntime" if onnxruntime_available() else "opencv"
     fine = None
     if backend == "openvino":
-        net = OpenVinoNet(weights.resolve(WEIGHTS["fp32"], weights_dir),
-                          precision="bf16" if precision == "bf16" else "fp32", threads=threads)
-    elif backend == "onnxruntime":
+        net = _openvino(weights.resolve(WEIGHTS["fp32"], weights_dir), precision, threads,
+                        named=config.precision != "auto")
+        if net is None:  # bf16 was only this CPU's speed-up: the same file in fp32 finds the same faces
+            backend = "onnxruntime" if onnxruntime_available() else "opencv"
+    if backend == "onnxruntime":
         ort_device = "cuda" if want_cuda else "cpu"
         net = OrtNet(weights.resolve(WEIGHTS["fp32"], weights_dir), device=ort_device, threads=threads)
         # int8 QDQ is a CPU (VNNI/AMX) speed-up for the whole-frame pass; the CUDA provider runs
@@ -105,7 +121,7 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
         if precision == "int8" and not want_cuda:
             fine = net
             net = OrtNet(weights.resolve(WEIGHTS["int8"], weights_dir), device=ort_device, threads=threads)
-    else:
+    elif backend == "opencv":
         net = OpenCVNet(weights.resolve(WEIGHTS["fp32"], weights_dir), threads=threads)
 
     if config.tile == "off":
