@@ -22,9 +22,9 @@ class DetectionConfig:
         for a face, 1 would find none).
     precision: "auto" is "bf16" where that runs (OpenVINO installed, CPU with bf16 kernels, no CUDA
         detector), else "fp32". "bf16" runs weights/centerface.onnx through OpenVINO in bf16
-        (AMX / AVX512-BF16): 2.6x faster than fp32 and no face fewer at any height
-        (benchmarks/bench_small_faces.py, README "Speed"). "fp32" runs the same file in float32
-        (onnxruntime or cv2.dnn); "int8" runs the whole-frame pass on
+        (AMX / AVX512-BF16): 2.1-2.2x onnxruntime fp32 per frame (benchmarks/bench_detector.py)
+        and no face fewer at any height (benchmarks/bench_small_faces.py, README "Speed"). "fp32"
+        runs the same file in float32 (onnxruntime or cv2.dnn); "int8" runs the whole-frame pass on
         weights/centerface_int8.onnx (static QDQ, per channel: faster on CPUs with VNNI/AMX) and the
         small crops on fp32. Not the default: it finds fewer 16-20 px faces
         (benchmarks/bench_small_faces.py). opencv and CUDA always run fp32.

@@ -11,11 +11,13 @@ A network comes from an ONNX file (:meth:`OpenVinoModel.from_onnx`) or a torch m
 ``$FACEANON_CACHE/openvino``, keyed by a hash of the module's weights and the input shapes, so a
 second start-up reads it back in ~0.3 s instead of tracing for ~4 s). A compiled model runs one
 request at a time, so each calling thread compiles its own (two detecting threads sharing one
-would take turns); threads are not pinned to cores, as torch and ffmpeg run beside.
+took turns: 68 against 35 ms per 1280x736 frame, a scratch timing); threads are not pinned to
+cores, as torch and ffmpeg run beside.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import importlib.util
 import math
@@ -48,8 +50,9 @@ def available() -> bool:
     return importlib.util.find_spec("openvino") is not None
 
 
+@functools.cache
 def bf16_supported() -> bool:
-    """Whether OpenVINO is installed and its CPU plugin has bf16 kernels on this CPU."""
+    """Whether OpenVINO is installed and its CPU plugin has bf16 kernels on this CPU (asked once)."""
     if not available():
         return False
     import openvino as ov
@@ -73,6 +76,7 @@ class OpenVinoModel:
         self._ov = ov
         self._core = ov.Core()
         self._model = model
+        self._input_names = [i.get_any_name() for i in model.inputs]
         self._config = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bf16" else "f32",
                         "PERFORMANCE_HINT": "LATENCY", "ENABLE_CPU_PINNING": False}
         if threads is not None:
@@ -96,8 +100,8 @@ class OpenVinoModel:
     def from_torch(cls, module, example_inputs: tuple, *, cache: Path | None = None, **kwargs) -> OpenVinoModel:
         """Trace ``module`` (eval mode, float32) on ``example_inputs`` (torch tensors; their first
         dimension, the batch, stays free). The traced network is cached as OpenVINO IR in ``cache``
-        (default ``$FACEANON_CACHE/openvino``; None-able by passing a folder that cannot be written:
-        a cache that fails is skipped, never an error)."""
+        (default ``$FACEANON_CACHE/openvino``); a cache that cannot be read or written is skipped,
+        never an error."""
         import openvino as ov
         import torch
 
@@ -134,9 +138,11 @@ class OpenVinoModel:
         when it is one whole image (batch 1, at least ``STATIC_MIN_PIXELS``; the first
         ``STATIC_MAX`` such shapes), else the dynamic-shape compile. Video repeats its frame size:
         on the crowded 720p clip a whole-frame CenterFace pass took 65 ms static against 76
-        dynamic, one thread, and since the dynamic request then only ever runs crops it never holds
-        a whole frame's activations (~115 MB at 1080p) beside the static one. Batches of crops
-        stay dynamic (compiled static they were slower: 24 against 12 ms of rechecks per frame)."""
+        dynamic, one thread (a scratch timing, not kept). Since the dynamic request then only ever
+        runs crops, it never holds a whole frame's activations beside the static one (compiling
+        the frame shape only after 8 frames peaked at 740 / 1041 MB against 486 / 782 at 1080p,
+        benchmarks/bench_memory.py). Batches of crops stay dynamic: compiled static, they were
+        slower in the same scratch timing (24 against 12 ms of rechecks per frame)."""
         local = self._local
         if not hasattr(local, "dynamic"):
             local.dynamic = self._core.compile_model(self._model, "CPU", self._config).create_infer_request()
@@ -157,8 +163,7 @@ class OpenVinoModel:
 
     def run(self, inputs: dict) -> dict[str, np.ndarray]:
         """Inputs by name -> {output name: array} (copies: the request reuses its buffers)."""
-        names = [i.get_any_name() for i in self._model.inputs]
-        request = self._request(tuple(tuple(inputs[n].shape) for n in names))
+        request = self._request(tuple(tuple(inputs[n].shape) for n in self._input_names))
         request.infer(inputs)
         return {o.get_any_name(): request.get_tensor(o).data.copy() for o in request.model_outputs}
 

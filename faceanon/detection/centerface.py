@@ -10,8 +10,8 @@ height and width multiples of 32. Four outputs at stride 4, each (1, C, H/4, W/4
   height / width from the box's top-left corner.
 
 Three backends run the same file: ``cv2.dnn`` (no extra dependency), onnxruntime (faster, see
-``benchmarks/bench_detector.py``) and OpenVINO (bf16 on CPUs with AMX / AVX512-BF16: a 1280x736
-pass 64 against onnxruntime's 170 ms on one thread, ``benchmarks/bench_detector.py``). All are
+``benchmarks/bench_detector.py``) and OpenVINO (bf16 on CPUs with AMX / AVX512-BF16: a 1280x720
+frame in 64 against onnxruntime fp32's 141 ms, ``benchmarks/bench_detector.py --threads 1``). All are
 built from a file path that the caller has verified
 (``faceanon.weights.resolve``); constructing a backend reads the file but never picks a device on its
 own (the factory passes one).
@@ -112,7 +112,7 @@ class OpenVinoNet:
     """CenterFace through OpenVINO's CPU plugin (:class:`faceanon.inference.OpenVinoModel`),
     ``precision`` "bf16" (AMX / AVX512-BF16 kernels) or "fp32". Each detecting thread runs its own
     compiled copy (2 concurrent 1280x736 passes: 68 ms per frame sharing one, 35 ms with one per
-    thread). Input height and width are dynamic, as in the file."""
+    thread; a scratch timing). Input height and width are dynamic, as in the file."""
 
     def __init__(self, path: Path, *, precision: str = "bf16", threads: int | None = None) -> None:
         from faceanon.inference import OpenVinoModel

@@ -53,7 +53,7 @@ def _openvino(path: Path, precision: str, threads: int | None, named: bool) -> O
     """The OpenVINO network, or None (with a warning) when it cannot be compiled and the precision
     was only "auto"'s choice; a precision asked for by name raises instead."""
     try:
-        return OpenVinoNet(path, precision="bf16" if precision == "bf16" else "fp32", threads=threads)
+        return OpenVinoNet(path, precision=precision, threads=threads)
     except Exception as e:
         if named:
             raise
