@@ -82,7 +82,13 @@ def main() -> int:
                     help="only time G + G^s + blending per face (engines x 1 and 2 threads, interleaved) and exit")
     ap.add_argument("--stability", type=int, default=10, metavar="K",
                     help="also measure flicker on K still-camera clips (0: skip)")
+    ap.add_argument("--sharpen", metavar="BASE,SLOPE",
+                    help="compositing.SHARPEN_BASE / SHARPEN_SLOPE for this run (the sweep of sharpen_cap's docstring)")
     args = ap.parse_args()
+    if args.sharpen:
+        from faceanon import compositing
+
+        compositing.SHARPEN_BASE, compositing.SHARPEN_SLOPE = (float(v) for v in args.sharpen.split(","))
     if args.threads:
         import torch
 
