@@ -245,8 +245,8 @@ def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, patter
     """``face`` (a synthesized crop resized to the frame) given the frame's own grain inside
     ``mask`` (> 0.5): grey grain so that its noise level (:func:`_noise_level`) matches that of
     ``original`` inside the mask (the original face's own fine grain; capped at ``max_sigma`` grey
-    levels). The grain is ``pattern`` (any size, standard normal; fixed per tracked face) resized to
-    the crop, so it moves with the face like skin texture instead of flickering from frame to frame.
+    levels). The grain is ``pattern`` (any size, standard normal; the pipeline draws a new one for
+    each face in each frame of a video, as sensor noise is) resized to the crop.
     A 64-128 px synthesized face on a sharp, noisy frame otherwise looks pasted on."""
     where = mask > 0.5
     if where.sum() < 16:

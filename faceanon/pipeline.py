@@ -39,6 +39,12 @@ MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
 REFINE_FLOOR = 0.75  # synth: faces shorter than this x min_synth_px get no refine round
+REGION_SLACK = 0.05
+"""synth, tracked faces: a still face's crop for G and G^s stays where it is while its box moves or
+grows by less than this share of its size from the box the crop was cut for. A still face's box
+jitters by a few per cent (a held-still photo: between two boxes 3.7 px apart on a 124-px face);
+a crop that followed it moved the drawn face with it, frame after frame (flicker 2.38 x the
+original's on the tuning photos, 1.20 with the crop kept; ``bench_natural.py --photos tune``)."""
 
 
 @dataclass
@@ -91,6 +97,8 @@ class Anonymizer:
         self.synthesizer = synthesizer
         self.draw = draw
         self.detect_workers = int(detect_workers)
+        self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray]] = {}
+        self._frames = 0  # frames finished since reset(): each tracked frame gets fresh grain
 
     @property
     def mode(self) -> str:
@@ -102,6 +110,8 @@ class Anonymizer:
             self.tracker.reset()
         if self.synthesizer is not None:
             self.synthesizer.forget()
+        self._regions.clear()
+        self._frames = 0
 
     def __call__(self, frame: Frame) -> Frame:
         return self.process(frame).frame
@@ -131,6 +141,7 @@ class Anonymizer:
         must come in stream order (the tracker's state)."""
         h, w = frame.shape[:2]
         timings = dict(timings)
+        self._frames += 1
         if self.tracker is not None:
             tracked = self.tracker.update(faces, (w, h))
         else:
@@ -216,13 +227,20 @@ class Anonymizer:
         s = synth.input_size
         regions = [compositing.face_region(b, cfg.mask_scale) for b in boxes]
         crops = [compositing.cut(frame, r) for r in regions]
-        small = np.stack([_resize(c, (s, s)) for c in crops])
+        small = [_resize(c, (s, s)) for c in crops]
+        if keys is not None:
+            self._steady_crops(frame, regions, crops, small, boxes, keys)
+        small = np.stack(small)
         # the detected boxes in crop pixels at S: the redrawn region always covers their oval
         boxes_s = np.stack([(np.asarray(b, np.float32) - [r[0], r[1], r[0], r[1]]) * (s / (r[2] - r[0]))
                             for b, r in zip(boxes, regions)])
         faces, parts, masks = synth(small, keys, boxes_s)
         jobs = []
         grain_keys = keys if keys is not None else range(len(boxes))
+        # The grain is new in every frame of a video, like the sensor noise it stands for (a
+        # fixed pattern froze on a still face: flicker 0.07 x the original's against 1.2 fresh,
+        # bench_natural.py --photos tune); independent images get the same grain for the same face.
+        when = () if keys is None else (self._frames,)
         for box, region, crop, face, part, mask, key in zip(boxes, regions, crops, faces, parts, masks, grain_keys):
             size = (region[2] - region[0], region[3] - region[1])
             f_a = _resize(face, size)
@@ -234,7 +252,7 @@ class Anonymizer:
                 m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
                 if cfg.color_match:
                     f_a = compositing.tone_match(f_a, crop, m)
-                grain = np.random.default_rng([synth.seed, int(key)]).standard_normal((2 * s, 2 * s))
+                grain = np.random.default_rng([synth.seed, int(key), *when]).standard_normal((2 * s, 2 * s))
                 f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
                 f_a = compositing.match_grain(f_a, crop, m, grain)
                 alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
@@ -248,6 +266,36 @@ class Anonymizer:
             soft = compositing.part_alpha(part, size, feather) * compositing.edge_ramp(size, feather)
             jobs.append((region, f_a, np.maximum(soft, oval)))
         return jobs
+
+
+    def _steady_crops(self, frame: Frame, regions: list, crops: list, small: list, boxes, keys) -> None:
+        """A still tracked face keeps the crop it was last cut for (``regions``, ``crops`` and
+        ``small`` replaced in place): while its box stays within :data:`REGION_SLACK` of that cut's
+        box and the synthesizer finds that crop unchanged since its last drawing
+        (:meth:`~faceanon.synthesis.Synthesizer.unchanged`). A face that moves or changes gets the
+        crop of its current box, as before. Only the crop's placement is kept: the matte still
+        covers this frame's detected oval."""
+        s = self.synthesizer.input_size
+        for i, (box, key) in enumerate(zip(boxes, keys, strict=True)):
+            held = self._regions.get(int(key))
+            if held is not None and _near(held[1], box, REGION_SLACK):
+                crop = compositing.cut(frame, held[0])
+                again = _resize(crop, (s, s))
+                if self.synthesizer.unchanged(int(key), again):
+                    regions[i], crops[i], small[i] = held[0], crop, again
+                    continue
+            self._regions[int(key)] = (regions[i], np.asarray(box, np.float32))
+        for gone in set(self._regions) - {int(k) for k in keys}:
+            del self._regions[gone]
+
+
+def _near(a: np.ndarray, b: np.ndarray, slack: float) -> bool:
+    """Whether box ``b``'s centre lies within ``slack`` x ``a``'s size of ``a``'s and its width and
+    height within a factor 1 +- ``slack`` of ``a``'s."""
+    (ax, ay, aw, ah), (bx, by, bw, bh) = (np.concatenate(geometry.center_size(v)) for v in (a, b))
+    size = max(aw, ah)
+    return bool(max(abs(bx - ax), abs(by - ay)) <= slack * size
+                and abs(bw / max(aw, 1e-6) - 1) <= slack and abs(bh / max(ah, 1e-6) - 1) <= slack)
 
 
 def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:

@@ -11,6 +11,7 @@ import copy
 import warnings
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from faceanon import weights
@@ -117,6 +118,10 @@ class Synthesizer:
         # drawn face, part map and mask are pasted into the current crop. With the running mean
         # above, a redraw changes the face by only 1 - smoothing of the difference anyway.
         self.every = 1
+        # ... and, on its schedule, only when its crop has changed since that drawing (somewhere
+        # by more than ``still`` grey levels, :func:`_changed`): a still face keeps its drawing
+        # instead of being redrawn from each frame's sensor noise. None: redraw on schedule.
+        self.still: float | None = STILL
         self._frame = 0
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
@@ -196,10 +201,14 @@ class Synthesizer:
         s = self.input_size
 
         def is_due(i: int, k: int) -> bool:
-            last = self._memory.get(k, [None] * 3)[2]
-            # redraw on schedule, and whenever the last drawing's mask does not cover this frame's
-            # detected oval (fail closed: no pixel of the oval may come from the crop itself)
-            return last is None or (frame + k) % self.every == 0 or not (last[1][oval(s, boxes[i])] >= 1.0).all()
+            _, _, last, seen = self._memory.get(k, [None] * 4)
+            if last is None or not (last[1][oval(s, boxes[i])] >= 1.0).all():
+                # a new track, or the last drawing's mask does not cover this frame's detected
+                # oval (fail closed: no pixel of the oval may come from the crop itself)
+                return True
+            if (frame + k) % self.every:
+                return False
+            return self.still is None or seen is None or _changed(crops[i], seen, last[1], self.still)
 
         flags = [is_due(i, k) for i, k in enumerate(keys)]
         due = [i for i, f in enumerate(flags) if f]
@@ -211,7 +220,7 @@ class Synthesizer:
             faces[due], labels[due], masks[due] = self._draw(crops[due], [keys[i] for i in due], boxes[due],
                                                              forget=False)
         for i in reused:
-            _, drawn, (labels[i], masks[i]) = self._memory[keys[i]]
+            _, drawn, (labels[i], masks[i]), _ = self._memory[keys[i]]
             x = torch.from_numpy(crops[i]).permute(2, 0, 1).float() / 127.5 - 1.0
             m = torch.from_numpy(masks[i])[None]
             faces[i] = _to_uint8((m * drawn.cpu() + (1 - m) * x)[None])[0]
@@ -253,8 +262,10 @@ class Synthesizer:
                 fake = self._run_G_s(onehot, x * (1 - m), m).float()
                 if keys is not None:
                     fake = torch.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
-                    for k, lab, mk in zip(keys, labels, masks, strict=True):
-                        self._memory[int(k)][2] = (lab, mk)  # for the frames that reuse this drawing
+                    for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
+                        mem = self._memory[int(k)]
+                        mem[2] = (lab, mk)  # for the frames that reuse this drawing
+                        mem[3] = crop.copy()  # what it was drawn from (the "still" test)
                 fake = m * fake + (1 - m) * x
             else:
                 masks = np.ones((n, s, s), np.float32)
@@ -263,11 +274,20 @@ class Synthesizer:
             faces = _to_uint8(fake)
         return faces, labels, masks
 
+    def unchanged(self, key: int, crop: np.ndarray) -> bool:
+        """Whether track ``key`` has a drawing, made from a crop that ``crop`` ((S, S, 3) uint8)
+        does not differ from by more than ``still`` inside the drawing's mask (:func:`_changed`)."""
+        mem = self._memory.get(int(key))
+        if self.still is None or mem is None or mem[2] is None or mem[3] is None:
+            return False
+        return not _changed(crop, mem[3], mem[2][1], self.still)
+
     def _remember(self, key: int, slot: int, value):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
         drawn face), weight ``1 - smoothing`` on the new frame. Slot 2 holds the last drawing's
-        (part map, mask), set by :meth:`_draw` for :meth:`_every_nth`."""
-        mem = self._memory.setdefault(key, [None, None, None])
+        (part map, mask) and slot 3 the crop it was drawn from, set by :meth:`_draw` for
+        :meth:`_every_nth`."""
+        mem = self._memory.setdefault(key, [None, None, None, None])
         old = mem[slot]
         if old is not None and old.shape == value.shape:
             value = self.smoothing * old + (1 - self.smoothing) * value
@@ -302,6 +322,28 @@ class Synthesizer:
         g = torch.Generator(device="cpu")
         return torch.stack([torch.randn(self.z_dim, generator=g.manual_seed(self.seed * 1_000_003 + k))
                             for k in keys])
+
+
+STILL = 4.0
+"""Grey levels: a tracked face whose crop (at S) has changed by less than this everywhere since
+its last drawing is not redrawn (:func:`_changed`). Sensor noise of sigma 8 changes the measure by
+~1; a blink or a mouth opening by >> 4."""
+
+
+def _changed(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float) -> bool:
+    """Whether ``crop`` (S, S, 3 uint8) differs from ``seen`` (the crop a face was drawn from) by
+    more than ``still`` grey levels somewhere inside ``mask`` (> 0.5): the absolute difference of
+    the lightly blurred grey images, averaged over ~S/14-px neighbourhoods (so per-pixel noise
+    averages out and a local change, an eye or the mouth, still counts), at its largest."""
+    k = max(3, crop.shape[0] // 14) | 1
+
+    def grey(img):
+        g = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY).astype(np.float32)
+        return cv2.GaussianBlur(g, (0, 0), sigmaX=1.5)
+
+    local = cv2.blur(np.abs(grey(crop) - grey(seen)), (k, k))
+    where = mask > 0.5
+    return bool(where.any() and local[where].max() > still)
 
 
 def _to_uint8(images) -> np.ndarray:

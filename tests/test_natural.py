@@ -108,6 +108,28 @@ def test_pipeline_with_context_generator_keeps_outside_pixels(cdir):
     assert changed[cy - 5: cy + 5, cx - 5: cx + 5].mean() > 0.9  # the face centre is replaced
 
 
+def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows_the_box(cdir):
+    from faceanon.types import Detections
+
+    img = skdata.astronaut()
+    anon = load_anonymizer("synth", device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    found = anon.find(img)[0]
+    (region, _), = anon.finish(img, found, {}).masks
+
+    def jittered(frame, shift):
+        return anon.finish(frame, Detections(found.boxes + shift, found.scores, found.landmarks), {})
+
+    res = jittered(img, np.array([2, -3, 2, -3], np.float32))  # the same face, its box 3 px off
+    (again, alpha), = res.masks
+    assert again == region and res.fallbacks == 0  # the same crop for G and G^s
+    assert alpha[compositing.ellipse_alpha(again, res.regions[0]) > 0].min() == 1.0  # this frame's oval
+    changed = img.copy()
+    changed[150:170, 170:280] = 0  # the face changes (a dark band over the eyes): a new crop
+    res = jittered(changed, np.array([2, -3, 2, -3], np.float32))
+    assert res.masks[0][0] != region
+    assert res.masks[0][1][compositing.ellipse_alpha(res.masks[0][0], res.regions[0]) > 0].min() == 1.0
+
+
 def test_match_grain_adds_the_frames_noise_and_only_inside_the_mask():
     rng = np.random.default_rng(0)
     flat = np.full((64, 64, 3), 120, np.uint8)
@@ -391,6 +413,34 @@ def test_every_nth_frame_redraws_due_faces_and_reuses_the_last_drawing_between()
     n = len(g_s.sizes)
     _, _, masks = synth(crops, keys=[9], boxes=np.array([[0, 0, 31, 31]], np.float32))
     assert len(g_s.sizes) == n + 1 and masks[0][partmaps.oval(S, (0, 0, 31, 31))].min() == 1.0
+
+
+def test_a_still_face_keeps_its_drawing_and_a_changed_one_is_redrawn_on_schedule():
+    g_s = BatchLog()
+    synth = synthesis.Synthesizer(BlobG(), g_s, input_size=S, bf16=False)
+    synth.every = 2
+    rng = np.random.default_rng(1)
+    face = rng.integers(40, 200, (S, S, 3)).astype(np.uint8)
+    boxes = np.array([[4, 4, 28, 28]], np.float32)
+
+    def frame(img):  # the same picture with fresh sensor noise (sigma 3)
+        return np.clip(img + rng.normal(0, 3, img.shape), 0, 255).astype(np.uint8)[None]
+
+    for _ in range(8):
+        synth(frame(face), keys=[4], boxes=boxes)
+    assert len(g_s.sizes) == 1  # drawn once: the noise is not a change
+    blink = face.copy()
+    blink[12:16, 8:24] = 10  # a dark band across the face (closed eyes): a change
+    for _ in range(2):
+        synth(frame(blink), keys=[4], boxes=boxes)
+    assert len(g_s.sizes) == 2  # redrawn at its next scheduled frame
+    for _ in range(4):
+        synth(frame(blink), keys=[4], boxes=boxes)
+    assert len(g_s.sizes) == 2  # compared with the crop it was redrawn from
+    synth.still = None  # on schedule, whatever the crop
+    for _ in range(4):
+        synth(frame(blink), keys=[4], boxes=boxes)
+    assert len(g_s.sizes) == 4
 
 
 def test_independent_images_share_nothing(cdir):
