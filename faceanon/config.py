@@ -103,7 +103,10 @@ SYNTH_EVERY = 2
 """A tracked face is redrawn by G/G^s every this many frames (``--synth-every``); in between its
 last drawing is pasted into the current crop (:attr:`faceanon.synthesis.Synthesizer.every`). The
 drawing is a running mean with weight 0.8 on the past anyway, so a redraw moves it by a fifth of
-the change: on the crowded clip the default mode ran 2.98 -> 4.17 fps (benchmarks/bench_stream.py)."""
+the change: on the crowded clip the default mode ran 2.98 -> 4.17 fps (benchmarks/bench_stream.py).
+With ``every`` > 1 a face due on schedule is redrawn only if its crop changed since its last drawing
+(:data:`faceanon.synthesis.STILL`): a still face keeps its drawing (and its crop, see
+:data:`faceanon.pipeline.REGION_SLACK`)."""
 
 
 @dataclass(frozen=True)

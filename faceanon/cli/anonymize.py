@@ -248,7 +248,8 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
 @click.option("--synth-every", "synth_every", type=int, default=SYNTH_EVERY, show_default=True,
               metavar="N", help="synth mode, video: G/G^s redraw each tracked face every N frames; in between "
-                               "its last drawing is pasted into the current crop (1: every frame, slowest).")
+                               "its last drawing is pasted into the current crop, and a still face "
+                               "keeps it until its crop changes (1: every frame, slowest).")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")
