@@ -269,11 +269,12 @@ class Anonymizer:
 
 
     def _steady_crops(self, frame: Frame, regions: list, crops: list, small: list, boxes, keys) -> None:
-        """A still tracked face keeps the crop it was last cut for (``regions``, ``crops`` and
-        ``small`` replaced in place): while its box stays within :data:`REGION_SLACK` of that cut's
-        box and the synthesizer finds that crop unchanged since its last drawing
-        (:meth:`~faceanon.synthesis.Synthesizer.unchanged`). A face that moves or changes gets the
-        crop of its current box, as before. Only the crop's placement is kept: the matte still
+        """A tracked face that has not moved keeps the crop it was last cut for (``regions``,
+        ``crops`` and ``small`` replaced in place): while its box stays within :data:`REGION_SLACK`
+        of that cut's box and the synthesizer finds that crop unchanged, or changed only locally
+        (an eye, the mouth), since its last drawing
+        (:meth:`~faceanon.synthesis.Synthesizer.unchanged`). A face that moves gets the crop of its
+        current box, as before. Only the crop's placement is kept: the matte still
         covers this frame's detected oval."""
         s = self.synthesizer.input_size
         for i, (box, key) in enumerate(zip(boxes, keys, strict=True)):

@@ -276,11 +276,13 @@ class Synthesizer:
 
     def unchanged(self, key: int, crop: np.ndarray) -> bool:
         """Whether track ``key`` has a drawing, made from a crop that ``crop`` ((S, S, 3) uint8)
-        does not differ from by more than ``still`` inside the drawing's mask (:func:`_changed`)."""
+        differs from by more than ``still`` over at most :data:`MOVED` of the drawing's mask
+        (:func:`_change_map`): the face has not moved, though an eye or the mouth may have."""
         mem = self._memory.get(int(key))
         if self.still is None or mem is None or mem[2] is None or mem[3] is None:
             return False
-        return not _changed(crop, mem[3], mem[2][1], self.still)
+        changed = _change_map(crop, mem[3], mem[2][1], self.still)
+        return changed.size > 0 and changed.mean() <= MOVED
 
     def _remember(self, key: int, slot: int, value):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
@@ -330,11 +332,18 @@ its last drawing is not redrawn (:func:`_changed`). Sensor noise of sigma 8 chan
 ~1; a blink or a mouth opening by >> 4."""
 
 
-def _changed(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float) -> bool:
-    """Whether ``crop`` (S, S, 3 uint8) differs from ``seen`` (the crop a face was drawn from) by
-    more than ``still`` grey levels somewhere inside ``mask`` (> 0.5): the absolute difference of
-    the lightly blurred grey images, averaged over ~S/14-px neighbourhoods (so per-pixel noise
-    averages out and a local change, an eye or the mouth, still counts), at its largest."""
+MOVED = 0.25
+"""A tracked face whose crop changed (:func:`_change_map`) over at most this share of its mask has
+not moved: an eye or the mouth changed. A move shifts every edge of the face. Requiring no change
+at all moved the crop of a talking face with its jittering box: flicker 2.08 against 0.79 (tuning
+photos, a mouth band opening every other frame; a scratch script)."""
+
+
+def _change_map(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float) -> np.ndarray:
+    """The pixels inside ``mask`` (> 0.5) where ``crop`` differs from ``seen`` by more than ``still``
+    grey levels: the absolute difference of the lightly blurred grey images, averaged over ~S/14-px
+    neighbourhoods (so per-pixel noise averages out and a local change, an eye or the mouth,
+    still counts)."""
     k = max(3, crop.shape[0] // 14) | 1
 
     def grey(img):
@@ -342,8 +351,13 @@ def _changed(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float)
         return cv2.GaussianBlur(g, (0, 0), sigmaX=1.5)
 
     local = cv2.blur(np.abs(grey(crop) - grey(seen)), (k, k))
-    where = mask > 0.5
-    return bool(where.any() and local[where].max() > still)
+    return (local > still)[mask > 0.5]
+
+
+def _changed(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float) -> bool:
+    """Whether ``crop`` (S, S, 3 uint8) differs from ``seen`` (the crop a face was drawn from) by
+    more than ``still`` grey levels somewhere inside ``mask`` (:func:`_change_map`)."""
+    return bool(_change_map(crop, seen, mask, still).any())
 
 
 def _to_uint8(images) -> np.ndarray:

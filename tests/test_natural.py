@@ -123,9 +123,12 @@ def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows
     (again, alpha), = res.masks
     assert again == region and res.fallbacks == 0  # the same crop for G and G^s
     assert alpha[compositing.ellipse_alpha(again, res.regions[0]) > 0].min() == 1.0  # this frame's oval
-    changed = img.copy()
-    changed[150:170, 170:280] = 0  # the face changes (a dark band over the eyes): a new crop
-    res = jittered(changed, np.array([2, -3, 2, -3], np.float32))
+    talking = img.copy()
+    talking[150:158, 205:235] //= 2  # a local change (the mouth): the face has not moved
+    res = jittered(talking, np.array([2, -3, 2, -3], np.float32))
+    assert res.masks[0][0] == region
+    moved = np.roll(img, (4, 3), axis=(0, 1))  # the whole face moved: the crop of its current box
+    res = jittered(moved, np.array([5, 1, 5, 1], np.float32))
     assert res.masks[0][0] != region
     assert res.masks[0][1][compositing.ellipse_alpha(res.masks[0][0], res.regions[0]) > 0].min() == 1.0
 
