@@ -181,9 +181,12 @@ def main() -> int:
         print("| " + " | ".join(r[c] if c == "name" else f"{r.get(c, float('nan')):.3f}" for c in cols) + " |")
     print(f"\nKID(blur, original) = {kid_blur:.4f}; n = {len(frames)}; scale {args.scale}")
     if args.stability:
-        print("\n| weights | flicker in the face box, output / input (still camera, 24 frames) |\n|---|---|")
+        print("\n| weights | flicker in the face box, output / input (still camera, 24 frames): held still |"
+              " talking |\n|---|---|---|")
         for w in args.weights:
-            print(f"| {w} | {stability(frames[:args.stability], boxes[:args.stability], w, args.parts):.3f} |")
+            still, talking = (stability(frames[:args.stability], boxes[:args.stability], w, args.parts, talk=t)
+                              for t in (False, True))
+            print(f"| {w} | {still:.3f} | {talking:.3f} |")
     return 0
 
 
@@ -242,10 +245,13 @@ def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
     return 0
 
 
-def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: float = 2.0) -> float:
+def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: float = 2.0,
+              talk: bool = False) -> float:
     """Mean |frame t - frame t-1| inside the face box of the anonymized clip over the same of the
     input clip: each clip is one photo held still with fresh sensor noise (sigma ``noise``) per frame,
-    through the tracking pipeline. 1 = the replaced face flickers exactly as much as the original."""
+    through the tracking pipeline. 1 = the replaced face flickers exactly as much as the original.
+    ``talk``: the mouth "opens" in every other frame (a band across the lower face, x 0.35-0.65 and
+    y 0.72-0.82 of the box, at half brightness), so the face changes while it does not move."""
     anon = load_anonymizer("synth", device="cpu", weights_dir=Path(weights_dir), parts=parts, min_synth_px=24)
     num = den = 0.0
     for k, (f, b) in enumerate(zip(frames, boxes)):
@@ -253,8 +259,12 @@ def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: floa
         rng = np.random.default_rng(k)
         x1, y1, x2, y2 = geometry.to_int(b)
         prev_in = prev_out = None
-        for _ in range(n_frames):
-            noisy = np.clip(f + rng.normal(0, noise, f.shape), 0, 255).astype(np.uint8)
+        w, h = x2 - x1, y2 - y1
+        for t in range(n_frames):
+            img = f.astype(np.float32)
+            if talk and t % 2:
+                img[y1 + int(0.72 * h):y1 + int(0.82 * h), x1 + int(0.35 * w):x1 + int(0.65 * w)] *= 0.5
+            noisy = np.clip(img + rng.normal(0, noise, f.shape), 0, 255).astype(np.uint8)
             out = anon(noisy)
             cur_in, cur_out = noisy[y1:y2, x1:x2].astype(np.float32), out[y1:y2, x1:x2].astype(np.float32)
             if prev_in is not None:
