@@ -133,6 +133,24 @@ def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows
     assert res.masks[0][1][compositing.ellipse_alpha(res.masks[0][0], res.regions[0]) > 0].min() == 1.0
 
 
+def test_a_tracked_face_gets_new_grain_in_every_frame_and_an_image_the_same_grain(cdir):
+    rng = np.random.default_rng(5)
+    img = np.clip(skdata.astronaut() + rng.normal(0, 6, (512, 512, 3)), 0, 255).astype(np.uint8)  # grainy
+    video = load_anonymizer("synth", device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    first, second = video.process(img), video.process(img)  # the same frame twice: the drawing is kept
+    (region, alpha), = second.masks
+    x1, y1, x2, y2 = region
+    inside = alpha[max(0, -y1):, max(0, -x1):] >= 1.0
+    a = first.frame[max(0, y1):y2, max(0, x1):x2][inside[: y2 - max(0, y1), : x2 - max(0, x1)]]
+    b = second.frame[max(0, y1):y2, max(0, x1):x2][inside[: y2 - max(0, y1), : x2 - max(0, x1)]]
+    assert first.masks[0][0] == region and not np.array_equal(a, b)  # fresh grain, like sensor noise
+    outside = np.ones(img.shape[:2], bool)
+    outside[max(0, y1):y2, max(0, x1):x2] = False
+    assert np.array_equal(first.frame[outside], second.frame[outside])
+    images = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    assert np.array_equal(images.process(img).frame, images.process(img).frame)  # images: no time
+
+
 def test_match_grain_adds_the_frames_noise_and_only_inside_the_mask():
     rng = np.random.default_rng(0)
     flat = np.full((64, 64, 3), 120, np.uint8)
