@@ -225,11 +225,7 @@ class Anonymizer:
         cfg = self.composite
         synth = self.synthesizer
         s = synth.input_size
-        regions = [compositing.face_region(b, cfg.mask_scale) for b in boxes]
-        crops = [compositing.cut(frame, r) for r in regions]
-        small = [_resize(c, (s, s)) for c in crops]
-        if keys is not None:
-            self._steady_crops(frame, regions, crops, small, boxes, keys)
+        regions, crops, small = self._cut(frame, boxes, keys)
         small = np.stack(small)
         # the detected boxes in crop pixels at S: the redrawn region always covers their oval
         boxes_s = np.stack([(np.asarray(b, np.float32) - [r[0], r[1], r[0], r[1]]) * (s / (r[2] - r[0]))
@@ -267,27 +263,34 @@ class Anonymizer:
             jobs.append((region, f_a, np.maximum(soft, oval)))
         return jobs
 
-
-    def _steady_crops(self, frame: Frame, regions: list, crops: list, small: list, boxes, keys) -> None:
-        """A tracked face that has not moved keeps the crop it was last cut for (``regions``,
-        ``crops`` and ``small`` replaced in place): while its box stays within :data:`REGION_SLACK`
-        of that cut's box and the synthesizer finds that crop unchanged, or changed only locally
-        (an eye, the mouth), since its last drawing
-        (:meth:`~faceanon.synthesis.Synthesizer.unchanged`). A face that moves gets the crop of its
-        current box, as before. Only the crop's placement is kept: the matte still
-        covers this frame's detected oval."""
+    def _cut(self, frame: Frame, boxes, keys) -> tuple[list, list, list]:
+        """Each face's crop region, the crop, and the crop at S. A tracked face that has not moved
+        keeps the region it was last cut for: while its box stays within :data:`REGION_SLACK` of
+        that cut's box and the synthesizer finds the crop unchanged, or changed only locally (an
+        eye, the mouth), since its last drawing (:meth:`~faceanon.synthesis.Synthesizer.unchanged`).
+        Any other face gets the region of its current box. Only the crop's placement is kept: the
+        matte still covers this frame's detected oval."""
         s = self.synthesizer.input_size
-        for i, (box, key) in enumerate(zip(boxes, keys, strict=True)):
-            held = self._regions.get(int(key))
+        out = []  # (region, crop, crop at S) per face
+        for i, box in enumerate(boxes):
+            key = None if keys is None else int(keys[i])
+            held = None if key is None else self._regions.get(key)
             if held is not None and _near(held[1], box, REGION_SLACK):
                 crop = compositing.cut(frame, held[0])
-                again = _resize(crop, (s, s))
-                if self.synthesizer.unchanged(int(key), again):
-                    regions[i], crops[i], small[i] = held[0], crop, again
+                at_s = _resize(crop, (s, s))
+                if self.synthesizer.unchanged(key, at_s):
+                    out.append((held[0], crop, at_s))
                     continue
-            self._regions[int(key)] = (regions[i], np.asarray(box, np.float32))
-        for gone in set(self._regions) - {int(k) for k in keys}:
-            del self._regions[gone]
+            region = compositing.face_region(box, self.composite.mask_scale)
+            crop = compositing.cut(frame, region)
+            out.append((region, crop, _resize(crop, (s, s))))
+            if key is not None:
+                self._regions[key] = (region, np.asarray(box, np.float32))
+        if keys is not None:
+            for gone in set(self._regions) - {int(k) for k in keys}:
+                del self._regions[gone]
+        regions, crops, small = (list(column) for column in zip(*out, strict=True))
+        return regions, crops, small
 
 
 def _near(a: np.ndarray, b: np.ndarray, slack: float) -> bool:

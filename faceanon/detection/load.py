@@ -12,7 +12,6 @@ from faceanon.detection.base import Detector
 from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OpenVinoNet, OrtNet
 from faceanon.detection.tiled import TiledDetector
 from faceanon.errors import ConfigError, DeviceError
-from faceanon.inference import bf16_supported
 
 WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx"}
 BACKENDS = ("auto", "opencv", "onnxruntime", "openvino")
@@ -44,7 +43,7 @@ def resolve_precision(precision: str, backend: str = "auto", cuda: bool = False)
     "openvino", no CUDA detector, a CPU with bf16 kernels), else "fp32"; other values unchanged."""
     if precision != "auto":
         return precision
-    if backend in ("auto", "openvino") and not cuda and bf16_supported():
+    if backend in ("auto", "openvino") and not cuda and inference.bf16_supported():
         return "bf16"
     return "fp32"
 
