@@ -103,7 +103,8 @@ def write_record(job: JobLike, settings: dict, result: ClipResult) -> None:
 
 def _write_atomically(path: Path, text: str, what: str) -> None:
     """``text`` into ``path`` through a hidden temporary file, fsynced and renamed; OutputError
-    (``what`` and the reason, one line) when it cannot be written, with no temporary file left."""
+    (``what`` and the reason, one line) when it cannot be written. No temporary file is left,
+    whatever stops the write (an OS error, or Ctrl-C / a stop signal in the middle of it)."""
     tmp = path.with_name(f".{path.name}.partial")
     try:
         with open(tmp, "w") as f:
@@ -112,8 +113,9 @@ def _write_atomically(path: Path, text: str, what: str) -> None:
             os.fsync(f.fileno())
         os.replace(tmp, path)
     except OSError as e:
-        tmp.unlink(missing_ok=True)
         raise OutputError(f"{what} ({e.strerror or e})") from None
+    finally:
+        tmp.unlink(missing_ok=True)  # gone already after the rename
 
 
 def completed(job: JobLike, settings: dict) -> ClipResult | None:

@@ -120,6 +120,21 @@ def test_completion_record_checks_input_output_and_settings(tmp_path):
 # the command
 
 
+def test_a_record_write_stopped_midway_leaves_no_temporary_file(tmp_path, monkeypatch):
+    target = tmp_path / ".clip.mp4.faceanon.json"
+
+    def interrupted(fd):
+        raise KeyboardInterrupt  # Ctrl-C (or a stop signal) while the record is being synced
+
+    monkeypatch.setattr(batch.os, "fsync", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        batch._write_atomically(target, "{}", "record")
+    assert list(tmp_path.iterdir()) == []
+    monkeypatch.undo()
+    batch._write_atomically(target, "{}", "record")
+    assert [p.name for p in tmp_path.iterdir()] == [target.name] and target.read_text() == "{}"
+
+
 def test_folder_jobs_2_mirrors_faceforensics_layout_summary_and_exit_code(tmp_path):
     tree = ff_tree(tmp_path / "FaceForensics")
     out = tmp_path / "anon"
