@@ -87,13 +87,23 @@ class OpenVinoModel:
         self._request()  # compile now: a bad network fails at load time, not on the first frame
 
     @classmethod
-    def from_onnx(cls, path: Path, **kwargs) -> OpenVinoModel:
+    def from_onnx(cls, path: Path, *, image_input: bool = False, **kwargs) -> OpenVinoModel:
+        """Read an ONNX file. ``image_input``: its (only) input, float32 NCHW, takes (N, H, W, C)
+        uint8 images instead; the conversion runs inside the compiled network."""
         import openvino as ov
 
         try:
             model = ov.Core().read_model(str(path))
         except Exception as e:  # OpenVINO raises its own RuntimeError subclasses
             raise WeightsError(f"OpenVINO cannot read {path}: {type(e).__name__}: {e}") from None
+        if image_input:
+            from openvino.preprocess import PrePostProcessor
+
+            ppp = PrePostProcessor(model)
+            ppp.input().tensor().set_element_type(ov.Type.u8).set_layout(ov.Layout("NHWC"))
+            ppp.input().model().set_layout(ov.Layout("NCHW"))
+            ppp.input().preprocess().convert_element_type(ov.Type.f32)
+            model = ppp.build()
         return cls(model, **kwargs)
 
     @classmethod
@@ -153,7 +163,8 @@ class OpenVinoModel:
         if request is not None:
             return request
         first = shapes[0]
-        whole_image = len(first) >= 3 and first[0] == 1 and math.prod(first[2:]) >= STATIC_MIN_PIXELS
+        # pixels of a (1, C, H, W) float or (1, H, W, C) image input: C is the smallest of the three
+        whole_image = len(first) == 4 and first[0] == 1 and math.prod(first[1:]) // min(first[1:]) >= STATIC_MIN_PIXELS
         if not whole_image or len(local.static) >= STATIC_MAX:
             return local.dynamic
         model = self._model.clone()

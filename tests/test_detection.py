@@ -27,6 +27,7 @@ from faceanon.detection import (
     refine,
     refine_all,
 )
+from faceanon.detection.centerface import OpenVinoNet
 from faceanon.detection.load import resolve_precision
 from faceanon.errors import ConfigError, WeightsError
 from faceanon.inference import bf16_supported
@@ -52,6 +53,8 @@ def nets():
     out = {"opencv": OpenCVNet(path)}
     if onnxruntime_available():
         out["onnxruntime"] = OrtNet(path, device="cpu")
+    if inference.available():  # fp32: the same arithmetic; it takes the uint8 batch itself
+        out["openvino"] = OpenVinoNet(path, precision="fp32")
     return out
 
 
@@ -159,7 +162,8 @@ def test_onnxruntime_session_is_built_for_changing_sizes_and_shared_cores(nets):
 
 def test_backends_agree_and_batch_matches_single(nets):
     image = skimage_data.astronaut()
-    boxes = []
+    odd = np.ascontiguousarray(image[8:470, 4:502])  # 498 x 462: padded to 512 x 480 (the stride-4 grid kept)
+    boxes, odd_boxes = [], []
     for n in nets.values():
         det = CenterFaceDetector(n, threshold=0.5)
         one = det.detect(image)
@@ -168,8 +172,12 @@ def test_backends_agree_and_batch_matches_single(nets):
         flipped = two[1].boxes[0]  # the mirrored photo gives the mirrored box
         np.testing.assert_allclose([512 - flipped[2], 512 - flipped[0]], one.boxes[0, [0, 2]], atol=3)
         boxes.append(one.boxes)
-    if len(boxes) == 2:
-        np.testing.assert_allclose(boxes[0], boxes[1], atol=0.5)
+        odd_boxes.append(det.detect(odd).boxes)
+        # the same face, moved (its context cut)
+        np.testing.assert_allclose(odd_boxes[-1] + [4, 8, 4, 8], one.boxes, atol=3)
+    for b, o in zip(boxes[1:], odd_boxes[1:]):
+        np.testing.assert_allclose(b, boxes[0], atol=0.5)
+        np.testing.assert_allclose(o, odd_boxes[0], atol=0.5)
 
 
 @pytest.mark.weights

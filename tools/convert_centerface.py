@@ -118,9 +118,9 @@ def real_images() -> list[np.ndarray]:
 
 
 def blob(image: np.ndarray) -> np.ndarray:
-    from faceanon.detection.centerface import to_blob
+    from faceanon.detection.centerface import as_blob, to_batch
 
-    return to_blob([image])
+    return as_blob(to_batch([image]))
 
 
 def quantize(fp32_path: Path, out: Path) -> None:

@@ -36,15 +36,16 @@ ALIGN = 32
 
 
 class CenterFaceNet(Protocol):
-    """A runnable CenterFace network: ``run(blob) -> (heatmap, scale, offset, landmarks)``.
+    """A runnable CenterFace network: ``run(batch) -> (heatmap, scale, offset, landmarks)``.
 
-    ``blob`` is (1, 3, H, W) float32 RGB 0..255 with H, W multiples of 32; outputs as described in
-    the module docstring. ``name`` says which backend/provider runs it (for logs and benchmarks).
+    ``batch`` is (N, H, W, 3) uint8 RGB with H, W multiples of 32 (:func:`to_batch`); each backend
+    turns it into the file's float NCHW input its own way. Outputs as described in the module
+    docstring. ``name`` says which backend/provider runs it (for logs and benchmarks).
     """
 
     name: str
 
-    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]: ...
+    def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]: ...
 
 
 class OpenCVNet:
@@ -59,8 +60,8 @@ class OpenCVNet:
             cv2.setNumThreads(threads)
         self.name = "opencv"
 
-    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        self._net.setInput(blob, INPUT_NAME)
+    def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        self._net.setInput(as_blob(batch), INPUT_NAME)
         outs = self._net.forward(list(OUTPUT_NAMES))
         return tuple(np.asarray(o) for o in outs)  # type: ignore[return-value]
 
@@ -104,24 +105,33 @@ class OrtNet:
         self.providers = self._sess.get_providers()
         self.name = "onnxruntime:" + self.providers[0].replace("ExecutionProvider", "").lower()
 
-    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        return tuple(self._sess.run(list(OUTPUT_NAMES), {INPUT_NAME: blob}))  # type: ignore[return-value]
+    def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        return tuple(self._sess.run(list(OUTPUT_NAMES), {INPUT_NAME: as_blob(batch)}))  # type: ignore[return-value]
 
 
 class OpenVinoNet:
     """CenterFace through OpenVINO's CPU plugin (:class:`faceanon.inference.OpenVinoModel`),
     ``precision`` "bf16" (AMX / AVX512-BF16 kernels) or "fp32". Each detecting thread runs its own
     compiled copy (2 concurrent 1280x736 passes: 68 ms per frame sharing one, 35 ms with one per
-    thread; a scratch timing). Input height and width are dynamic, as in the file."""
+    thread; a scratch timing). Input height and width are dynamic, as in the file. The compiled
+    network takes the uint8 NHWC batch itself (OpenVINO converts it inside, fused with the first
+    layer): 1280x736 passes 61-62 against 66 ms with the float blob made in numpy, 28-30.5 against
+    25.4-26.7 passes/s two at a time, the same outputs (a scratch timing, 1 thread each); the
+    whole blur run on the crowded 720p clip took ~3 % less CPU time (34.5 against 35.6 s, 300 frames)."""
 
     def __init__(self, path: Path, *, precision: str = "bf16", threads: int | None = None) -> None:
         from faceanon.inference import OpenVinoModel
 
-        self._model = OpenVinoModel.from_onnx(path, precision=precision, threads=threads)
+        self._model = OpenVinoModel.from_onnx(path, precision=precision, threads=threads, image_input=True)
         self.name = self._model.name
+        # One run here, in the constructing thread: OpenVINO's Python binding initializes a static
+        # table on the first tensor access of a type, and two detecting threads making that first
+        # access at once deadlocked (each waiting on the other's lock: the C++ static's guard and
+        # Python's GIL; seen once in a few runs of the crowded clip).
+        self.run(np.zeros((1, ALIGN, ALIGN, 3), np.uint8))
 
-    def run(self, blob: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        out = self._model.run({INPUT_NAME: blob})
+    def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        out = self._model.run({INPUT_NAME: batch})
         return tuple(out[name] for name in OUTPUT_NAMES)  # type: ignore[return-value]
 
 
@@ -149,18 +159,25 @@ def decode(
     return boxes, scores, np.ascontiguousarray(lms.transpose(1, 0, 2), dtype=np.float32)
 
 
-def to_blob(images: list[np.ndarray]) -> np.ndarray:
-    """Same-size (H, W, 3) uint8 RGB images -> (N, 3, H', W') float32, H', W' the next multiples of 32.
+def to_batch(images: list[np.ndarray]) -> np.ndarray:
+    """Same-size (H, W, 3) uint8 RGB images -> (N, H', W', 3) uint8, H', W' the next multiples of 32.
 
     The padding (bottom and right) is black; it shifts no coordinate, unlike a resize to the
     aligned size, which would stretch the face.
     """
     h, w = images[0].shape[:2]
     hp, wp = -(-h // ALIGN) * ALIGN, -(-w // ALIGN) * ALIGN
-    blob = np.zeros((len(images), 3, hp, wp), np.float32)
+    if len(images) == 1 and (hp, wp) == (h, w):
+        return np.ascontiguousarray(images[0])[None]
+    batch = np.zeros((len(images), hp, wp, 3), np.uint8)
     for i, image in enumerate(images):
-        blob[i, :, :h, :w] = image.transpose(2, 0, 1)
-    return blob
+        batch[i, :h, :w] = image
+    return batch
+
+
+def as_blob(batch: np.ndarray) -> np.ndarray:
+    """(N, H, W, 3) uint8 -> the file's input: (N, 3, H, W) float32 RGB 0..255."""
+    return np.ascontiguousarray(batch.transpose(0, 3, 1, 2), dtype=np.float32)
 
 
 def resize(image: np.ndarray, width: int, height: int) -> np.ndarray:
@@ -216,7 +233,7 @@ class CenterFaceDetector:
         if self.input_max is not None and max(fh, fw) > self.input_max:
             s = self.input_max / max(fh, fw)
         iw, ih = max(1, round(fw * s)), max(1, round(fh * s))
-        outs = self.net.run(to_blob([resize(f, iw, ih) for f in frames]))
+        outs = self.net.run(to_batch([resize(f, iw, ih) for f in frames]))
         return [self._finish(outs, i, fw / iw, fh / ih, fw, fh) for i in range(len(frames))]
 
     def _finish(self, outs, index: int, sx: float, sy: float, fw: int, fh: int) -> Detections:
