@@ -85,6 +85,17 @@ class OpenVinoModel:
         self.precision = precision
         self.name = name or f"openvino:{precision}"
         self._request()  # compile now: a bad network fails at load time, not on the first frame
+        # ... and run once here, in the constructing thread: OpenVINO's Python binding initializes
+        # a static table on the first tensor access, and two threads making that first access at
+        # once deadlocked (the C++ static's guard against the GIL; seen once, two detecting
+        # threads on the crowded clip). Free dimensions get 1 (batch) or 32 (sizes).
+        zeros = [np.zeros([d.get_length() if d.is_static else (1 if j == 0 else 32)
+                           for j, d in enumerate(i.get_partial_shape())], i.get_element_type().to_dtype())
+                 for i in model.inputs]
+        request = self._request(tuple(z.shape for z in zeros))
+        request.infer(zeros)
+        for o in request.model_outputs:
+            request.get_tensor(o).data.copy()
 
     @classmethod
     def from_onnx(cls, path: Path, *, image_input: bool = False, **kwargs) -> OpenVinoModel:

@@ -265,7 +265,7 @@ class Synthesizer:
                     for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
                         mem = self._memory[int(k)]
                         mem[2] = (lab, mk)  # for the frames that reuse this drawing
-                        mem[3] = crop.copy()  # what it was drawn from (the "still" test)
+                        mem[3] = _grey(crop)  # what it was drawn from (the "still" test)
                 fake = m * fake + (1 - m) * x
             else:
                 masks = np.ones((n, s, s), np.float32)
@@ -287,8 +287,8 @@ class Synthesizer:
     def _remember(self, key: int, slot: int, value):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
         drawn face), weight ``1 - smoothing`` on the new frame. Slot 2 holds the last drawing's
-        (part map, mask) and slot 3 the crop it was drawn from, set by :meth:`_draw` for
-        :meth:`_every_nth`."""
+        (part map, mask) and slot 3 the crop it was drawn from (as :func:`_grey`), set by
+        :meth:`_draw` for :meth:`_every_nth`."""
         mem = self._memory.setdefault(key, [None, None, None, None])
         old = mem[slot]
         if old is not None and old.shape == value.shape:
@@ -339,24 +339,25 @@ at all moved the crop of a talking face with its jittering box: flicker 2.08 aga
 photos, a mouth band opening every other frame; a scratch script)."""
 
 
+def _grey(img: np.ndarray) -> np.ndarray:
+    """(S, S, 3) uint8 RGB -> (S, S) float32 grey, lightly blurred (what :func:`_change_map` compares)."""
+    g = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    return cv2.GaussianBlur(g, (0, 0), sigmaX=1.5)
+
+
 def _change_map(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float) -> np.ndarray:
-    """The pixels inside ``mask`` (> 0.5) where ``crop`` differs from ``seen`` by more than ``still``
-    grey levels: the absolute difference of the lightly blurred grey images, averaged over ~S/14-px
-    neighbourhoods (so per-pixel noise averages out and a local change, an eye or the mouth,
-    still counts)."""
+    """The pixels inside ``mask`` (> 0.5) where ``crop`` ((S, S, 3) uint8) differs from ``seen`` (a
+    crop as :func:`_grey`) by more than ``still`` grey levels: the absolute difference of the lightly
+    blurred grey images, averaged over ~S/14-px neighbourhoods (so per-pixel noise averages out and
+    a local change, an eye or the mouth, still counts)."""
     k = max(3, crop.shape[0] // 14) | 1
-
-    def grey(img):
-        g = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY).astype(np.float32)
-        return cv2.GaussianBlur(g, (0, 0), sigmaX=1.5)
-
-    local = cv2.blur(np.abs(grey(crop) - grey(seen)), (k, k))
+    local = cv2.blur(np.abs(_grey(crop) - seen), (k, k))
     return (local > still)[mask > 0.5]
 
 
 def _changed(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float) -> bool:
-    """Whether ``crop`` (S, S, 3 uint8) differs from ``seen`` (the crop a face was drawn from) by
-    more than ``still`` grey levels somewhere inside ``mask`` (:func:`_change_map`)."""
+    """Whether ``crop`` (S, S, 3 uint8) differs from ``seen`` (the crop a face was drawn from, as
+    :func:`_grey`) by more than ``still`` grey levels somewhere inside ``mask`` (:func:`_change_map`)."""
     return bool(_change_map(crop, seen, mask, still).any())
 
 

@@ -124,11 +124,6 @@ class OpenVinoNet:
 
         self._model = OpenVinoModel.from_onnx(path, precision=precision, threads=threads, image_input=True)
         self.name = self._model.name
-        # One run here, in the constructing thread: OpenVINO's Python binding initializes a static
-        # table on the first tensor access of a type, and two detecting threads making that first
-        # access at once deadlocked (each waiting on the other's lock: the C++ static's guard and
-        # Python's GIL; seen once in a few runs of the crowded clip).
-        self.run(np.zeros((1, ALIGN, ALIGN, 3), np.uint8))
 
     def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         out = self._model.run({INPUT_NAME: batch})
