@@ -16,6 +16,17 @@ def available_cores() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def cpu_bf16() -> bool:
+    """Whether this CPU computes bf16 natively (AVX512-BF16 or AMX), as torch sees it. Elsewhere
+    (AVX2 only, e.g. an AMD EPYC Milan) torch emulates bf16 autocast: a synthesized face took
+    983 ms against 181 ms in plain fp32 (one thread; the AVX2 machine of the speed notes in README)."""
+    import torch
+
+    cpu = getattr(torch, "cpu", None)
+    checks = ("_is_avx512_bf16_supported", "_is_amx_tile_supported")
+    return any(bool(getattr(cpu, name, lambda: False)()) for name in checks)
+
+
 def resolve_device(device: str = "auto") -> str:
     """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA or an unknown name -> DeviceError."""
     import torch

@@ -15,6 +15,7 @@ import cv2
 import numpy as np
 
 from faceanon import weights
+from faceanon.device import cpu_bf16
 from faceanon.errors import DeviceError, OutputError, WeightsError
 from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, oval, resize_labels, transplant_parts
 from faceanon.types import N_PARTS
@@ -92,7 +93,8 @@ class Synthesizer:
         self.G = G.to(device).eval().to(memory_format=torch.channels_last)
         self.G_s = G_s.to(device).eval().to(memory_format=torch.channels_last)
         self.context = bool(getattr(G_s, "takes_context", False))
-        self.bf16 = bf16
+        # bf16 autocast only where the CPU computes bf16 natively (else torch emulates it, ~5x slower).
+        self.bf16 = bf16 and (device != "cpu" or cpu_bf16())
         self.input_size = int(input_size)
         self.device = device
         self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
@@ -104,6 +106,7 @@ class Synthesizer:
         # OpenVINO compiles (bf16 when ``bf16`` and the CPU has the kernels; ~2.8x torch's speed).
         self.engine = engine
         self._run_G, self._run_G_s = self.G, self.G_s
+        self.precision = "bf16" if self.bf16 and device == "cpu" else "fp32"  # what the CPU runs
         if engine == "openvino":
             self._run_G, self._run_G_s = self._compile(bf16, threads)
         self.donors = donors
@@ -134,7 +137,7 @@ class Synthesizer:
         from faceanon.models.spade import remove_spectral_norm
 
         s, n = self.input_size, N_PARTS
-        precision = "bf16" if bf16 and bf16_supported() else "fp32"
+        precision = self.precision = "bf16" if bf16 and bf16_supported() else "fp32"
         x, seg, mask = torch.zeros(1, 3, s, s), torch.zeros(1, n, s, s), torch.ones(1, 1, s, s)
         if self.context:
             g_s_inputs = (seg, x, mask)
@@ -372,8 +375,9 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
     paper) or "auto" (donor when the donor file is installed). ``engine`` (see
-    :class:`Synthesizer`): "auto" is "openvino" on the CPU when OpenVINO has bf16 kernels here
-    (:func:`faceanon.inference.bf16_supported`), else "torch". ``threads``: OpenVINO's threads
+    :class:`Synthesizer`): "auto" is "openvino" on the CPU when OpenVINO is installed (bf16 where the
+    CPU has the kernels, :func:`faceanon.inference.bf16_supported`, else fp32: 110 against torch fp32's
+    181 ms per face on an AVX2-only CPU, one thread), else "torch". ``threads``: OpenVINO's threads
     (None: all cores; torch's own count is the caller's)."""
     from faceanon.weights import load_generator
 
@@ -400,9 +404,9 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
                            "(make it with `faceanon data donors`), or use --parts own")
     donors = load_donors(directory) if parts == "donor" else None
     if engine == "auto":
-        from faceanon.inference import bf16_supported
+        from faceanon import inference
 
-        if device == "cpu" and bf16_supported():
+        if device == "cpu" and inference.available():
             try:
                 return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors,
                                    engine="openvino", threads=threads)

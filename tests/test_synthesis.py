@@ -48,6 +48,33 @@ def wdir(tmp_path_factory):
     return tiny_weights(tmp_path_factory.mktemp("w"))
 
 
+def test_a_cpu_without_native_bf16_draws_in_fp32(wdir, monkeypatch):
+    """torch emulates bf16 autocast on an AVX2-only CPU (~5x slower than fp32): the Synthesizer
+    asked for bf16 there draws exactly what its fp32 twin draws."""
+    monkeypatch.setattr(synthesis, "cpu_bf16", lambda: False)
+    crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    asked = synthesis.load_synthesizer(wdir, engine="torch", seed=3)
+    assert asked.bf16 is False and asked.precision == "fp32"
+    twin = synthesis.load_synthesizer(wdir, engine="torch", seed=3)
+    twin.bf16 = False
+    np.testing.assert_array_equal(asked(crops)[0], twin(crops)[0])
+    monkeypatch.setattr(synthesis, "cpu_bf16", lambda: True)
+    assert synthesis.load_synthesizer(wdir, engine="torch").bf16 is True
+
+
+def test_auto_engine_is_openvino_wherever_it_is_installed(wdir, monkeypatch, tmp_path):
+    """OpenVINO fp32 beats torch on a CPU without bf16 kernels too (110 vs 181 ms per face)."""
+    from faceanon import inference
+
+    if not inference.available():
+        pytest.skip("OpenVINO is not installed (fast extra)")
+    monkeypatch.setenv("FACEANON_CACHE", str(tmp_path))
+    monkeypatch.setattr(inference, "bf16_supported", lambda: False)
+    synth = synthesis.load_synthesizer(wdir)
+    assert synth.engine == "openvino"
+    assert synth.precision == "fp32"
+
+
 def test_synthesizer_shapes_and_dtypes(wdir):
     synth = synthesis.load_synthesizer(wdir, device="cpu", seed=1)
     crops = np.random.default_rng(0).integers(0, 256, (3, S, S, 3), dtype=np.uint8)

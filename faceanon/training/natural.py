@@ -31,6 +31,7 @@ import torch
 import torch.nn.functional as F
 
 from faceanon import partmaps, weights
+from faceanon.device import cpu_bf16
 from faceanon.errors import ConfigError, InputError, OutputError
 from faceanon.models import build
 from faceanon.models.vgg import VGG16Features
@@ -213,7 +214,8 @@ class NaturalTrainer:
         self.wall = 0.0
 
     def _autocast(self):
-        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16)
+        # Emulated bf16 (a CPU without AVX512-BF16 / AMX) is slower than fp32: autocast only where native.
+        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16 and cpu_bf16())
 
     def train_step(self) -> dict[str, float]:
         cfg = self.cfg
