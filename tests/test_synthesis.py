@@ -357,8 +357,9 @@ def test_cli_data_donors_and_parts_option(tmp_path):
 def test_engine_auto_falls_back_to_torch_when_openvino_fails(tmp_path, monkeypatch):
     from faceanon import inference
 
-    if not inference.bf16_supported():
-        pytest.skip("engine auto is torch on this machine anyway")
+    if not inference.available():
+        pytest.skip("OpenVINO is not installed (fast extra): engine auto is torch anyway")
+    monkeypatch.setenv("FACEANON_CACHE", str(tmp_path))
     wdir = tiny_weights(tmp_path / "w")
 
     def broken(*args, **kwargs):
