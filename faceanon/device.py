@@ -18,8 +18,8 @@ def available_cores() -> int:
 
 def cpu_bf16() -> bool:
     """Whether this CPU computes bf16 natively (AVX512-BF16 or AMX), as torch sees it. Elsewhere
-    (AVX2 only, e.g. an AMD EPYC Milan) torch emulates bf16 autocast: a synthesized face took
-    983 ms against 181 ms in plain fp32 (one thread; the AVX2 machine of the speed notes in README)."""
+    (AVX2 only, e.g. the 2-core AMD EPYC of README "Speed") torch emulates bf16 autocast: a
+    synthesized face took 983 ms there against 181 ms in plain fp32 (one thread)."""
     import torch
 
     cpu = getattr(torch, "cpu", None)

@@ -102,8 +102,8 @@ class Synthesizer:
             raise DeviceError(f"unknown synthesis engine {engine!r} (choose from {', '.join(ENGINES)})")
         if engine == "openvino" and device != "cpu":
             raise DeviceError("the openvino synthesis engine runs on the CPU only")
-        # What runs G and G^s: the modules themselves (torch, bf16 autocast on the CPU), or their
-        # OpenVINO compiles (bf16 when ``bf16`` and the CPU has the kernels; ~2.8x torch's speed).
+        # What runs G and G^s: the modules themselves (torch, bf16 autocast on a CPU with native
+        # bf16), or their OpenVINO compiles (bf16 when ``bf16`` and the CPU has the kernels; ~2.8x torch's speed).
         self.engine = engine
         self._run_G, self._run_G_s = self.G, self.G_s
         self.precision = "bf16" if self.bf16 and device == "cpu" else "fp32"  # what the CPU runs

@@ -11,7 +11,7 @@ Losses per step (named, summed by the loop, the paper's synthesis terms plus a r
 term): ``adv`` hinge over a multiscale D^s conditioned on (image, part map, mask); ``fm`` feature
 matching against x; ``vgg`` VGG16 perceptual distance (relu1_2..relu3_3, layer weights as SPADE's);
 ``l1`` on the face region. G is trained with cross-entropy against the FaceMesh map (``seg``).
-bf16 autocast + channels_last on CPU (AMX); fp32 master weights.
+bf16 autocast + channels_last on CPU (AMX; fp32 on a CPU without native bf16); fp32 master weights.
 
 A run folder holds ``config.json``, ``losses.jsonl``, PNG grids and ``checkpoints/last.pt``
 (resumable: nets, optimizers, step, RNG).
