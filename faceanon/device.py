@@ -3,6 +3,7 @@ and how many CPU cores this process may use."""
 
 from __future__ import annotations
 
+import functools
 import os
 
 from faceanon.errors import DeviceError
@@ -16,6 +17,7 @@ def available_cores() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+@functools.cache
 def cpu_bf16() -> bool:
     """Whether this CPU computes bf16 natively (AVX512-BF16 or AMX), as torch sees it. Elsewhere
     (AVX2 only, e.g. the 2-core AMD EPYC of README "Speed") torch emulates bf16 autocast: a
