@@ -1,5 +1,5 @@
 """Picking the torch device from the user's ``--device`` (one rule for the pipeline and training),
-and how many CPU cores this process may use."""
+how many CPU cores this process may use, and whether they compute bf16 natively."""
 
 from __future__ import annotations
 
