@@ -216,8 +216,9 @@ def segmentation(dataset: Path, weights_dirs) -> int:
 def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
     """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
     grain, matte) for each weights folder, synthesis engine (torch, bf16 autocast where the CPU has
-    it; OpenVINO when installed) and 1 and 2 threads. The configurations take turns over ``rounds`` rounds of every
-    frame (the first round is warm-up), so a slow spell of a shared machine hits them all alike."""
+    it; OpenVINO when installed) and 1 and 2 threads. The configurations take turns over
+    ``rounds`` rounds of every frame (the first round is warm-up), so a slow spell of a shared
+    machine hits them all alike."""
     import torch
 
     from faceanon import inference, synthesis

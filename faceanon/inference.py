@@ -4,9 +4,9 @@ Why: on this project's CPUs (AMX / AVX512-BF16) OpenVINO's bf16 kernels run our 
 faster than the alternatives: CenterFace at 1280x720 in 64 ms against onnxruntime fp32's 141 on
 one thread (``benchmarks/bench_detector.py --threads 1``), and a synthesized face (G, donor parts,
 G^s, blending) in 22.5 / 21.2 ms against torch bf16 autocast's 52.0 / 40.4 on one / two threads
-(``benchmarks/bench_natural.py --speed``). A CPU without bf16 kernels (AVX2 only) gets fp32 compiles: a
-drawn face then takes 110 ms against torch fp32's 181 and torch's emulated bf16 autocast's 983 (one
-thread; G^s alone 99 ms, G 28), so nothing autocasts on such a CPU.
+(``benchmarks/bench_natural.py --speed``). A CPU without bf16 kernels (AVX2 only) gets fp32
+compiles: a drawn face then takes 110 ms against torch fp32's 181 and torch's emulated bf16
+autocast's 983 (one thread; G^s alone 99 ms, G 28), so nothing autocasts on such a CPU.
 
 A network comes from an ONNX file (:meth:`OpenVinoModel.from_onnx`) or a torch module
 (:meth:`OpenVinoModel.from_torch`: traced once; the result is cached on disk under

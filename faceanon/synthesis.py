@@ -103,12 +103,17 @@ class Synthesizer:
         if engine == "openvino" and device != "cpu":
             raise DeviceError("the openvino synthesis engine runs on the CPU only")
         # What runs G and G^s: the modules themselves (torch, bf16 autocast on a CPU with native
-        # bf16), or their OpenVINO compiles (bf16 when ``bf16`` and the CPU has the kernels; ~2.8x torch's speed).
+        # bf16), or their OpenVINO compiles (bf16 when ``bf16`` and OpenVINO has the kernels;
+        # ~2.8x torch's speed). ``precision`` says which the CPU runs.
         self.engine = engine
         self._run_G, self._run_G_s = self.G, self.G_s
-        self.precision = "bf16" if self.bf16 and device == "cpu" else "fp32"  # what the CPU runs
         if engine == "openvino":
-            self._run_G, self._run_G_s = self._compile(bf16, threads)
+            from faceanon.inference import bf16_supported
+
+            self.precision = "bf16" if bf16 and bf16_supported() else "fp32"
+            self._run_G, self._run_G_s = self._compile(threads)
+        else:
+            self.precision = "bf16" if self.bf16 and device == "cpu" else "fp32"
         self.donors = donors
         self._count = 0
         # per track (key): running mean of G's class probabilities and of the drawn face, so a
@@ -129,15 +134,15 @@ class Synthesizer:
         self.seed = int(seed)
         self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
 
-    def _compile(self, bf16: bool, threads: int | None):
-        """OpenVINO compiles of G and G^s, each called like the module (torch tensors in and out)."""
+    def _compile(self, threads: int | None):
+        """OpenVINO compiles of G and G^s in ``self.precision``, each called like the module (torch
+        tensors in and out)."""
         import torch
 
-        from faceanon.inference import OpenVinoModel, bf16_supported
+        from faceanon.inference import OpenVinoModel
         from faceanon.models.spade import remove_spectral_norm
 
         s, n = self.input_size, N_PARTS
-        precision = self.precision = "bf16" if bf16 and bf16_supported() else "fp32"
         x, seg, mask = torch.zeros(1, 3, s, s), torch.zeros(1, n, s, s), torch.ones(1, 1, s, s)
         if self.context:
             g_s_inputs = (seg, x, mask)
@@ -146,7 +151,7 @@ class Synthesizer:
         # traced without spectral-norm parametrizations (folded into plain weights: the same
         # eval-mode network; OpenVINO has no rule for the power iteration's vdot)
         compiled = [OpenVinoModel.from_torch(remove_spectral_norm(copy.deepcopy(module).cpu()), inputs,
-                                             precision=precision, threads=threads)
+                                             precision=self.precision, threads=threads)
                     for module, inputs in ((self.G, (x,)), (self.G_s, g_s_inputs))]
 
         def call(model):
