@@ -240,28 +240,33 @@ SHARPEN_BASE = 0.2
 SHARPEN_SLOPE = 0.3
 
 
-def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, pattern: np.ndarray,
+def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: np.random.Generator,
                 max_sigma: float = 3.0) -> np.ndarray:
     """``face`` (a synthesized crop resized to the frame) given the frame's own grain inside
     ``mask`` (> 0.5): grey grain so that its noise level (:func:`_noise_level`) matches that of
     ``original`` inside the mask (the original face's own fine grain; capped at ``max_sigma`` grey
-    levels). The grain is ``pattern`` (any size, standard normal; the pipeline draws a new one for
-    each face in each frame of a video, as sensor noise is) resized to the crop.
-    A 64-128 px synthesized face on a sharp, noisy frame otherwise looks pasted on."""
+    levels). The grain is white: one standard-normal value per pixel of the crop, drawn from ``rng``
+    (the pipeline seeds a new one for each face in each frame of a video, as sensor noise is).
+    A 64-128 px synthesized face on a sharp, noisy frame otherwise looks pasted on.
+
+    The grain is drawn at the crop's own size, never resized: a pattern stretched to a large crop
+    has most of its energy below the 1-px band that sets its level, and scaled to that level it
+    was 3x (600 px crop) to 6x (900 px) too strong, a blotchy sand over full-frame faces
+    (``benchmarks/bench_face_sizes.py``)."""
     where = mask > 0.5
     if where.sum() < 16:
         return face
-    out = face.astype(np.float32)
     # the original face's own fine-grain level (robust: edges do not count), capped
     target = min(max_sigma, _noise_level(original, where))
     have = _noise_level(face, where)
-    if target > have:
-        h, w = face.shape[:2]
-        grain = cv2.resize(pattern.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR)
-        hp = grain - cv2.GaussianBlur(grain, (0, 0), sigmaX=1.0)
-        level = float(np.median(np.abs(hp[where])) / 0.6745) + 1e-6
-        grain *= np.sqrt(target ** 2 - have ** 2) / level
-        out += (grain * np.clip(mask, 0, 1))[..., None]
+    if target <= have:
+        return face
+    out = face.astype(np.float32)
+    grain = rng.standard_normal(face.shape[:2], dtype=np.float32)
+    hp = grain - cv2.GaussianBlur(grain, (0, 0), sigmaX=1.0)
+    level = float(np.median(np.abs(hp[where])) / 0.6745) + 1e-6
+    grain *= np.sqrt(target ** 2 - have ** 2) / level
+    out += (grain * np.clip(mask, 0, 1))[..., None]
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
 
 

@@ -248,9 +248,8 @@ class Anonymizer:
                 m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
                 if cfg.color_match:
                     f_a = compositing.tone_match(f_a, crop, m)
-                grain = np.random.default_rng([synth.seed, int(key), *when]).standard_normal((2 * s, 2 * s))
                 f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
-                f_a = compositing.match_grain(f_a, crop, m, grain)
+                f_a = compositing.match_grain(f_a, crop, m, np.random.default_rng([synth.seed, int(key), *when]))
                 alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
                 jobs.append((region, f_a, alpha))
                 continue

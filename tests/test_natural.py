@@ -157,16 +157,34 @@ def test_match_grain_adds_the_frames_noise_and_only_inside_the_mask():
     noisy = np.clip(120 + rng.normal(0, 3, (64, 64, 1)), 0, 255).astype(np.uint8).repeat(3, 2)
     mask = np.zeros((64, 64), np.float32)
     mask[16:48, 16:48] = 1
-    pattern = np.random.default_rng(1).standard_normal((40, 40))
-    out = compositing.match_grain(flat, noisy, mask, pattern)
+    out = compositing.match_grain(flat, noisy, mask, np.random.default_rng(1))
     inside = out[20:44, 20:44, 0].astype(float)
     assert 1.5 < inside.std() < 8
     assert np.array_equal(out[:8], flat[:8])
-    # the same pattern gives the same grain (it moves with the face, no flicker); another differs
-    assert np.array_equal(compositing.match_grain(flat, noisy, mask, pattern), out)
-    assert not np.array_equal(compositing.match_grain(flat, noisy, mask, -pattern), out)
+    # the same seed gives the same grain (the same image twice); another seed differs
+    assert np.array_equal(compositing.match_grain(flat, noisy, mask, np.random.default_rng(1)), out)
+    assert not np.array_equal(compositing.match_grain(flat, noisy, mask, np.random.default_rng(2)), out)
     # already as noisy as the frame: unchanged
-    assert np.array_equal(compositing.match_grain(noisy, noisy, mask, pattern), noisy)
+    assert np.array_equal(compositing.match_grain(noisy, noisy, mask, np.random.default_rng(1)), noisy)
+
+
+@pytest.mark.parametrize("size", [48, 256, 640, 960])
+def test_match_grain_is_as_strong_as_the_frames_own_at_every_face_size(size):
+    # a full-frame face gets the same fine grain as a small one: as strong as the original's in
+    # every band, not a stretched pattern (which was 3-6x too strong over 600-900 px crops)
+    rng = np.random.default_rng(size)
+    flat = np.full((size, size, 3), 120, np.uint8)
+    noisy = np.clip(120 + rng.normal(0, 2.5, (size, size, 1)), 0, 255).astype(np.uint8).repeat(3, 2)
+    mask = np.ones((size, size), np.float32)
+    out = compositing.match_grain(flat, noisy, mask, np.random.default_rng(0))
+
+    def bands(img):
+        g = img[..., 0].astype(np.float32)
+        b1, b3 = cv2.GaussianBlur(g, (0, 0), 1.0), cv2.GaussianBlur(g, (0, 0), 3.0)
+        return np.array([(g - b1).std(), (b1 - b3).std(), g.std()])
+
+    ratio = bands(out) / bands(noisy)
+    assert np.all((ratio > 0.7) & (ratio < 1.4)), ratio
 
 
 def test_match_sharpness_restores_detail_inside_the_mask_only_and_up_to_its_cap():
