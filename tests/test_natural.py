@@ -281,6 +281,23 @@ def _tiny_dataset(root: Path, n: int = 6, s: int = S) -> Path:
     return root
 
 
+def test_natural_trainer_runs_bf16_only_where_the_cpu_computes_it(monkeypatch, tmp_path):
+    # asked for bf16 (the default), a CPU that would emulate it trains in fp32, and says so
+    from faceanon.models.vgg import VGG16Features
+    from faceanon.training import natural
+
+    vgg = VGG16Features(widths=(4, 8, 8), depths=(1, 1, 1)).eval()
+    cfg = natural.NaturalConfig(size=S, nf=4, spade_hidden=8, ndf=4, ngf_G=4, n_blocks_G=1, batch_size=2,
+                                datasets=(str(_tiny_dataset(tmp_path / "ds")),))
+    samples = natural.Samples(list(cfg.datasets), cfg.size)
+    for native, want in ((False, "fp32"), (True, "bf16")):
+        monkeypatch.setattr(natural, "cpu_bf16", lambda native=native: native)
+        tr = natural.NaturalTrainer(cfg, samples, vgg)
+        with tr._autocast():
+            y = torch.nn.functional.linear(torch.ones(2, 3), torch.ones(4, 3))
+        assert tr.precision == want and y.dtype == (torch.bfloat16 if native else torch.float32)
+
+
 def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     from faceanon.models.vgg import VGG16Features
     from faceanon.training import natural
@@ -292,7 +309,10 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     tr = natural.train(cfg, tmp_path / "run", vgg=vgg)
     assert tr.step == 2 and (tmp_path / "run" / "checkpoints" / "last.pt").is_file()
     logs = [json.loads(line) for line in (tmp_path / "run" / "losses.jsonl").read_text().splitlines()]
-    assert {"G_s/adv", "G_s/fm", "G_s/vgg", "G_s/l1", "D_s/real", "D_s/fake", "G/ce"} <= set(logs[0])
+    # the first line says what the steps computed in (bf16=False asks for fp32), then the losses
+    assert logs[0] == {"step": 0, "start": True, "precision": "fp32"} and tr.precision == "fp32"
+    assert json.loads((tmp_path / "run" / "config.json").read_text())["precision"] == "fp32"
+    assert {"G_s/adv", "G_s/fm", "G_s/vgg", "G_s/l1", "D_s/real", "D_s/fake", "G/ce"} <= set(logs[1])
     assert (tmp_path / "run" / "samples" / "000002.png").is_file()
     # a new run into the same folder is refused: the checkpoint is never overwritten by accident
     with pytest.raises(natural.OutputError, match="--resume"):

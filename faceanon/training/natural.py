@@ -13,8 +13,10 @@ matching against x; ``vgg`` VGG16 perceptual distance (relu1_2..relu3_3, layer w
 ``l1`` on the face region. G is trained with cross-entropy against the FaceMesh map (``seg``).
 bf16 autocast + channels_last on CPU (AMX; fp32 on a CPU without native bf16); fp32 master weights.
 
-A run folder holds ``config.json``, ``losses.jsonl``, PNG grids and ``checkpoints/last.pt``
-(resumable: nets, optimizers, step, RNG).
+A run folder holds ``config.json`` (with the precision its first start computed in),
+``losses.jsonl`` (a ``{"start": true, "precision": ...}`` line at each start and resume, as a run
+may resume on another CPU; then the losses), PNG grids and ``checkpoints/last.pt`` (resumable:
+nets, optimizers, step, RNG).
 """
 
 from __future__ import annotations
@@ -213,9 +215,15 @@ class NaturalTrainer:
         self.step = 0
         self.wall = 0.0
 
+    @property
+    def precision(self) -> str:
+        """What the steps compute in on this machine: "bf16" (autocast) or "fp32". ``cfg.bf16``
+        asks for bf16; emulated bf16 (a CPU without AVX512-BF16 / AMX) is slower than fp32, so
+        only a CPU that computes it natively gets it."""
+        return "bf16" if self.cfg.bf16 and cpu_bf16() else "fp32"
+
     def _autocast(self):
-        # Emulated bf16 (a CPU without AVX512-BF16 / AMX) is slower than fp32: autocast only where native.
-        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.cfg.bf16 and cpu_bf16())
+        return torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.precision == "bf16")
 
     def train_step(self) -> dict[str, float]:
         cfg = self.cfg
@@ -336,9 +344,13 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
     if not resume:
         sources = [_source_of(d) for d in cfg.datasets]
         (out / "config.json").write_text(json.dumps({"recipe": "natural", **asdict(cfg), "command": command,
-                                                    "n_samples": len(samples), "data_sources": sources,
-                                                    "labels": list(PART_LABELS)}, indent=2) + "\n")
+                                                    "precision": tr.precision, "n_samples": len(samples),
+                                                    "data_sources": sources, "labels": list(PART_LABELS)},
+                                                   indent=2) + "\n")
     log = open(out / "losses.jsonl", "a")
+    # each (re)start says what this machine computes in: a run may be resumed on another CPU
+    log.write(json.dumps({"step": tr.step, "start": True, "precision": tr.precision}) + "\n")
+    log.flush()
     try:
         while tr.step < cfg.steps:
             t = time.perf_counter()
