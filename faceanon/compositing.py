@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 
 from faceanon import geometry
+from faceanon.types import EYES
 
 IntBox = tuple[int, int, int, int]
 
@@ -268,6 +269,30 @@ def match_grain(face: np.ndarray, original: np.ndarray, mask: np.ndarray, rng: n
     grain *= np.sqrt(target ** 2 - have ** 2) / level
     out += (grain * np.clip(mask, 0, 1))[..., None]
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
+
+
+EYE_MEDIAN = 5
+
+
+def calm_eye_colour(face: np.ndarray, parts: np.ndarray, k: int = EYE_MEDIAN) -> np.ndarray:
+    """``face`` ((S, S, 3) uint8, as G^s drew it) with the colour inside its eyes (``parts`` == eyes,
+    grown by 2 px) median-filtered over ``k`` x ``k`` px, lightness untouched. G^s leaves pink and
+    green dots in the eyes, which the upscale to a large face shows; a median removes a dot and
+    keeps the iris's and the lid's colour.
+
+    Tuning photos (CelebA 000800-000899, 60 faces; scratch script): the mean distance of a pixel's
+    (a, b) from its 5 x 5 median inside the eyes is 1.85 in the photos and 4.07 in the drawings;
+    k = 3 gives 2.07 and leaves most dots, k = 5 gives 1.32 and removes them."""
+    near = cv2.dilate((parts == EYES).astype(np.uint8), np.ones((5, 5), np.uint8))
+    if not near.any():
+        return face
+    lab = cv2.cvtColor(face, cv2.COLOR_RGB2LAB)
+    calm = lab.copy()
+    for c in (1, 2):
+        calm[..., c] = cv2.medianBlur(np.ascontiguousarray(lab[..., c]), k)
+    w = cv2.GaussianBlur(near.astype(np.float32), (0, 0), 1.0)[..., None]
+    calm = cv2.cvtColor(calm, cv2.COLOR_LAB2RGB).astype(np.float32)
+    return np.rint(w * calm + (1 - w) * face.astype(np.float32)).astype(np.uint8)
 
 
 def grow_alpha(mask: np.ndarray, feather_px: float) -> np.ndarray:

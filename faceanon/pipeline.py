@@ -239,7 +239,7 @@ class Anonymizer:
         when = () if keys is None else (self._frames,)
         for box, region, crop, face, part, mask, key in zip(boxes, regions, crops, faces, parts, masks, grain_keys):
             size = (region[2] - region[0], region[3] - region[1])
-            f_a = _resize(face, size)
+            f_a = _resize(compositing.calm_eye_colour(face, part), size)
             feather = cfg.feather * size[0]
             oval = compositing.ellipse_alpha(region, box)
             if synth.context:

@@ -122,6 +122,7 @@ PART_LABELS: tuple[str, ...] = (
 )
 N_PARTS = len(PART_LABELS)
 SKIN = PART_LABELS.index("skin")
+EYES = PART_LABELS.index("eyes")
 
 PALETTE = np.array([[0, 0, 0], [204, 153, 119], [255, 85, 0], [0, 0, 255], [120, 60, 0], [255, 255, 0],
                     [150, 0, 150], [255, 0, 85], [60, 180, 60], [255, 170, 170], [0, 255, 255]], np.uint8)

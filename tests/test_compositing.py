@@ -84,3 +84,30 @@ def test_edge_ramp_fades_to_zero_at_border_and_is_one_inside():
     assert r.shape == (30, 40)
     assert r[0, :].max() < 0.05 and r[:, -1].max() < 0.05
     assert (r[6:-6, 6:-6] == 1).all()
+
+
+def test_calm_eye_colour_removes_coloured_dots_in_the_eyes_and_touches_nothing_else():
+    import cv2
+
+    from faceanon.types import EYES, SKIN
+
+    s = 64
+    parts = np.full((s, s), SKIN, np.uint8)
+    parts[20:28, 12:28] = EYES
+    face = np.full((s, s, 3), (150, 110, 90), np.uint8)  # skin
+    face[20:28, 12:28] = (70, 60, 55)  # a brown iris / lid
+    dots = [(22, 15), (25, 20), (23, 25)]
+    for y, x in dots:
+        face[y, x] = (255, 60, 200)  # pink
+    face[24, 17] = (40, 230, 40)  # green
+    out = c.calm_eye_colour(face, parts)
+    lab_in, lab_out = (cv2.cvtColor(x, cv2.COLOR_RGB2LAB).astype(int) for x in (face, out))
+    iris = lab_in[21, 13, 1:]
+    for y, x in [*dots, (24, 17)]:
+        assert np.abs(lab_out[y, x, 1:] - iris).max() <= 3, (y, x)  # the dot takes the iris's colour
+        assert abs(lab_out[y, x, 0] - lab_in[y, x, 0]) <= 8  # its lightness stays
+    far = np.ones((s, s), bool)
+    far[14:34, 6:34] = False
+    assert np.array_equal(out[far], face[far])  # outside the eyes' surroundings: untouched
+    none = np.full((s, s), SKIN, np.uint8)
+    assert c.calm_eye_colour(face, none) is face  # no eyes drawn: nothing to do
