@@ -95,7 +95,7 @@ def main() -> int:
     print("|---|---|---|---|---|---|")
     for h in heights:
         rows, times, cells = [], [], []
-        for name, img, box in found:
+        for _name, img, box in found:
             frame = place(img, box, h)
             t = time.perf_counter()
             r = synth.process(frame)

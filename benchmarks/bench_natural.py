@@ -44,8 +44,8 @@ def heldout_frames(n: int, scale: float, photos: str = "heldout") -> list[np.nda
     out = []
     for p in paths:
         f = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
-        if scale != 1.0:
-            f = cv2.resize(f, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
+        if scale != 1.0:  # INTER_AREA would zoom in as nearest-neighbour: blocks the grain reads as noise
+            f = cv2.resize(f, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_CUBIC)
         out.append(f)
     return out
 
@@ -72,7 +72,8 @@ def main() -> int:
     ap.add_argument("--photos", choices=["heldout", "tune"], default="heldout",
                     help="tune: CelebA 000800-000899 (training photos) to choose settings on; "
                          "report figures on heldout")
-    ap.add_argument("--scale", type=float, default=1.0, help="downscale the photos (smaller faces)")
+    ap.add_argument("--scale", type=float, default=1.0,
+                    help="rescale the photos: < 1 smaller faces, > 1 larger (and softer) ones")
     ap.add_argument("--no-identity", action="store_true")
     ap.add_argument("--save", type=Path, help="folder for crop grids")
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's choice)")
