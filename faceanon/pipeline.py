@@ -39,12 +39,15 @@ MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
 REFINE_FLOOR = 0.75  # synth: faces shorter than this x min_synth_px get no refine round
-REGION_SLACK = 0.05
+REGION_SLACK = 0.10
 """synth, tracked faces: a still face's crop for G and G^s stays where it is while its box moves or
-grows by less than this share of its size from the box the crop was cut for. A still face's box
-jitters by a few per cent (a held-still photo: between two boxes 3.7 px apart on a 124-px face);
-a crop that followed it moved the drawn face with it, frame after frame (flicker 2.38 x the
-original's on the tuning photos, 1.20 with the crop kept; ``bench_natural.py --photos tune``)."""
+grows by less than this share of its size from the box the crop was cut for (and the face has not
+moved: :meth:`~faceanon.synthesis.Synthesizer.unchanged`). A still face's box jitters (a held-still
+photo: between two boxes 3.7 px apart on a 124-px face); a crop that followed it moved the drawn
+face with it, frame after frame (flicker 2.38 x the original's on the tuning photos, 1.20 with the
+crop kept; ``bench_natural.py --photos tune``). A large face's box jitters more. At 5 % a talking
+~470 px face was re-cut in 33 of 144 frames (6 held-out photos upscaled 4x, a scratch run) and
+flickered 1.35 x on the tuning photos; at 10 % 0.63, with ~120 px faces unchanged (weights/README.md)."""
 
 
 @dataclass

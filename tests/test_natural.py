@@ -123,6 +123,11 @@ def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows
     (again, alpha), = res.masks
     assert again == region and res.fallbacks == 0  # the same crop for G and G^s
     assert alpha[compositing.ellipse_alpha(again, res.regions[0]) > 0].min() == 1.0  # this frame's oval
+    # a large face's box jitters more (pipeline.REGION_SLACK): 7 % of its size still keeps the crop
+    w = float(found.boxes[0, 2] - found.boxes[0, 0])
+    res = jittered(img, np.array([0.07 * w, 0, 0.07 * w, 0], np.float32))
+    assert res.masks[0][0] == region
+    assert res.masks[0][1][compositing.ellipse_alpha(region, res.regions[0]) > 0].min() == 1.0
     talking = img.copy()
     talking[150:158, 205:235] //= 2  # a local change (the mouth): the face has not moved
     res = jittered(talking, np.array([2, -3, 2, -3], np.float32))
