@@ -70,10 +70,9 @@ def measure(orig: np.ndarray, out: np.ndarray, region, alpha: np.ndarray) -> dic
     a, b = compositing.cut(orig, region), compositing.cut(out, region)
     inside = alpha >= 0.99
     ga, gb = (cv2.cvtColor(x, cv2.COLOR_RGB2GRAY).astype(np.float32) for x in (a, b))
-    lap = [float(cv2.Laplacian(g, cv2.CV_32F)[inside].var()) for g in (ga, gb)]
     return {"noise": compositing._noise_level(b, inside) / max(compositing._noise_level(a, inside), 1e-3),
             "blotch": float(band(gb)[inside].std() / max(band(ga)[inside].std(), 1e-3)),
-            "detail": lap[1] / max(lap[0], 1e-6)}
+            "detail": compositing._detail(b, inside) / max(compositing._detail(a, inside), 1e-6)}
 
 
 def main() -> int:
