@@ -1,7 +1,11 @@
 """Crowded 720p video: faceanon against the peer (deface 1.5.0) and plain decode+encode, one run.
 
     python benchmarks/bench_crowd.py [--frames 240] [--faces 12] [--runs copy,deface,blur,default]
-        [--faceanon-args "..."] [--keep DIR] [--base DIR]
+        [--faceanon-args "..."] [--keep DIR] [--base DIR] [--speed 1]
+
+Runs "blur-eN" (e.g. blur-e2) are ``faceanon --mode blur --detect-every N``. ``--speed K`` moves the
+faces K times faster (1-3.5 px per frame at K = 1), ``--shake PX`` moves the whole picture by
+N(0, PX) px each frame (a hand-held or drone camera): the stress cases for --detect-every.
 
 Runs "blur-int8" and "default-int8" (not in the default list) are the blur and default runs with
 the int8 detector file (``DetectionConfig.precision``), through the library as the CLI would.
@@ -92,7 +96,7 @@ def _paste(frame: np.ndarray, src: np.ndarray, face: np.ndarray, height: float, 
     return np.array([cx - fw * k / 2, cy - fh * k / 2, cx + fw * k / 2, cy + fh * k / 2], np.float32)
 
 
-def _scene(rng: np.random.Generator, n: int) -> list[dict]:
+def _scene(rng: np.random.Generator, n: int, speed: float = 1.0) -> list[dict]:
     heights = np.geomspace(20, 150, n)
     cells = rng.permutation(COLS * ROWS)[:n]
     faces = []
@@ -103,12 +107,13 @@ def _scene(rng: np.random.Generator, n: int) -> list[dict]:
         lo = np.array([(c % COLS) * cw + 0.6 * w, (c // COLS) * ch + 0.6 * h])
         hi = np.array([(c % COLS + 1) * cw - 0.6 * w, (c // COLS + 1) * ch - 0.6 * h])
         faces.append({"src": (i + int(rng.integers(3))) % 3, "h": float(h), "lo": lo, "hi": hi,
-                      "pos": rng.uniform(lo, hi), "vel": rng.uniform(1.0, 3.5, 2) * rng.choice([-1, 1], 2),
+                      "pos": rng.uniform(lo, hi), "vel": speed * rng.uniform(1.0, 3.5, 2) * rng.choice([-1, 1], 2),
                       "flip": bool(rng.integers(2))})
     return faces
 
 
-def make_clip(path: Path, frames: int, n_faces: int, seed: int = 0) -> list[list[list[float]]]:
+def make_clip(path: Path, frames: int, n_faces: int, seed: int = 0, speed: float = 1.0,
+              shake: float = 0.0) -> list[list[list[float]]]:
     """Write the crowded clip to ``path`` (H.264, crf 16); returns the placed face boxes per frame."""
     from faceanon.media import ffmpeg_exe
 
@@ -120,7 +125,7 @@ def make_clip(path: Path, frames: int, n_faces: int, seed: int = 0) -> list[list
            "-r", str(FPS), "-i", "-", "-c:v", "libx264", "-crf", "16", "-pix_fmt", "yuv420p", str(path)]
     proc = subprocess.Popen(cmd, stdin=subprocess.PIPE)
     truth = []
-    scenes = [("coffee", _scene(rng, n_faces)), ("chelsea", _scene(rng, n_faces))]
+    scenes = [("coffee", _scene(rng, n_faces, speed)), ("chelsea", _scene(rng, n_faces, speed))]
     bgs = {name: _background(name, seed) for name, _ in scenes}
     for t in range(frames):
         name, faces = scenes[0] if t < frames // 2 else scenes[1]
@@ -134,6 +139,10 @@ def make_clip(path: Path, frames: int, n_faces: int, seed: int = 0) -> list[list
                 if not f["lo"][a] <= f["pos"][a] <= f["hi"][a]:
                     f["vel"][a] = -f["vel"][a]
                     f["pos"][a] = float(np.clip(f["pos"][a], f["lo"][a], f["hi"][a]))
+        if shake:  # a hand-held / drone camera: the whole picture jumps by a few px each frame
+            dx, dy = np.clip(rng.normal(0, shake, 2), -3 * shake, 3 * shake)
+            frame = cv2.warpAffine(frame, np.float32([[1, 0, dx], [0, 1, dy]]), (W, H), borderMode=cv2.BORDER_REFLECT)
+            boxes = [[x1 + dx, y1 + dy, x2 + dx, y2 + dy] for x1, y1, x2, y2 in boxes]
         truth.append(boxes)
         proc.stdin.write(frame.tobytes())
     proc.stdin.close()
@@ -237,6 +246,8 @@ def main() -> None:
     ap.add_argument("--faceanon-args", default="", help="extra arguments for both faceanon runs")
     ap.add_argument("--keep", default=None, help="keep the clip and outputs in this folder")
     ap.add_argument("--base", default=None, help="also run faceanon imported from this source folder")
+    ap.add_argument("--speed", type=float, default=1.0, help="face motion, x the default 1-3.5 px per frame")
+    ap.add_argument("--shake", type=float, default=0.0, help="camera shake: the picture moves by N(0, PX) px per frame")
     ap.add_argument("--copy-worker", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.copy_worker:
@@ -248,7 +259,7 @@ def main() -> None:
         d = Path(args.keep) if args.keep else Path(tmp)
         d.mkdir(parents=True, exist_ok=True)
         clip = d / "crowd.mp4"
-        truth = make_clip(clip, args.frames, args.faces)
+        truth = make_clip(clip, args.frames, args.faces, speed=args.speed, shake=args.shake)
         (d / "crowd_truth.json").write_text(json.dumps(truth))
         cmds = {
             "copy": [sys.executable, __file__, "--copy-worker", str(clip), str(d / "copy.mp4")],
@@ -260,13 +271,17 @@ def main() -> None:
                              "auto" if m == "default" else m, "int8"] for m in ("blur", "default")},
         }
         runs = args.runs.split(",")
+        for name in runs:
+            if name.startswith("blur-e"):  # blur-eN: blur, detecting every N-th frame
+                cmds[name] = [*cmds["blur"][:3], str(d / f"{name}.mp4"), *cmds["blur"][4:], "--detect-every", name[6:]]
         if args.base:
             for name in [r for r in ("blur", "default") if r in runs]:
                 cmds[f"{name}@base"] = [a.replace(f"{name}.mp4", f"{name}_base.mp4") for a in cmds[name]]
                 runs.append(f"{name}@base")
         sizes = [round(float(b[3] - b[1])) for b in truth[0]]
         print(f"clip: {W}x{H}, {args.frames} frames, {args.faces} faces per frame ({min(sizes)}-{max(sizes)} px "
-              f"tall), a scene cut at frame {args.frames // 2}; load before: {os.getloadavg()[0]:.2f}")
+              f"tall, moving {args.speed:g}x 1-3.5 px per frame, camera shake {args.shake:g} px), "
+              f"a scene cut at frame {args.frames // 2}; load before: {os.getloadavg()[0]:.2f}")
         print("| run | fps | x deface | x copy | peak RSS MB | recall | 20-40 px | 40-80 px | 80-150 px |")
         print("|---|---|---|---|---|---|---|---|---|", flush=True)
         rows: dict[str, float] = {}

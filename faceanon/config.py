@@ -154,6 +154,10 @@ class TrackingConfig:
         anonymizing it, stays within (1 + hold_grow_max)^2 of the face's.
     hold_speed: the held box moves with the face's last centre velocity, limited to this fraction
         of its size per frame (a jittery last match cannot throw the box across the frame).
+    detect_every: in a video run (:func:`faceanon.pipeline.run`), detect every this many frames;
+        the frames between get the faces of the detected frames on both sides of them, joined and
+        grown by ``bridge_grow`` of the face's size per side and frame (:func:`faceanon.tracking.bridge`).
+        1 detects every frame. Only the classic modes take more than 1 (G needs each frame's own box).
     """
 
     iou_match: float = 0.3
@@ -162,7 +166,11 @@ class TrackingConfig:
     hold_grow: float = 0.04
     hold_grow_max: float = 0.25
     hold_speed: float = 0.25
+    detect_every: int = 1
+    bridge_grow: float = 0.1
 
     def __post_init__(self) -> None:
-        if self.hold_frames < 0 or min(self.hold_grow, self.hold_grow_max, self.hold_speed) < 0:
-            raise ConfigError("hold_frames, hold_grow, hold_grow_max and hold_speed must be >= 0")
+        if self.hold_frames < 0 or min(self.hold_grow, self.hold_grow_max, self.hold_speed, self.bridge_grow) < 0:
+            raise ConfigError("hold_frames, hold_grow, hold_grow_max, hold_speed and bridge_grow must be >= 0")
+        if self.detect_every < 1:
+            raise ConfigError(f"--detect-every must be at least 1, got {self.detect_every}")

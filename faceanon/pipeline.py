@@ -28,7 +28,7 @@ from faceanon import compositing, geometry
 from faceanon.config import SYNTH_EVERY, CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
 from faceanon.device import available_cores, resolve_device
 from faceanon.errors import ConfigError
-from faceanon.tracking import Tracked, Tracker
+from faceanon.tracking import StillCamera, Tracked, Tracker, bridge
 from faceanon.types import SKIN, Detections, Frame, check_frame
 
 # Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
@@ -48,6 +48,16 @@ face with it, frame after frame (flicker 2.38 x the original's on the tuning pho
 crop kept; ``bench_natural.py --photos tune``). A large face's box jitters more. At 5 % a talking
 ~470 px face was re-cut in 33 of 144 frames (6 held-out photos upscaled 4x, a scratch run) and
 flickered 1.35 x on the tuning photos; at 10 % 0.63, with ~120 px faces unchanged (weights/README.md)."""
+
+DETECT_EVERY_CLASSIC = 2
+"""blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame where
+the camera moved); the frame between covers every face found on either side of it, along its path
+(:func:`faceanon.tracking.bridge`). On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames,
+one run each, 2-core AVX2 CPU) blur went from 1.38x to 2.15x deface's fps, recall 0.994 -> 0.998;
+with the faces moving 4x faster 0.967 -> 0.965 (one 50-px face half covered in one frame: a
+detector miss during a bounce, held from two frames back); with 4 px of camera shake 0.983 -> 0.985
+(most frames then detected: 1.39x). Every 3rd frame: 2.95x but recall 0.985 (a 20-px face the
+detector finds in few frames is tried a third as often), so not the default."""
 
 
 @dataclass
@@ -102,6 +112,7 @@ class Anonymizer:
         self.detect_workers = int(detect_workers)
         self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray]] = {}
         self._frames = 0  # frames finished since reset(): each tracked frame gets fresh grain
+        self._tracked_at = 0  # self._frames at the tracker's last update (frames between: detect_every)
 
     @property
     def mode(self) -> str:
@@ -115,6 +126,7 @@ class Anonymizer:
             self.synthesizer.forget()
         self._regions.clear()
         self._frames = 0
+        self._tracked_at = 0
 
     def __call__(self, frame: Frame) -> Frame:
         return self.process(frame).frame
@@ -139,14 +151,24 @@ class Anonymizer:
         timings["refine"] = time.perf_counter() - t
         return faces, timings
 
-    def finish(self, frame: Frame, faces: Detections, timings: dict[str, float]) -> FrameResult:
+    def finish(self, frame: Frame, faces: Detections, timings: dict[str, float], *,
+               between: bool = False) -> FrameResult:
         """The rest of :meth:`process` for ``faces = find(frame)``: track, replace, paste. Frames
-        must come in stream order (the tracker's state)."""
+        must come in stream order (the tracker's state). ``between``: ``faces`` are the regions of a
+        frame that was not detected (:func:`run`'s ``detect_every``, :func:`faceanon.tracking.bridge`):
+        anonymized as they are, and the tracker, which follows the detected frames, is not updated."""
         h, w = frame.shape[:2]
         timings = dict(timings)
         self._frames += 1
-        if self.tracker is not None:
-            tracked = self.tracker.update(faces, (w, h))
+        if between:
+            if self.mode == "synth":
+                raise ConfigError("synth mode detects every frame (G needs each frame's own face box)")
+            boxes = geometry.clip(faces.boxes, w, h)
+            tracked = [Tracked(b, -1, float(sc), False)
+                       for b, sc in zip(boxes, faces.scores) if geometry.area(b)[0] > 0]
+        elif self.tracker is not None:
+            tracked = self.tracker.update(faces, (w, h), frames=self._frames - self._tracked_at)
+            self._tracked_at = self._frames
         else:
             tracked = [Tracked(b, i, float(s), False) for i, (b, s) in enumerate(zip(faces.boxes, faces.scores))]
         # Paste smallest first so a larger face in front overwrites a smaller one behind it.
@@ -336,6 +358,7 @@ def load_anonymizer(
     parts: str = "auto",
     tracking: bool = True,
     hold_frames: int = TrackingConfig.hold_frames,
+    detect_every: int | None = None,
     seed: int = 0,
     draw: bool = False,
     weights_dir: Path | None = None,
@@ -355,7 +378,10 @@ def load_anonymizer(
     CPU threads in all (None = all cores), shared by ``detect_workers`` frames detected at once in
     :func:`run` (1: frame by frame with all the threads, best for calling the anonymizer on one
     frame at a time; None: :func:`detect_split`'s choice for :func:`run`, which the CLI takes;
-    torch then gets one worker's share, as G/G^s run beside the detection). ``synth_every``: a
+    torch then gets one worker's share, as G/G^s run beside the detection). ``detect_every``
+    (videos; :class:`~faceanon.config.TrackingConfig`): :func:`run` detects every this many frames
+    and bridges the frames between; None takes :data:`DETECT_EVERY_CLASSIC` for the classic modes
+    and 1 for synth (which takes no other value). ``synth_every``: a
     tracked face is redrawn every this many frames (1: every frame; see
     :data:`faceanon.config.SYNTH_EVERY`).
     """
@@ -371,7 +397,12 @@ def load_anonymizer(
                                 min_synth_px=MIN_SYNTH_DONOR if min_synth_px is None else min_synth_px)
     detection = DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile, precision=precision)
     refine = RefineConfig(r_thr=r_thr, max_rounds=max_rounds)
-    tracker = Tracker(TrackingConfig(hold_frames=hold_frames)) if tracking else None
+    if detect_every is None:
+        detect_every = 1 if mode == "synth" else DETECT_EVERY_CLASSIC
+    tracker = Tracker(TrackingConfig(hold_frames=hold_frames, detect_every=detect_every)) if tracking else None
+    if mode == "synth" and detect_every > 1:
+        # G needs a crop full of this frame's face; a joined box of two frames is not one.
+        raise ConfigError(f"--detect-every {detect_every} works with --mode blur, mosaic or solid, not synth")
     if mode == "synth" or device not in ("auto", "cpu"):
         # torch is imported only when it runs something (or to check an explicit --device cuda): the
         # classic modes on "auto" / "cpu" start ~1.8 s sooner; the detector picks its own provider.
@@ -438,30 +469,59 @@ def run(
     t+1 … t+``detect_workers`` are detected in worker threads (:meth:`Anonymizer.find` has no
     state) and frame t-1 is written in another (onnxruntime, OpenCV, torch and the ffmpeg pipes
     release the GIL). ``detect_workers`` None takes ``anonymizer.detect_workers``. Order and results
-    are those of calling :meth:`Anonymizer.process` frame by frame. The caller owns opening/closing
+    are those of calling :meth:`Anonymizer.process` frame by frame, except with the tracker's
+    ``detect_every`` N > 1: then only every N-th frame (and the last, and any frame whose picture
+    moved: :class:`~faceanon.tracking.StillCamera`) is detected, and each frame between gets
+    :func:`faceanon.tracking.bridge` of the detected frames on either side (which is why up to
+    N x ``detect_workers`` frames are read ahead). The caller owns opening/closing
     source and sink (so it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
     """
     workers = max(1, int(detect_workers or anonymizer.detect_workers))
+    tracker = getattr(anonymizer, "tracker", None)
+    every = tracker.config.detect_every if tracker is not None else 1  # independent images: each detected
     anonymizer.reset()
     n = 0
     frames = iter(source)
-    ahead: deque = deque()  # (frame, future of find(frame)), in stream order
+    # (index, frame, future of find(frame)) in stream order; the future is None for a frame between
+    # detected ones (detect_every > 1), which takes its faces from the detected frames on either side.
+    ahead: deque = deque()
+    camera = StillCamera() if every > 1 else None
+    read, last = 0, 0  # frames read; index of the last frame sent to detection
 
     def read_ahead() -> None:
-        while len(ahead) < workers:
+        nonlocal read, last
+        while sum(f is not None for _, _, f in ahead) < workers:
             frame = next(frames, None)
             if frame is None:
+                if ahead and ahead[-1][2] is None:  # the last frame is always detected
+                    ahead[-1] = (*ahead[-1][:2], detect.submit(anonymizer.find, ahead[-1][1]))
                 return
-            ahead.append((frame, detect.submit(anonymizer.find, frame)))
+            # Detected: the first frame, every `every`-th after the last detected one, and any frame
+            # whose picture moved (shake, pan, cut: the faces in it moved off any straight path).
+            still = camera is not None and camera.still(frame)
+            detected = read == 0 or not still or read - last >= every
+            ahead.append((read, frame, detect.submit(anonymizer.find, frame) if detected else None))
+            last = read if detected else last
+            read += 1
 
     with ThreadPoolExecutor(workers, "faceanon-detect") as detect, ThreadPoolExecutor(1, "faceanon-write") as write:
         try:
             read_ahead()
             written = None
+            before = (0, None)  # (index, regions) of the last detected frame
             while ahead:
-                current, found = ahead.popleft()
+                index, current, found = ahead.popleft()
                 read_ahead()
-                result = anonymizer.finish(current, *found.result())
+                if found is None:
+                    # The regions of the last detected frame (held faces included) joined with the
+                    # faces the next detected frame finds.
+                    after_index, _, after = next(e for e in ahead if e[2] is not None)
+                    faces = bridge(before[1], after.result()[0], after_index - before[0],
+                                   tracker.config.bridge_grow)
+                    result = anonymizer.finish(current, faces, {"detect": 0.0, "refine": 0.0}, between=True)
+                else:
+                    result = anonymizer.finish(current, *found.result())
+                    before = (index, Detections(result.regions, np.ones(len(result.regions), np.float32)))
                 if written is not None:
                     written.result()
                 written = write.submit(sink.write, result.frame)
@@ -471,6 +531,7 @@ def run(
             if written is not None:
                 written.result()
         finally:
-            for _, future in ahead:
-                future.cancel()
+            for _, _, future in ahead:
+                if future is not None:
+                    future.cancel()
     return n

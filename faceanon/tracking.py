@@ -9,12 +9,17 @@ The hold is bounded: a held box moves with the face's last centre velocity (at m
 ``hold_speed`` x its size per frame) and grows by ``hold_grow`` of the face's size per held frame up
 to ``hold_grow_max``, so it neither runs away nor swells; a frame's cost stays within a fixed factor
 of what the faces in it cost when detected.
+
+:func:`bridge` gives the faces of a frame that was not detected (``TrackingConfig.detect_every``)
+from the detected frames on either side of it; :class:`StillCamera` says which frames may be so
+bridged.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from faceanon import geometry
@@ -56,6 +61,78 @@ def _hold_shift(velocity: np.ndarray, raw: np.ndarray, max_speed: float) -> np.n
     return np.concatenate([v, v]).astype(np.float32)
 
 
+BRIDGE_MATCH = 0.5
+"""bridge: a face before and one after are the same when their centres lie within this share of the
+larger one's size of each other per frame between them and their heights within a factor 2 (a wrong match only makes the
+bridged box larger: it contains both)."""
+
+
+def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Detections:
+    """The faces of a frame between two detected frames ``gap`` frames apart (``before`` and
+    ``after``), for a frame that is not detected itself. Fail closed: a face found on either side is
+    anonymized in the frames between.
+
+    A face found on both sides gets the box that contains both of its boxes: it covers the face
+    anywhere on a straight path from one to the other. A face found on one side only (it came into
+    view, left it, or one pass missed it) gets its own box. Each side of a box moves out by ``grow``
+    x the face's size per frame it may lie from a detected frame (``gap`` - 1: motion off the straight
+    path, or of a face seen once; the face's size, not the joined box's). Scores are the larger
+    of the two; landmarks are dropped (no one frame's landmarks fit the box that contains both)."""
+    a, b = before.boxes, after.boxes
+    pairs: list[tuple[int, int]] = []
+    if len(a) and len(b):
+        ax, ay, aw, ah = geometry.center_size(a)
+        bx, by, bw, bh = geometry.center_size(b)
+        size = np.maximum(np.maximum(aw, ah)[:, None], np.maximum(bw, bh)[None, :])
+        dist = np.maximum(np.abs(ax[:, None] - bx[None, :]), np.abs(ay[:, None] - by[None, :])) / size
+        ratio = np.maximum(ah[:, None], bh[None, :]) / np.maximum(np.minimum(ah[:, None], bh[None, :]), 1e-6)
+        ok = (dist <= BRIDGE_MATCH * (gap - 1)) & (ratio <= 2.0)
+        for i, j in sorted(zip(*np.nonzero(ok)), key=lambda ij: dist[ij]):
+            if all(i != p and j != q for p, q in pairs):
+                pairs.append((int(i), int(j)))
+    out = []  # (box, face width, face height, score)
+    for i, j in pairs:
+        out.append((_union(a[i], b[j]), max(a[i, 2] - a[i, 0], b[j, 2] - b[j, 0]),
+                    max(a[i, 3] - a[i, 1], b[j, 3] - b[j, 1]), max(before.scores[i], after.scores[j])))
+    for k in sorted(set(range(len(a))) - {p for p, _ in pairs}):
+        out.append((a[k], a[k, 2] - a[k, 0], a[k, 3] - a[k, 1], before.scores[k]))
+    for k in sorted(set(range(len(b))) - {q for _, q in pairs}):
+        out.append((b[k], b[k, 2] - b[k, 0], b[k, 3] - b[k, 1], after.scores[k]))
+    if not out:
+        return Detections(np.zeros((0, 4), np.float32), np.zeros(0, np.float32))
+    boxes = np.stack([o[0] for o in out]).astype(np.float32)
+    w, h = np.array([o[1] for o in out], np.float32), np.array([o[2] for o in out], np.float32)
+    margin = grow * (gap - 1) * np.stack([-w, -h, w, h], 1)
+    return Detections(boxes + margin, np.array([o[3] for o in out], np.float32))
+
+
+class StillCamera:
+    """Whether the picture stayed put since the previous frame fed in (:meth:`still`): the whole
+    frame's shift (phase correlation of 1/4-scale greys, ~3 ms at 720p) is at most ``max_shift`` px
+    and the frames correlate (``min_response``; a cut scores ~0.05, a still 720p clip 0.92-0.95).
+
+    :func:`bridge` covers faces that move on their own along a straight path; a camera that shakes,
+    pans or cuts moves every face at once, off any path, so such frames are detected. On the crowd
+    clip (still camera) 1 % of frames moved more than 2 px; with 4 px of shake, 92 %."""
+
+    def __init__(self, max_shift: float = 2.0, min_response: float = 0.5, scale: int = 4):
+        self.max_shift, self.min_response, self.scale = max_shift, min_response, scale
+        self._prev: np.ndarray | None = None
+        self._window: np.ndarray | None = None
+
+    def still(self, frame: np.ndarray) -> bool:
+        h, w = frame.shape[:2]
+        small = cv2.resize(cv2.cvtColor(frame, cv2.COLOR_RGB2GRAY), (max(8, w // self.scale), max(8, h // self.scale)),
+                           interpolation=cv2.INTER_AREA).astype(np.float32)
+        prev, self._prev = self._prev, small
+        if prev is None or prev.shape != small.shape:
+            return False
+        if self._window is None or self._window.shape != small.shape:
+            self._window = cv2.createHanningWindow(small.shape[::-1], cv2.CV_32F)
+        (dx, dy), response = cv2.phaseCorrelate(prev, small, self._window)
+        return bool(response >= self.min_response and self.scale * np.hypot(dx, dy) <= self.max_shift)
+
+
 class Tracker:
     """Greedy IoU tracker with exponential box smoothing and a hold of ``hold_frames``."""
 
@@ -68,10 +145,14 @@ class Tracker:
         self.tracks = []
         self._next_id = 0
 
-    def update(self, detections: Detections, frame_size: tuple[int, int] | None = None) -> list[Tracked]:
+    def update(self, detections: Detections, frame_size: tuple[int, int] | None = None,
+               frames: int = 1) -> list[Tracked]:
         """Feed this frame's detections; returns every region to anonymize now (detected + held).
 
-        ``frame_size = (width, height)`` clips held boxes to the frame when given.
+        ``frame_size = (width, height)`` clips held boxes to the frame when given. ``frames``: how
+        many frames on from the last update this one is (> 1 when the frames between were not
+        detected, ``TrackingConfig.detect_every``): velocities, the hold's moves and its length stay
+        per frame of video.
         """
         cfg = self.config
         boxes = detections.boxes
@@ -80,7 +161,7 @@ class Tracker:
         if self.tracks and len(boxes):
             # Match on where the face should be now (last detection + its motion), not on the
             # smoothed box, which lags behind a moving face.
-            predicted = np.stack([t.raw + t.velocity for t in self.tracks])
+            predicted = np.stack([t.raw + frames * t.velocity for t in self.tracks])
             overlap = geometry.iou(predicted, boxes)
             pairs = sorted(
                 ((overlap[i, j], i, j) for i in range(overlap.shape[0]) for j in range(overlap.shape[1])),
@@ -94,9 +175,9 @@ class Tracker:
                 matched_det.add(j)
                 t = self.tracks[i]
                 raw = boxes[j]
-                t.velocity = (raw - t.raw).astype(np.float32)
+                t.velocity = ((raw - t.raw) / frames).astype(np.float32)
                 t.raw = raw.copy()
-                t.box = (cfg.smoothing * (t.box + t.velocity) + (1 - cfg.smoothing) * raw).astype(np.float32)
+                t.box = (cfg.smoothing * (t.box + frames * t.velocity) + (1 - cfg.smoothing) * raw).astype(np.float32)
                 t.score = float(detections.scores[j])
                 t.misses = 0
                 t.hits += 1
@@ -106,12 +187,12 @@ class Tracker:
             if any(o.track_id == t.id for o in out):
                 alive.append(t)
                 continue
-            t.misses += 1
+            t.misses += frames
             if t.misses > cfg.hold_frames:
                 continue
             # Lost this frame: move on with the face and grow (bounded), so a face that keeps
             # moving stays covered while the box's size stays that of the face.
-            shift = _hold_shift(t.velocity, t.raw, cfg.hold_speed)
+            shift = frames * _hold_shift(t.velocity, t.raw, cfg.hold_speed)
             t.raw = (t.raw + shift).astype(np.float32)
             t.box = (t.box + shift).astype(np.float32)
             grow = 1.0 + min(cfg.hold_grow * t.misses, cfg.hold_grow_max)

@@ -102,6 +102,27 @@ def test_video_round_trip_keeps_frames_fps_audio_and_anonymizes(clip, tmp_path):
     assert not list(tmp_path.glob(".*partial*")), "temporary file left behind"
 
 
+def test_detect_every_keeps_every_frame_anonymized(tmp_path):
+    """--detect-every 3, still camera: the frames between detected ones have the face blurred too."""
+    astro = cv2.resize(skdata.astronaut(), (100, 100), interpolation=cv2.INTER_AREA)
+    bg = cv2.resize(skdata.coffee(), (640, 360), interpolation=cv2.INTER_AREA)
+    frames = []
+    for i in range(12):  # the face moves 4 px per frame, the camera stands still
+        f = bg.copy()
+        f[100:200, 60 + 4 * i : 160 + 4 * i] = astro
+        frames.append(f)
+    out = tmp_path / "every3.mp4"
+    proc = run_cli(write_clip(tmp_path / "still.mp4", frames), "-o", out, "--mode", "blur", "--detect-every", "3", "-q")
+    assert proc.returncode == 0, proc.stderr.decode()
+    with media.open_source(out) as src:
+        got = list(src)
+    assert len(got) == 12
+    for i, (a, b) in enumerate(zip(got, frames, strict=True)):
+        face = (slice(115, 132), slice(97 + 4 * i, 111 + 4 * i))  # eyes to chin
+        diff = np.abs(a[face].astype(int) - b[face].astype(int)).mean()
+        assert diff > 12, f"frame {i}: face not anonymized ({diff:.1f})"
+
+
 def test_no_audio_flag_drops_audio(clip, tmp_path):
     out = tmp_path / "mute.mp4"
     assert run_cli(clip, "-o", out, "--no-audio", "-q").returncode == 0
@@ -214,6 +235,9 @@ def test_bad_option_values(clip, tmp_path):
     one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--threshold", "1.5"))
     one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mask-scale", "0.5"))
     assert "--synth-every" in one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--synth-every", "0"))
+    assert "--detect-every" in one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--detect-every", "0"))
+    line = one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mode", "synth", "--detect-every", "2"))
+    assert "--detect-every" in line and "synth" in line
     assert not (tmp_path / "x.mp4").exists()
 
 

@@ -300,6 +300,85 @@ def test_run_with_several_detect_workers_keeps_stream_order():
         detect_split(2, 0)
 
 
+class WhiteSquares:
+    """Finds the pure-white squares drawn into a frame (the test's faces); counts its calls."""
+
+    def __init__(self):
+        self.calls = 0
+
+    def detect(self, frame):
+        import cv2
+
+        self.calls += 1
+        n, _, stats, _ = cv2.connectedComponentsWithStats((frame == 255).all(-1).astype(np.uint8))
+        boxes = [[x, y, x + w, y + h] for x, y, w, h, area in stats[1:] if area >= 100]
+        return Detections(np.array(boxes, np.float32).reshape(-1, 4), np.full(len(boxes), 0.9, np.float32))
+
+
+def room(h=240, w=320, seed=0):
+    """A still scene with structure (coloured boxes) for the camera-motion check."""
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    img = np.full((h, w, 3), 90, np.uint8)
+    for _ in range(60):
+        x, y, bw, bh = (int(v) for v in rng.integers(0, 240, 4))
+        cv2.rectangle(img, (x, y), (x + bw // 3, y + bh // 3), [int(c) for c in rng.integers(0, 250, 3)], -1)
+    return img
+
+
+@pytest.mark.parametrize("every", [2, 3])
+def test_detect_every_covers_each_face_in_every_frame_between(every):
+    """Detect every N-th frame: a face moving, one coming into view and one leaving are covered in
+    the frames between, exactly where they are; the last frame is detected too."""
+    from faceanon.pipeline import run
+
+    n = 10
+    frames, truth = [], []
+    for i in range(n):
+        f = room()
+        faces = [[40 + 7 * i, 60, 70 + 7 * i, 90]]  # moves 7 px per frame
+        if i >= 4:
+            faces.append([200, 150, 230, 180])  # comes into view at frame 4
+        if i <= 4:
+            faces.append([250, 20, 280, 50])  # leaves after frame 4
+        for x1, y1, x2, y2 in faces:
+            f[y1:y2, x1:x2] = 255
+        frames.append(f)
+        truth.append(faces)
+
+    class Sink(list):
+        write = list.append
+
+    det, sink = WhiteSquares(), Sink()
+    anon = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE,
+                      tracker=Tracker(TrackingConfig(hold_frames=0, detect_every=every)))
+    assert run(iter(frames), anon, sink) == n
+    assert det.calls == len(range(0, n, every)) + ((n - 1) % every != 0)
+    for out, faces in zip(sink, truth, strict=True):
+        for x1, y1, x2, y2 in faces:
+            assert (out[y1:y2, x1:x2] == 0).all()  # solid: every pixel of every face replaced
+
+
+def test_detect_every_detects_each_frame_the_camera_moved():
+    from faceanon.pipeline import run
+
+    frames = []
+    for i in range(6):
+        f = np.roll(room(), (0, 5 * i), axis=(0, 1))  # the camera pans 5 px per frame
+        f[60:90, 100:130] = 255
+        frames.append(f)
+    det = WhiteSquares()
+    anon = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE,
+                      tracker=Tracker(TrackingConfig(detect_every=2)))
+    assert run(iter(frames), anon, type("Sink", (), {"write": lambda self, f: None})()) == 6
+    assert det.calls == 6
+    with pytest.raises(ConfigError):
+        load_anonymizer("synth", detect_every=2)
+    with pytest.raises(ConfigError):
+        TrackingConfig(detect_every=0)
+
+
 def test_classic_modes_start_without_torch():
     """blur / mosaic / solid on the CPU never import torch (~1.8 s and ~190 MB of a short run)."""
     code = ("import sys; from faceanon.pipeline import load_anonymizer; a = load_anonymizer('blur'); "

@@ -48,3 +48,77 @@ def test_reset_forgets():
     t.update(det([0, 0, 20, 20]))
     t.reset()
     assert t.update(Detections.empty()) == []
+
+
+# --- frames between detected ones (TrackingConfig.detect_every) ------------------------------------
+
+
+def contains(outer, inner):
+    return outer[0] <= inner[0] and outer[1] <= inner[1] and outer[2] >= inner[2] and outer[3] >= inner[3]
+
+
+def test_bridge_joins_a_face_seen_on_both_sides_over_its_path():
+    from faceanon.tracking import bridge
+
+    out = bridge(det([100, 100, 140, 140]), det([112, 104, 152, 144]), gap=2, grow=0.1)
+    assert len(out.boxes) == 1
+    # contains both boxes (so any straight path between them), each side out by 0.1 x 40 px
+    np.testing.assert_allclose(out.boxes[0], [96, 96, 156, 148])
+
+
+def test_bridge_keeps_faces_seen_on_one_side_only_and_grows_with_the_gap():
+    from faceanon.tracking import bridge
+
+    before = det([10, 10, 30, 30], [200, 50, 260, 110])  # the first one leaves view
+    after = det([204, 52, 264, 112], [400, 300, 440, 340])  # the second one came into view
+    out = bridge(before, after, gap=3, grow=0.1)
+    assert len(out.boxes) == 3
+    for box in (before.boxes[0], after.boxes[1], [200, 50, 264, 112]):
+        assert any(contains(b, box) for b in out.boxes)
+    lone = next(b for b in out.boxes if b[0] < 100)
+    np.testing.assert_allclose(lone, [10 - 4, 10 - 4, 30 + 4, 30 + 4])  # 2 frames x 0.1 x 20 px
+    assert len(bridge(Detections.empty(), Detections.empty(), 2, 0.1).boxes) == 0
+
+
+def test_bridge_never_pairs_faces_far_apart_or_of_very_different_size():
+    from faceanon.tracking import bridge
+
+    out = bridge(det([0, 0, 40, 40]), det([100, 0, 140, 40], [5, 0, 105, 100]), gap=2, grow=0.0)
+    assert len(out.boxes) == 3  # nothing matched: all three kept as they are
+    np.testing.assert_allclose(sorted(out.boxes.tolist()), sorted([[0, 0, 40, 40], [100, 0, 140, 40],
+                                                                   [5, 0, 105, 100]]))
+
+
+def test_still_camera_tells_a_still_picture_from_shake_and_cuts():
+    import cv2
+
+    from faceanon.tracking import StillCamera
+
+    def scene(seed):  # a room of coloured boxes
+        rng = np.random.default_rng(seed)
+        img = np.full((240, 320, 3), 90, np.uint8)
+        for _ in range(40):
+            x, y, w, h = (int(v) for v in rng.integers(0, 200, 4))
+            cv2.rectangle(img, (x, y), (x + w // 3, y + h // 3), [int(c) for c in rng.integers(0, 255, 3)], -1)
+        return img
+
+    cam = StillCamera()
+    assert not cam.still(scene(0))  # nothing to compare with yet
+    moved = scene(0)
+    moved[100:130, 100:130] = 255  # a face moving in a still picture
+    assert cam.still(moved)
+    shaken = np.roll(moved, (0, 6), axis=(0, 1))  # the whole picture 6 px to the right
+    assert not cam.still(shaken)
+    assert cam.still(shaken)
+    assert not cam.still(scene(1))  # a cut
+
+
+def test_updates_several_frames_apart_keep_velocity_and_hold_per_frame():
+    t = Tracker(TrackingConfig(hold_frames=4, smoothing=0.0, hold_grow=0.0))
+    t.update(det([100, 100, 140, 140]), (640, 480))
+    t.update(det([112, 100, 152, 140]), (640, 480), frames=2)  # 6 px per frame
+    assert t.tracks[0].velocity[0] == 6
+    held = t.update(Detections.empty(), (640, 480), frames=2)
+    assert held[0].held and held[0].box[0] == 124  # two frames on at 6 px per frame
+    assert len(t.update(Detections.empty(), (640, 480), frames=2)) == 1  # 4 frames missed: still held
+    assert t.update(Detections.empty(), (640, 480), frames=2) == []  # 6 > hold_frames

@@ -250,6 +250,10 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
               metavar="N", help="synth mode, video: G/G^s redraw each tracked face every N frames; in between "
                                "its last drawing is pasted into the current crop, and a still face "
                                "keeps it until its crop changes (1: every frame, slowest).")
+@click.option("--detect-every", "detect_every", type=int, default=None, metavar="N",
+              help="Video: run the detector on every N-th frame (and on every frame where the camera moved); a "
+                   "frame between covers every face found on either side of it, along its path. Default 2 "
+                   "for blur, mosaic and solid, 1 (every frame) for synth, which takes no other value.")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")
@@ -282,9 +286,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                    "node joined with `ray start`; local: start Ray here; or ray://HEAD:10001). Needs faceanon[ray].")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
-def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, synth_every, r_thr,
-              device, draw, seed, no_audio, crf, codec, size, fps, input_format, output_format, strict, keep_metadata,
-              topics, overwrite, n_jobs, threads, ray_address, quiet):
+def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, synth_every,
+              detect_every, r_thr, device, draw, seed, no_audio, crf, codec, size, fps, input_format, output_format,
+              strict, keep_metadata, topics, overwrite, n_jobs, threads, ray_address, quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
     (cam:0, /dev/video0), stream URLs (rtsp://, http://), ROS bags, or '-' for frames on stdin."""
     from faceanon.cli.bag import parse_topics
@@ -295,6 +299,10 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
             "keep_metadata": keep_metadata, "topics": parse_topics(topics), "overwrite": overwrite}
     if synth_every < 1:
         raise ConfigError(f"--synth-every must be at least 1, got {synth_every}")
+    if detect_every is not None and detect_every < 1:
+        raise ConfigError(f"--detect-every must be at least 1, got {detect_every}")
+    if detect_every is not None and detect_every > 1 and mode == "synth":
+        raise ConfigError(f"--detect-every {detect_every} works with --mode blur, mosaic or solid, not synth")
     jobs = plan_jobs(inputs, output, overwrite)
     many = is_many(inputs)
     if n_jobs is not None and ray_address is not None:
@@ -305,7 +313,9 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         batch.split_cores(n_jobs, len(jobs), threads)  # checks the values before anything loads
         if threads is not None and ray_address is None:
             batch.set_threads(threads)
-    kw = {"parts": parts, "synth_every": synth_every, **({} if r_thr is None else {"r_thr": r_thr}),
+    kw = {"parts": parts, "synth_every": synth_every,
+          **({} if detect_every is None else {"detect_every": detect_every}),
+          **({} if r_thr is None else {"r_thr": r_thr}),
           **({} if min_synth is None else {"min_synth_px": min_synth})}
     load = dict(device=device, threshold=threshold, mask_scale=mask_scale, detect_size=detect_size, tile=tile,
                 seed=seed, draw=draw, **kw)

@@ -37,8 +37,8 @@ class _Counting:
         self._tick(1)
         return result
 
-    def finish(self, frame, faces, timings):  # pipeline.run's last step per frame
-        result = self._anonymizer.finish(frame, faces, timings)
+    def finish(self, frame, faces, timings, **kw):  # pipeline.run's last step per frame
+        result = self._anonymizer.finish(frame, faces, timings, **kw)
         self._tick(1)
         return result
 
