@@ -526,3 +526,24 @@ def test_cli_without_dlib_says_identity_not_checked(tmp_path, astro, monkeypatch
     assert rep["summary"]["leaks"] is None and rep["identity"]["measured"] is False
     assert "**leaks: NOT CHECKED**" in (tmp_path / "rep" / "report.md").read_text()
     assert "--require-identity" in _one_error_line(_cli([str(o), str(o), "--require-identity"]), 2)
+
+
+def test_run_measures_the_stream_path_the_cli_writes(tmp_path, example_clip, monkeypatch):
+    """eval --run anonymizes through pipeline.run, like `faceanon` (so blur's frames between detected
+    ones are what is measured), not frame by frame."""
+    from faceanon import pipeline
+
+    calls = []
+    real_run = pipeline.run
+
+    def spy(source, anonymizer, sink, progress=None, **kw):
+        calls.append(anonymizer.tracker.config.detect_every)
+        return real_run(source, anonymizer, sink, progress, **kw)
+
+    monkeypatch.setattr(pipeline, "run", spy)
+    monkeypatch.setattr(identity, "dlib_available", lambda: False)
+    res = _cli(["--run", str(example_clip), "--mode", "blur", "--max-frames", "6", "--no-vo",
+                "-r", str(tmp_path / "rep"), "-q"])
+    assert res.exit_code == 0, res.output
+    assert calls == [2]  # one stream, detecting every 2nd frame as the CLI's blur does
+    assert json.loads((tmp_path / "rep" / "report.json").read_text())["speed"]["frames"] == 6

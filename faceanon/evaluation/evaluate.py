@@ -21,6 +21,7 @@ from __future__ import annotations
 import contextlib
 import tempfile
 import time
+from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
@@ -285,24 +286,13 @@ def evaluate_run(pairs: list[Pair], anonymizer, *, recognizer, options: EvalOpti
     items = []
     for pair in pairs:
         with open_source(pair.original) as src:
-            anonymizer.reset()
             n_total = _limit(src.info.n_frames, options)
             ev = ItemEvaluator(pair, detector=anonymizer.detector, recognizer=recognizer, options=options,
                                out_dir=out_dir, n_frames=n_total)
             target = output_for(pair) if output_for else None
             sink = open_sink(target, src.info, audio_from=None, crf=options.crf) if target else None
             try:
-                for frame in src:
-                    if options.max_frames is not None and ev.n >= options.max_frames:
-                        break
-                    t = time.perf_counter()
-                    res = anonymizer.process(frame)
-                    ev.process_seconds += time.perf_counter() - t
-                    if sink is not None:
-                        sink.write(res.frame)
-                    ev.add(frame, res.frame, result=res)
-                    if progress:
-                        progress(pair.name, ev.n, n_total)
+                _anonymize_and_add(src, anonymizer, sink, ev, options, progress, pair.name, n_total)
                 if sink is not None:
                     sink.close()
                     pair.anonymized = sink.path
@@ -313,3 +303,39 @@ def evaluate_run(pairs: list[Pair], anonymizer, *, recognizer, options: EvalOpti
             ev.mode = getattr(anonymizer, "mode", None)
             items.append(ev)
     return items
+
+
+def _anonymize_and_add(src, anonymizer, sink, ev: ItemEvaluator, options: EvalOptions,
+                       progress: ProgressFn | None, name: str, n_total: int | None) -> None:
+    """Anonymize ``src``'s frames through :func:`faceanon.pipeline.run` (what the CLI does, so frames
+    between detected ones, ``detect_every``, are measured too), writing them to ``sink`` (or not)
+    and adding each (original, anonymized) pair to ``ev``; ``ev.process_seconds`` is the run's time
+    without the evaluation's."""
+    from faceanon import pipeline
+
+    originals: deque = deque()  # frames read and not yet evaluated (run reads ahead)
+    evaluating = 0.0
+
+    def frames():
+        for k, frame in enumerate(src):
+            if options.max_frames is not None and k >= options.max_frames:
+                return
+            originals.append(frame)
+            yield frame
+
+    def evaluate(res) -> None:
+        nonlocal evaluating
+        t = time.perf_counter()
+        ev.add(originals.popleft(), res.frame, result=res)
+        if progress:
+            progress(name, ev.n, n_total)
+        evaluating += time.perf_counter() - t
+
+    class Written:
+        def write(self, frame) -> None:
+            if sink is not None:
+                sink.write(frame)
+
+    t = time.perf_counter()
+    pipeline.run(frames(), anonymizer, Written(), evaluate)
+    ev.process_seconds += time.perf_counter() - t - evaluating
