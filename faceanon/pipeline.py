@@ -53,11 +53,10 @@ DETECT_EVERY_CLASSIC = 2
 """blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame where
 the camera moved); the frame between covers every face found on either side of it, along its path
 (:func:`faceanon.tracking.bridge`). On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames,
-one run each, 2-core AVX2 CPU) blur went from 1.38x to 2.15x deface's fps, recall 0.994 -> 0.998;
-with the faces moving 4x faster 0.967 -> 0.965 (one 50-px face half covered in one frame: a
-detector miss during a bounce, held from two frames back); with 4 px of camera shake 0.983 -> 0.985
-(most frames then detected: 1.39x). Every 3rd frame: 2.95x but recall 0.985 (a 20-px face the
-detector finds in few frames is tried a third as often), so not the default."""
+2-core AVX2 CPU) blur went from 1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the
+faces moving 4x faster 0.967 -> 0.964, with 4 px of camera shake 0.983 -> 0.986 (most frames then
+detected: 1.51x). Every 3rd frame: 2.98x but recall 0.985 (a 20-px face the detector finds in few
+frames is tried a third as often), so not the default. README "Speed: detecting every other frame"."""
 
 
 @dataclass

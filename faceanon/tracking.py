@@ -73,11 +73,14 @@ def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Dete
     anonymized in the frames between.
 
     A face found on both sides gets the box that contains both of its boxes: it covers the face
-    anywhere on a straight path from one to the other. A face found on one side only (it came into
-    view, left it, or one pass missed it) gets its own box. Each side of a box moves out by ``grow``
-    x the face's size per frame it may lie from a detected frame (``gap`` - 1: motion off the straight
-    path, or of a face seen once; the face's size, not the joined box's). Scores are the larger
-    of the two; landmarks are dropped (no one frame's landmarks fit the box that contains both)."""
+    anywhere on a straight path from one to the other. For motion off that path each side moves out,
+    per frame between (``gap`` - 1), by the face's own speed (its centre's larger axis change per
+    frame), at most ``grow`` x its size: a still face's box does not grow, so its blur does not pulse
+    from frame to frame (with 10 % of the size instead, a bridged frame's blur covered 19 % more
+    pixels than a detected one's on a near-still crowd clip). A face found on one side only (it
+    came into view, left it, or one pass missed it) gets its own box, grown by ``grow`` x its size
+    per side and frame between (its motion is not known). Scores are the larger of the two;
+    landmarks are dropped (no one frame's landmarks fit the box that contains both)."""
     a, b = before.boxes, after.boxes
     pairs: list[tuple[int, int]] = []
     if len(a) and len(b):
@@ -90,20 +93,24 @@ def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Dete
         for i, j in sorted(zip(*np.nonzero(ok)), key=lambda ij: dist[ij]):
             if all(i != p and j != q for p, q in pairs):
                 pairs.append((int(i), int(j)))
-    out = []  # (box, face width, face height, score)
+    boxes, margins, scores = [], [], []  # margins: px per side and frame of the gap
     for i, j in pairs:
-        out.append((_union(a[i], b[j]), max(a[i, 2] - a[i, 0], b[j, 2] - b[j, 0]),
-                    max(a[i, 3] - a[i, 1], b[j, 3] - b[j, 1]), max(before.scores[i], after.scores[j])))
-    for k in sorted(set(range(len(a))) - {p for p, _ in pairs}):
-        out.append((a[k], a[k, 2] - a[k, 0], a[k, 3] - a[k, 1], before.scores[k]))
-    for k in sorted(set(range(len(b))) - {q for _, q in pairs}):
-        out.append((b[k], b[k, 2] - b[k, 0], b[k, 3] - b[k, 1], after.scores[k]))
-    if not out:
+        size = np.maximum(a[i, 2:] - a[i, :2], b[j, 2:] - b[j, :2])  # (w, h) of the face
+        # per frame: how far the face's centre moved (a turn off the path is at most that), capped
+        speed = np.abs((b[j, :2] + b[j, 2:]) - (a[i, :2] + a[i, 2:])).max() / (2 * gap)
+        boxes.append(_union(a[i], b[j]))
+        margins.append(np.minimum(grow * size, speed))
+        scores.append(max(before.scores[i], after.scores[j]))
+    for dets, side in ((before, {p for p, _ in pairs}), (after, {q for _, q in pairs})):
+        for k in sorted(set(range(len(dets.boxes))) - side):
+            box = dets.boxes[k]
+            boxes.append(box)
+            margins.append(grow * (box[2:] - box[:2]))  # seen once: its motion is not known
+            scores.append(dets.scores[k])
+    if not boxes:
         return Detections(np.zeros((0, 4), np.float32), np.zeros(0, np.float32))
-    boxes = np.stack([o[0] for o in out]).astype(np.float32)
-    w, h = np.array([o[1] for o in out], np.float32), np.array([o[2] for o in out], np.float32)
-    margin = grow * (gap - 1) * np.stack([-w, -h, w, h], 1)
-    return Detections(boxes + margin, np.array([o[3] for o in out], np.float32))
+    m = (gap - 1) * np.stack(margins).astype(np.float32)
+    return Detections(np.stack(boxes) + np.concatenate([-m, m], 1), np.array(scores, np.float32))
 
 
 class StillCamera:

@@ -122,3 +122,12 @@ def test_updates_several_frames_apart_keep_velocity_and_hold_per_frame():
     assert held[0].held and held[0].box[0] == 124  # two frames on at 6 px per frame
     assert len(t.update(Detections.empty(), (640, 480), frames=2)) == 1  # 4 frames missed: still held
     assert t.update(Detections.empty(), (640, 480), frames=2) == []  # 6 > hold_frames
+
+
+def test_bridge_hardly_grows_a_still_face():
+    """A still face's joined box stays its box: the blur between does not pulse."""
+    from faceanon.tracking import bridge
+
+    out = bridge(det([100, 100, 150, 150]), det([101, 100, 151, 150]), gap=2, grow=0.1)
+    m = 0.5  # its speed, 0.5 px per frame, far below 0.1 x 50
+    np.testing.assert_allclose(out.boxes[0], [100 - m, 100 - m, 151 + m, 150 + m], atol=1e-4)
