@@ -335,7 +335,7 @@ def _draw(out: Frame, tracked: list[Tracked]) -> None:
         x1, y1, x2, y2 = geometry.to_int(tr.box)
         color = (255, 160, 0) if tr.held else (0, 255, 0)
         cv2.rectangle(out, (x1, y1), (x2 - 1, y2 - 1), color, 2)
-        label = f"#{tr.track_id} {tr.score:.2f}" + (" held" if tr.held else "")
+        label = "between" if tr.track_id < 0 else f"#{tr.track_id} {tr.score:.2f}" + (" held" if tr.held else "")
         cv2.putText(out, label, (x1, max(12, y1 - 4)), cv2.FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv2.LINE_AA)
 
 

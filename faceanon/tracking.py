@@ -43,7 +43,7 @@ class Tracked:
     """One region to anonymize in the current frame."""
 
     box: np.ndarray  # (4,) float32 frame px
-    track_id: int
+    track_id: int  # -1: a region of a frame between detected ones (bridge)
     score: float
     held: bool  # True when the detector did not see this face in this frame
 
