@@ -54,7 +54,7 @@ DETECT_EVERY_CLASSIC = 2
 the camera moved); the frame between covers every face found on either side of it, along its path
 (:func:`faceanon.tracking.bridge`). On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames,
 2-core AVX2 CPU) blur went from 1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the
-faces moving 4x faster 0.967 -> 0.964, with 4 px of camera shake 0.983 -> 0.986 (most frames then
+faces moving 4x faster 0.967 -> 0.966, with 4 px of camera shake 0.983 -> 0.986 (most frames then
 detected: 1.51x). Every 3rd frame: 2.98x but recall 0.985 (a 20-px face the detector finds in few
 frames is tried a third as often), so not the default. README "Speed: detecting every other frame"."""
 

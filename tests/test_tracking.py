@@ -131,3 +131,11 @@ def test_bridge_hardly_grows_a_still_face():
     out = bridge(det([100, 100, 150, 150]), det([101, 100, 151, 150]), gap=2, grow=0.1)
     m = 0.5  # its speed, 0.5 px per frame, far below 0.1 x 50
     np.testing.assert_allclose(out.boxes[0], [100 - m, 100 - m, 151 + m, 150 + m], atol=1e-4)
+
+
+def test_bridge_pairs_a_small_face_that_moves_far_for_its_size():
+    from faceanon.tracking import bridge
+
+    # a 20-px face, 18 px per frame: the face between lies halfway, covered only by the joined box
+    out = bridge(det([0, 100, 20, 120]), det([36, 100, 56, 120]), gap=2, grow=0.1)
+    assert len(out.boxes) == 1 and contains(out.boxes[0], [18, 100, 38, 120])
