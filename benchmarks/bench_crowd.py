@@ -273,7 +273,8 @@ def main() -> None:
         runs = args.runs.split(",")
         for name in runs:
             if name.startswith("blur-e"):  # blur-eN: blur, detecting every N-th frame
-                cmds[name] = [*cmds["blur"][:3], str(d / f"{name}.mp4"), *cmds["blur"][4:], "--detect-every", name[6:]]
+                cmds[name] = [faceanon, str(clip), "-o", str(d / f"{name}.mp4"), "--mode", "blur", "-q",
+                              "--overwrite", *extra, "--detect-every", name[6:]]
         if args.base:
             for name in [r for r in ("blur", "default") if r in runs]:
                 cmds[f"{name}@base"] = [a.replace(f"{name}.mp4", f"{name}_base.mp4") for a in cmds[name]]

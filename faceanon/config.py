@@ -99,6 +99,28 @@ class RefineConfig:
         return self.crop_size / self.crop_scale if self.tight_px is None else float(self.tight_px)
 
 
+DETECT_EVERY_CLASSIC = 2
+"""blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame where
+the camera moved); the frame between covers every face found on either side of it, along its path
+(:func:`faceanon.tracking.bridge`). On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames,
+2-core AVX2 CPU) blur went from 1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the
+faces moving 4x faster 0.967 -> 0.966, with 4 px of camera shake 0.983 -> 0.986 (most frames then
+detected: 1.51x). Every 3rd frame: 2.98x but recall 0.985 (a 20-px face the detector finds in few
+frames is tried a third as often), so not the default. README "Speed: detecting every other frame"."""
+
+
+def resolve_detect_every(mode: str, detect_every: int | None) -> int:
+    """``TrackingConfig.detect_every`` for ``mode``: None takes :data:`DETECT_EVERY_CLASSIC` for
+    the classic modes and 1 for synth, which takes no other value (G needs a crop full of each
+    frame's own face; a box joined from two frames is not one)."""
+    if detect_every is None:
+        return 1 if mode == "synth" else DETECT_EVERY_CLASSIC
+    TrackingConfig(detect_every=detect_every)  # checks the value (>= 1)
+    if mode == "synth" and detect_every > 1:
+        raise ConfigError(f"--detect-every {detect_every} works with --mode blur, mosaic or solid, not synth")
+    return int(detect_every)
+
+
 SYNTH_EVERY = 2
 """A tracked face is redrawn by G/G^s every this many frames (``--synth-every``); in between its
 last drawing is pasted into the current crop (:attr:`faceanon.synthesis.Synthesizer.every`). The

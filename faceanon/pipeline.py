@@ -25,7 +25,14 @@ import cv2
 import numpy as np
 
 from faceanon import compositing, geometry
-from faceanon.config import SYNTH_EVERY, CompositeConfig, DetectionConfig, RefineConfig, TrackingConfig
+from faceanon.config import (
+    SYNTH_EVERY,
+    CompositeConfig,
+    DetectionConfig,
+    RefineConfig,
+    TrackingConfig,
+    resolve_detect_every,
+)
 from faceanon.device import available_cores, resolve_device
 from faceanon.errors import ConfigError
 from faceanon.tracking import StillCamera, Tracked, Tracker, bridge
@@ -48,16 +55,6 @@ face with it, frame after frame (flicker 2.38 x the original's on the tuning pho
 crop kept; ``bench_natural.py --photos tune``). A large face's box jitters more. At 5 % a talking
 ~470 px face was re-cut in 33 of 144 frames (6 held-out photos upscaled 4x, a scratch run) and
 flickered 1.35 x on the tuning photos; at 10 % 0.63, with ~120 px faces unchanged (weights/README.md)."""
-
-DETECT_EVERY_CLASSIC = 2
-"""blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame where
-the camera moved); the frame between covers every face found on either side of it, along its path
-(:func:`faceanon.tracking.bridge`). On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames,
-2-core AVX2 CPU) blur went from 1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the
-faces moving 4x faster 0.967 -> 0.966, with 4 px of camera shake 0.983 -> 0.986 (most frames then
-detected: 1.51x). Every 3rd frame: 2.98x but recall 0.985 (a 20-px face the detector finds in few
-frames is tried a third as often), so not the default. README "Speed: detecting every other frame"."""
-
 
 @dataclass
 class FrameResult:
@@ -160,8 +157,7 @@ class Anonymizer:
         timings = dict(timings)
         self._frames += 1
         if between:
-            if self.mode == "synth":
-                raise ConfigError("synth mode detects every frame (G needs each frame's own face box)")
+            resolve_detect_every(self.mode, 2)  # synth refuses frames between (G needs their own box)
             boxes = geometry.clip(faces.boxes, w, h)
             tracked = [Tracked(b, -1, float(sc), False)
                        for b, sc in zip(boxes, faces.scores) if geometry.area(b)[0] > 0]
@@ -379,7 +375,7 @@ def load_anonymizer(
     frame at a time; None: :func:`detect_split`'s choice for :func:`run`, which the CLI takes;
     torch then gets one worker's share, as G/G^s run beside the detection). ``detect_every``
     (videos; :class:`~faceanon.config.TrackingConfig`): :func:`run` detects every this many frames
-    and bridges the frames between; None takes :data:`DETECT_EVERY_CLASSIC` for the classic modes
+    and bridges the frames between; None takes :data:`faceanon.config.DETECT_EVERY_CLASSIC` for the classic modes
     and 1 for synth (which takes no other value). ``synth_every``: a
     tracked face is redrawn every this many frames (1: every frame; see
     :data:`faceanon.config.SYNTH_EVERY`).
@@ -396,12 +392,8 @@ def load_anonymizer(
                                 min_synth_px=MIN_SYNTH_DONOR if min_synth_px is None else min_synth_px)
     detection = DetectionConfig(threshold=threshold, detect_size=detect_size, tile=tile, precision=precision)
     refine = RefineConfig(r_thr=r_thr, max_rounds=max_rounds)
-    if detect_every is None:
-        detect_every = 1 if mode == "synth" else DETECT_EVERY_CLASSIC
+    detect_every = resolve_detect_every(mode, detect_every)
     tracker = Tracker(TrackingConfig(hold_frames=hold_frames, detect_every=detect_every)) if tracking else None
-    if mode == "synth" and detect_every > 1:
-        # G needs a crop full of this frame's face; a joined box of two frames is not one.
-        raise ConfigError(f"--detect-every {detect_every} works with --mode blur, mosaic or solid, not synth")
     if mode == "synth" or device not in ("auto", "cpu"):
         # torch is imported only when it runs something (or to check an explicit --device cuda): the
         # classic modes on "auto" / "cpu" start ~1.8 s sooner; the detector picks its own provider.

@@ -65,9 +65,8 @@ BRIDGE_MATCH = 2.0
 """bridge: a face before and one after are the same when their centres lie within this share of the
 larger one's size of each other, times the frames between them (``gap`` - 1), and their heights
 within a factor 2 (a wrong match only makes the bridged box larger: it contains both). A small face
-can move far for its size:
-on the crowd clip at 4x speed, 0.5 left 69 face-frames of 1440 uncovered, 2.0 60 (every frame: 54);
-the three other clips measured the same at both."""
+can move far for its size: on the crowd clip at 4x speed, 0.5 left 69 face-frames of 1440
+uncovered, 2.0 60 (every frame: 54); the three other clips measured the same at both."""
 
 
 def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Detections:

@@ -15,7 +15,7 @@ from pathlib import Path
 import click
 
 from faceanon.cli.common import fail, user_errors
-from faceanon.config import MODES, SYNTH_EVERY
+from faceanon.config import MODES, SYNTH_EVERY, resolve_detect_every
 from faceanon.errors import ConfigError, FaceanonError, InputError, OutputError
 
 STREAM_KINDS = ("camera", "url", "stdin")
@@ -299,10 +299,8 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
             "keep_metadata": keep_metadata, "topics": parse_topics(topics), "overwrite": overwrite}
     if synth_every < 1:
         raise ConfigError(f"--synth-every must be at least 1, got {synth_every}")
-    if detect_every is not None and detect_every < 1:
-        raise ConfigError(f"--detect-every must be at least 1, got {detect_every}")
-    if detect_every is not None and detect_every > 1 and mode == "synth":
-        raise ConfigError(f"--detect-every {detect_every} works with --mode blur, mosaic or solid, not synth")
+    if detect_every is not None:
+        resolve_detect_every(mode, detect_every)  # checks the value before anything loads
     jobs = plan_jobs(inputs, output, overwrite)
     many = is_many(inputs)
     if n_jobs is not None and ray_address is not None:
