@@ -55,11 +55,23 @@ def available() -> bool:
 @functools.cache
 def bf16_supported() -> bool:
     """Whether OpenVINO is installed and its CPU plugin has bf16 kernels on this CPU (asked once)."""
-    if not available():
+    if not available() or _x86_without_bf16():
         return False
     import openvino as ov
 
     return "BF16" in ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES")
+
+
+def _x86_without_bf16(cpuinfo: str = "/proc/cpuinfo") -> bool:
+    """Whether the CPU flags (Linux, x86) list neither AVX512-BF16 nor AMX-BF16, without which
+    OpenVINO has no bf16 kernels: then importing OpenVINO just to ask (~0.2 s of every start-up,
+    a blur run included) is skipped. False where the flags cannot be read: OpenVINO is asked."""
+    try:
+        with open(cpuinfo, encoding="ascii", errors="replace") as f:
+            flags = next((line for line in f if line.startswith("flags")), "")
+    except OSError:
+        return False
+    return bool(flags) and not ({"avx512_bf16", "amx_bf16"} & set(flags.split(":", 1)[-1].split()))
 
 
 class OpenVinoModel:

@@ -128,15 +128,25 @@ class Anonymizer:
         return self.process(frame).frame
 
     def process(self, frame: Frame) -> FrameResult:
-        return self.finish(frame, *self.find(frame))
+        return self.finish(frame, *self.find(frame, self.expected(1)))
 
-    def find(self, frame: Frame) -> tuple[Detections, dict[str, float]]:
+    def expected(self, frames: int) -> np.ndarray | None:
+        """Where the tracked faces should be ``frames`` frames after the tracker's last update
+        (:meth:`faceanon.tracking.Tracker.expected`), for :meth:`find`; None without a tracker."""
+        return None if self.tracker is None else self.tracker.expected(frames)
+
+    def find(self, frame: Frame, expected: np.ndarray | None = None) -> tuple[Detections, dict[str, float]]:
         """Steps 1-2 of :meth:`process`: detect and refine (no state: it may run ahead, in another
-        thread, of :meth:`finish` for the previous frame). Returns (faces, timings)."""
+        thread, of :meth:`finish` for the previous frame). ``expected``: boxes where tracked faces
+        should be (:meth:`expected`); a detector that can (``takes_expected``) rechecks those its
+        whole-frame pass missed. Returns (faces, timings)."""
         frame = check_frame(frame)
         timings: dict[str, float] = {}
         t = time.perf_counter()
-        faces = self.detector.detect(frame)
+        if expected is not None and len(expected) and getattr(self.detector, "takes_expected", False):
+            faces = self.detector.detect(frame, expected)
+        else:
+            faces = self.detector.detect(frame)
         timings["detect"] = time.perf_counter() - t
 
         t = time.perf_counter()
@@ -460,7 +470,9 @@ def run(
     t+1 … t+``detect_workers`` are detected in worker threads (:meth:`Anonymizer.find` has no
     state) and frame t-1 is written in another (onnxruntime, OpenCV, torch and the ffmpeg pipes
     release the GIL). ``detect_workers`` None takes ``anonymizer.detect_workers``. Order and results
-    are those of calling :meth:`Anonymizer.process` frame by frame, except with the tracker's
+    are those of calling :meth:`Anonymizer.process` frame by frame, except that a frame's detector
+    is told where the tracked faces should be (:meth:`Anonymizer.expected`) from the tracker's state
+    when the frame is sent, a few frames before its turn, and except with the tracker's
     ``detect_every`` N > 1: then only every N-th frame (and the last, and any frame whose picture
     moved: :class:`~faceanon.tracking.StillCamera`) is detected, and each frame between gets
     :func:`faceanon.tracking.bridge` of the detected frames on either side (which is why up to
@@ -478,6 +490,11 @@ def run(
     ahead: deque = deque()
     camera = StillCamera() if every > 1 else None
     read, last = 0, 0  # frames read; index of the last frame sent to detection
+    before = (0, None)  # (index, regions) of the last detected frame finished (the tracker's state)
+
+    def find(index: int, frame):
+        # where the tracked faces should be by then, from the tracker's state now (this thread)
+        return detect.submit(anonymizer.find, frame, anonymizer.expected(max(1, index - before[0])))
 
     def read_ahead() -> None:
         nonlocal read, last
@@ -485,13 +502,13 @@ def run(
             frame = next(frames, None)
             if frame is None:
                 if ahead and ahead[-1][2] is None:  # the last frame is always detected
-                    ahead[-1] = (*ahead[-1][:2], detect.submit(anonymizer.find, ahead[-1][1]))
+                    ahead[-1] = (*ahead[-1][:2], find(*ahead[-1][:2]))
                 return
             # Detected: the first frame, every `every`-th after the last detected one, and any frame
             # whose picture moved (shake, pan, cut: the faces in it moved off any straight path).
             still = camera is not None and camera.still(frame)
             detected = read == 0 or not still or read - last >= every
-            ahead.append((read, frame, detect.submit(anonymizer.find, frame) if detected else None))
+            ahead.append((read, frame, find(read, frame) if detected else None))
             last = read if detected else last
             read += 1
 
@@ -499,7 +516,6 @@ def run(
         try:
             read_ahead()
             written = None
-            before = (0, None)  # (index, regions) of the last detected frame
             while ahead:
                 index, current, found = ahead.popleft()
                 read_ahead()

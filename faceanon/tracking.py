@@ -154,6 +154,14 @@ class Tracker:
         self.tracks = []
         self._next_id = 0
 
+    def expected(self, frames: int = 1) -> np.ndarray:
+        """(N, 4) where each live track's face should be ``frames`` frames after the last update:
+        its last detection moved on by its velocity (held tracks included). The detector rechecks
+        these where its whole-frame pass finds nothing (``TiledDetector.detect``'s ``expected``)."""
+        if not self.tracks:
+            return np.zeros((0, 4), np.float32)
+        return np.stack([t.raw + frames * t.velocity for t in self.tracks]).astype(np.float32)
+
     def update(self, detections: Detections, frame_size: tuple[int, int] | None = None,
                frames: int = 1) -> list[Tracked]:
         """Feed this frame's detections; returns every region to anonymize now (detected + held).

@@ -111,3 +111,12 @@ def test_calm_eye_colour_removes_coloured_dots_in_the_eyes_and_touches_nothing_e
     assert np.array_equal(out[far], face[far])  # outside the eyes' surroundings: untouched
     none = np.full((s, s), SKIN, np.uint8)
     assert c.calm_eye_colour(face, none) is face  # no eyes drawn: nothing to do
+
+
+def test_paste_blends_and_rounds_float_content():
+    frame = np.full((10, 10, 3), 100, np.uint8)
+    alpha = np.zeros((10, 10), np.float32)
+    alpha[:, 5:] = 0.25
+    alpha[:, 8:] = 1.0
+    c.paste(frame, (0, 0, 10, 10), np.full((10, 10, 3), 200.4, np.float32), alpha)
+    assert (frame[:, :5] == 100).all() and (frame[:, 5:8] == 125).all() and (frame[:, 8:] == 200).all()

@@ -565,3 +565,52 @@ def test_shipped_models_take_any_input_size_and_int8_agrees_with_fp32():
         found[precision] = det.detect(image)
     assert len(found["int8"]) == len(found["fp32"]) == 1
     assert best_iou(found["fp32"].boxes[0], found["int8"]) > 0.9
+
+
+class SquaresSeenLarge:
+    """Finds the near-white squares (>= 250 on every channel) that are at least 40 px in the image
+    it is given, and pure-white (255) ones of any size: a near-white small square is a small face
+    that the whole-frame pass misses, which its upscaled recheck crop finds."""
+
+    def __init__(self):
+        self.sizes = []
+
+    def detect(self, frame):
+        self.sizes.append(frame.shape[:2])
+        n, labels, stats, _ = cv2.connectedComponentsWithStats((frame >= 250).all(-1).astype(np.uint8))
+        boxes = [[x, y, x + w, y + h] for k, (x, y, w, h, area) in enumerate(stats[1:], 1)
+                 if area >= 16 and (max(w, h) >= 40 or (frame[labels == k] == 255).all())]
+        return Detections(np.array(boxes, np.float32).reshape(-1, 4), np.full(len(boxes), 0.9, np.float32))
+
+
+def test_expected_faces_the_whole_pass_misses_are_rechecked_where_predicted():
+    frame = np.full((480, 640, 3), 90, np.uint8)
+    frame[200:220, 300:320] = 254  # a 20 px face the whole-frame pass does not see
+    frame[100:200, 40:140] = 255  # a 100 px face it finds
+    fake = SquaresSeenLarge()
+    det = TiledDetector(fake, threshold=0.5)
+    assert len(det.detect(frame)) == 1
+    # predicted 6 px off (the face moved on): found on the upscaled crop, at its true place
+    fake.sizes.clear()
+    found = det.detect(frame, expected=[[306, 204, 326, 224], [40, 100, 140, 200]])
+    assert fake.sizes == [(480, 640), (128, 128)]  # one crop: the found face's box is not rechecked
+    assert len(found) == 2
+    np.testing.assert_allclose(found.boxes[found.boxes[:, 0].argmax()], [300, 200, 320, 220], atol=1.5)
+    # where nothing is, nothing is made up; an expected large face is left to the whole pass
+    fake.sizes.clear()
+    assert len(det.detect(frame, expected=[[500, 400, 520, 420], [400, 200, 500, 300]])) == 1
+    assert fake.sizes == [(480, 640), (128, 128)]
+
+
+def test_an_expected_recheck_drops_the_piece_of_a_found_face_its_crop_cuts():
+    frame = np.full((480, 640, 3), 90, np.uint8)
+    frame[200:220, 300:320] = 254
+    frame[150:260, 327:400] = 254  # a face beside it, found by the whole pass, cut by the recheck crop
+    found = TiledDetector(SquaresSeenLarge(), threshold=0.5).detect(frame, expected=[[300, 200, 320, 220]])
+    assert len(found) == 2
+    np.testing.assert_allclose(found.boxes[found.boxes[:, 0].argmin()], [300, 200, 320, 220], atol=1.5)
+    np.testing.assert_allclose(found.boxes[found.boxes[:, 0].argmax()], [327, 150, 400, 260])
+    frame[150:260, 327:400] = 90
+    frame[195:225, 330:360] = 254  # 30 px: missed by the whole pass; its piece in the crop is kept
+    found = TiledDetector(SquaresSeenLarge(), threshold=0.5).detect(frame, expected=[[300, 200, 320, 220]])
+    assert len(found) == 2 and found.boxes[:, 2].max() == pytest.approx(340, abs=1.5)

@@ -174,3 +174,14 @@ def test_auto_falls_back_when_openvino_cannot_compile(monkeypatch):
     assert "openvino" not in det.inner.name
     with pytest.raises(RuntimeError, match="no kernels"):
         load_detector(DetectionConfig(precision="bf16"))
+
+
+def test_cpu_flags_without_bf16_skip_asking_openvino(tmp_path):
+    info = tmp_path / "cpuinfo"
+    info.write_text("processor\t: 0\nflags\t\t: fpu sse2 avx2 fma\n")
+    assert inference._x86_without_bf16(str(info))
+    info.write_text("processor\t: 0\nflags\t\t: fpu avx2 avx512f avx512_bf16 amx_tile\n")
+    assert not inference._x86_without_bf16(str(info))
+    info.write_text("processor\t: 0\nFeatures\t: fp asimd bf16\n")  # ARM: no x86 flags, OpenVINO is asked
+    assert not inference._x86_without_bf16(str(info))
+    assert not inference._x86_without_bf16(str(tmp_path / "missing"))

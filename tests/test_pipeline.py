@@ -434,3 +434,45 @@ def test_only_synth_mode_refines_boxes():
     assert blur.refine.max_rounds == 0  # no G to feed a face-filling crop to
     with pytest.raises(ConfigError, match="threshold"):
         load_anonymizer("blur", threshold=1.0)  # checked once, by DetectionConfig
+
+
+class SquaresSeenLarge:
+    """Near-white squares (>= 250) found when at least 40 px in the image given, pure-white ones at
+    any size (see tests/test_detection.py): a small face found only in its easy frames."""
+
+    def detect(self, frame):
+        import cv2
+
+        n, labels, stats, _ = cv2.connectedComponentsWithStats((frame >= 250).all(-1).astype(np.uint8))
+        boxes = [[x, y, x + w, y + h] for k, (x, y, w, h, area) in enumerate(stats[1:], 1)
+                 if area >= 16 and (max(w, h) >= 40 or (frame[labels == k] == 255).all())]
+        return Detections(np.array(boxes, np.float32).reshape(-1, 4), np.full(len(boxes), 0.9, np.float32))
+
+
+@pytest.mark.parametrize("every", [1, 2])
+def test_a_tracked_small_face_the_whole_pass_loses_is_found_where_it_should_be(every):
+    """A 20 px face found in the first frame only (then near-white: the whole-frame pass misses it)
+    stays covered in all 16 frames, past the tracker's hold of 8: each detected frame rechecks it
+    on an upscaled crop where the tracker expects it (it moves 2 px per frame)."""
+    from faceanon.detection import TiledDetector
+    from faceanon.pipeline import run
+
+    frames, boxes = [], []
+    for i in range(16):
+        f = np.full((240, 320, 3), 90, np.uint8)
+        x = 100 + 2 * i
+        f[100:120, x:x + 20] = 255 if i == 0 else 254
+        frames.append(f)
+        boxes.append((x, 100, x + 20, 120))
+
+    class Sink(list):
+        write = list.append
+
+    sink = Sink()
+    anon = Anonymizer(TiledDetector(SquaresSeenLarge(), threshold=0.5), composite=CompositeConfig(mode="solid"),
+                      refine=NO_REFINE, tracker=Tracker(TrackingConfig(detect_every=every)))
+    assert run(iter(frames), anon, sink) == 16
+    for out, src, (x1, y1, x2, y2) in zip(sink, frames, boxes, strict=True):
+        # the recheck's box is the square's to ~1 px (found upscaled); the feathered edge covers the rest
+        assert (out[y1 + 2:y2 - 2, x1 + 2:x2 - 2] == 0).all()
+        assert (out[y1:y2, x1:x2] != src[y1:y2, x1:x2]).any(-1).mean() > 0.9

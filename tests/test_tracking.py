@@ -139,3 +139,14 @@ def test_bridge_pairs_a_small_face_that_moves_far_for_its_size():
     # a 20-px face, 18 px per frame: the face between lies halfway, covered only by the joined box
     out = bridge(det([0, 100, 20, 120]), det([36, 100, 56, 120]), gap=2, grow=0.1)
     assert len(out.boxes) == 1 and contains(out.boxes[0], [18, 100, 38, 120])
+
+
+def test_expected_boxes_follow_each_tracks_motion():
+    t = Tracker(TrackingConfig())
+    assert t.expected(3).shape == (0, 4)
+    t.update(Detections(np.array([[10, 10, 30, 30]], np.float32), np.array([0.9], np.float32)))
+    t.update(Detections(np.array([[14, 11, 34, 31]], np.float32), np.array([0.9], np.float32)))
+    np.testing.assert_allclose(t.expected(1), [[18, 12, 38, 32]])
+    np.testing.assert_allclose(t.expected(3), [[26, 14, 46, 34]])
+    t.update(Detections.empty())  # held: still expected, moved on
+    assert len(t.expected(1)) == 1

@@ -62,6 +62,8 @@ class TiledDetector:
     Everything found is merged with NMS at ``nms_iou``.
     """
 
+    takes_expected = True  # detect(frame, expected): the Anonymizer passes its tracker's prediction
+
     def __init__(self, inner: Detector, *, threshold: float = 0.5, nms_iou: float = 0.4,
                  detect_size: int | None = None, tiles: bool = False, tile_size: int = 640,
                  tile_overlap: float = 0.25, tile_scale: float = 2.0, recheck_below: float = 48.0,
@@ -98,7 +100,10 @@ class TiledDetector:
             return [d.select(d.scores >= self.threshold) for d in detect_many(self.fine, frames)]
         return [self.detect(f) for f in frames]
 
-    def detect(self, frame: Frame) -> Detections:
+    def detect(self, frame: Frame, expected=None) -> Detections:
+        """Faces in ``frame``. ``expected``: (N, 4) frame-pixel boxes where faces are known to be
+        (a tracker's prediction, :meth:`faceanon.tracking.Tracker.expected`); each one the whole-frame
+        pass did not find is rechecked like a weak candidate (:meth:`_recheck_expected`)."""
         check_frame(frame)
         fh, fw = frame.shape[:2]
         s = 1.0
@@ -112,6 +117,8 @@ class TiledDetector:
         # Small images (e.g. refine()'s crops) hold no face small enough to need the recheck.
         if max(iw, ih) >= 2 * self.recheck_size:
             merged = merged.concat(self._recheck(image, found.select(found.scores < self.threshold), merged.boxes))
+            if expected is not None and len(expected):
+                merged = merged.concat(self._recheck_expected(image, geometry.as_boxes(expected) * s, merged.boxes))
         if self.tiles:
             merged = merged.concat(self._tiles(image))
         if len(merged) > 1:
@@ -170,6 +177,48 @@ class TiledDetector:
             if overlap[j] >= 0.3:
                 out = out.concat(d.select([j]))
         h, w = image.shape[:2]
+        return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
+
+    def _recheck_expected(self, image: Frame, expected: np.ndarray, found: np.ndarray) -> Detections:
+        """Re-detect each ``expected`` box (image px) that no face ``found`` already matches, on a
+        crop ``recheck_context`` x its size resized to ``recheck_size`` px, as :meth:`_recheck`
+        does for weak candidates. A face of 0.5-2x the expected height found there at ``threshold``
+        is kept wherever in the crop (the expected box is a prediction: the face may be off it),
+        except a piece, cut by the crop's edge, of a face found already (it could win the NMS over
+        that face's whole box; a piece of a face not found otherwise is kept: it covers part of
+        it). Why: a small face scores near the threshold, so the whole-frame pass
+        finds it in some frames only (a 20-px face of the crowded benchmark clip in 55 % of them),
+        and a face the tracker knows is worth a second look where it should be."""
+        h, w = image.shape[:2]
+        expected = geometry.clip(expected, w, h)
+        ex, ey, _, eh = geometry.center_size(expected)
+        # small faces only (the whole-frame pass finds larger ones in nearly every frame), each once
+        todo = (eh >= 1.0) & (eh <= self.recheck_below)
+        for i in np.flatnonzero(todo):
+            dup = (np.abs(ex[:i] - ex[i]) <= 0.5 * eh[i]) & (np.abs(ey[:i] - ey[i]) <= 0.5 * eh[i]) & todo[:i]
+            todo[i] = not dup.any()
+        if len(found) and todo.any():
+            # matched: a found face of similar height centred within one expected height (the
+            # prediction lags a face that turns or speeds up)
+            fx, fy, _, fh = geometry.center_size(found)
+            near = ((np.abs(fx[None] - ex[:, None]) <= eh[:, None]) & (np.abs(fy[None] - ey[:, None]) <= eh[:, None])
+                    & (fh[None] >= 0.5 * eh[:, None]) & (fh[None] <= 2.0 * eh[:, None]))
+            todo &= ~near.any(axis=1)
+        expected, eh = expected[todo][: self.recheck_max], eh[todo][: self.recheck_max]
+        if len(expected) == 0:
+            return empty()
+        size = (self.recheck_size, self.recheck_size)
+        cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(expected, self.recheck_context))]
+        out = empty()
+        for i, d in enumerate(detect_many(self.fine, [p for p, _ in cuts])):
+            d = from_crop(d.select(d.scores >= self.threshold), cuts[i][1], size)
+            if len(d):
+                dh = d.boxes[:, 3] - d.boxes[:, 1]
+                keep = (dh >= 0.5 * eh[i]) & (dh <= 2.0 * eh[i])
+                piece = _on_inner_edge(d.boxes, cuts[i][1], w, h)
+                if len(found) and piece.any():
+                    piece &= _inside(d.boxes, found) >= 0.5
+                out = out.concat(d.select(keep & ~(piece if len(found) else np.zeros(len(d), bool))))
         return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
     def _tiles(self, image: Frame) -> Detections:
