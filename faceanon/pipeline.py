@@ -35,7 +35,7 @@ from faceanon.config import (
 )
 from faceanon.device import available_cores, resolve_device
 from faceanon.errors import ConfigError
-from faceanon.tracking import StillCamera, Tracked, Tracker, bridge
+from faceanon.tracking import StillCamera, Tracked, Tracker, bridge, joined, moved
 from faceanon.types import SKIN, Detections, Frame, check_frame
 
 # Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
@@ -498,17 +498,19 @@ def run(
 
     def read_ahead() -> None:
         nonlocal read, last
-        while sum(f is not None for _, _, f in ahead) < workers:
+        while sum(f is not None for _, _, f, _ in ahead) < workers:
             frame = next(frames, None)
             if frame is None:
                 if ahead and ahead[-1][2] is None:  # the last frame is always detected
-                    ahead[-1] = (*ahead[-1][:2], find(*ahead[-1][:2]))
+                    ahead[-1] = (*ahead[-1][:2], find(*ahead[-1][:2]), ahead[-1][3])
                 return
             # Detected: the first frame, every `every`-th after the last detected one, and any frame
-            # whose picture moved (shake, pan, cut: the faces in it moved off any straight path).
-            still = camera is not None and camera.still(frame)
-            detected = read == 0 or not still or read - last >= every
-            ahead.append((read, frame, find(read, frame) if detected else None))
+            # whose picture's move from the one before cannot be read (a cut, a fast pan).
+            shift = camera.shift(frame) if camera is not None else None
+            if shift is not None and np.hypot(*shift) <= camera.max_shift:
+                shift = np.zeros(2, np.float32)  # still: faces move on their own paths only
+            detected = read == 0 or shift is None or read - last >= every
+            ahead.append((read, frame, find(read, frame) if detected else None, shift))
             last = read if detected else last
             read += 1
 
@@ -516,17 +518,29 @@ def run(
         try:
             read_ahead()
             written = None
+            since = np.zeros(2, np.float32)  # the picture's shift from the last detected frame to this one
             while ahead:
-                index, current, found = ahead.popleft()
+                index, current, found, shift = ahead.popleft()
                 read_ahead()
                 if found is None:
                     # The regions of the last detected frame (held faces included) joined with the
-                    # faces the next detected frame finds.
-                    after_index, _, after = next(e for e in ahead if e[2] is not None)
-                    faces = bridge(before[1], after.result()[0], after_index - before[0],
-                                   tracker.config.bridge_grow)
+                    # faces the next detected frame finds, both moved with the picture to this frame.
+                    since = since + shift
+                    k = next(i for i, e in enumerate(ahead) if e[2] is not None)
+                    after_index, after, after_shift = ahead[k][0], ahead[k][2], ahead[k][3]
+                    # the after frame's own shift is None after a cut: its faces are then taken as they are
+                    to_after = sum((e[3] for e in list(ahead)[:k]), np.zeros(2, np.float32))
+                    if after_shift is not None:
+                        to_after = to_after + after_shift
+                    gap, grow, seen = after_index - before[0], tracker.config.bridge_grow, after.result()[0]
+                    faces = bridge(moved(before[1], since), moved(seen, -to_after), gap, grow)
+                    if since.any() or to_after.any():
+                        # ... and, fail closed, where they would be had they not moved with the
+                        # picture: a face that moves with the camera (a selfie, a rider) stays put
+                        faces = joined(faces, bridge(before[1], seen, gap, grow))
                     result = anonymizer.finish(current, faces, {"detect": 0.0, "refine": 0.0}, between=True)
                 else:
+                    since = np.zeros(2, np.float32)
                     result = anonymizer.finish(current, *found.result())
                     before = (index, Detections(result.regions, np.ones(len(result.regions), np.float32)))
                 if written is not None:
@@ -538,7 +552,7 @@ def run(
             if written is not None:
                 written.result()
         finally:
-            for _, _, future in ahead:
+            for _, _, future, _ in ahead:
                 if future is not None:
                     future.cancel()
     return n

@@ -116,30 +116,87 @@ def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Dete
 
 
 class StillCamera:
-    """Whether the picture stayed put since the previous frame fed in (:meth:`still`): the whole
-    frame's shift (phase correlation of 1/4-scale greys, ~3 ms at 720p) is at most ``max_shift`` px
-    and the frames correlate (``min_response``; a cut scores ~0.05, a still 720p clip 0.92-0.95).
+    """How far the whole picture moved since the previous frame fed in (:meth:`shift`): phase
+    correlation of 1/4-scale greys, ~3 ms at 720p.
 
-    :func:`bridge` covers faces that move on their own along a straight path; a camera that shakes,
-    pans or cuts moves every face at once, off any path, so such frames are detected. On the crowd
-    clip (still camera) 1 % of frames moved more than 2 px; with 4 px of shake, 92 %."""
+    A frame between two detected ones is bridged (:func:`bridge`) in its own picture's coordinates:
+    the faces of the frames on either side are first moved by the picture's shift from there to
+    here (:func:`moved`), so a panning or shaking camera, which moves every face at once, does not
+    move them off the straight path that the bridge covers. A frame whose shift cannot be read is
+    detected itself: a cut (response < ``min_response``; a cut scores ~0.05, a still 720p clip
+    0.92-0.95) or a move of more than ``max_follow`` x the frame's longer side (fast pans blur,
+    and the farther the move, the more a picture's depths move apart)."""
 
-    def __init__(self, max_shift: float = 2.0, min_response: float = 0.5, scale: int = 4):
+    def __init__(self, max_shift: float = 2.0, min_response: float = 0.5, scale: int = 4,
+                 max_follow: float = 0.03):
         self.max_shift, self.min_response, self.scale = max_shift, min_response, scale
+        self.max_follow = max_follow
         self._prev: np.ndarray | None = None
         self._window: np.ndarray | None = None
 
-    def still(self, frame: np.ndarray) -> bool:
+    def shift(self, frame: np.ndarray) -> np.ndarray | None:
+        """(2,) float32 (dx, dy) in frame px: what was at p in the previous frame is at p + shift
+        now; None when it cannot be read (the first frame, a cut, a move beyond ``max_follow``)."""
         h, w = frame.shape[:2]
         small = cv2.resize(cv2.cvtColor(frame, cv2.COLOR_RGB2GRAY), (max(8, w // self.scale), max(8, h // self.scale)),
                            interpolation=cv2.INTER_AREA).astype(np.float32)
         prev, self._prev = self._prev, small
         if prev is None or prev.shape != small.shape:
-            return False
+            return None
         if self._window is None or self._window.shape != small.shape:
             self._window = cv2.createHanningWindow(small.shape[::-1], cv2.CV_32F)
         (dx, dy), response = cv2.phaseCorrelate(prev, small, self._window)
-        return bool(response >= self.min_response and self.scale * np.hypot(dx, dy) <= self.max_shift)
+        d = self.scale * np.array([dx, dy], np.float32)
+        if response < self.min_response or np.hypot(*d) > self.max_follow * max(h, w):
+            return None
+        return d
+
+    def still(self, frame: np.ndarray) -> bool:
+        """Whether the picture stayed within ``max_shift`` px of the previous frame's."""
+        d = self.shift(frame)
+        return d is not None and bool(np.hypot(*d) <= self.max_shift)
+
+
+def joined(a: Detections, b: Detections) -> Detections:
+    """The faces of ``a`` and ``b`` with each face of ``b`` joined into the face of ``a`` it overlaps
+    most (the box containing both; each face of ``a`` takes one), the others added: two coverings
+    of the same faces made into one, with no face of either left out."""
+    if len(a) == 0 or len(b) == 0:
+        return a if len(b) == 0 else b
+    boxes, scores = a.boxes.copy(), a.scores.copy()
+    extra_boxes, extra_scores = [], []
+    overlap = geometry.iou(b.boxes, a.boxes)
+    used: set[int] = set()
+    for j in np.argsort(-overlap.max(axis=1), kind="stable"):
+        free = [k for k in np.argsort(-overlap[j], kind="stable") if k not in used and overlap[j, k] > 0]
+        if free:
+            k = int(free[0])
+            used.add(k)
+            boxes[k] = _union(boxes[k], b.boxes[j])
+            scores[k] = max(scores[k], b.scores[j])
+        else:
+            extra_boxes.append(b.boxes[j])
+            extra_scores.append(b.scores[j])
+    if extra_boxes:
+        boxes = np.concatenate([boxes, np.stack(extra_boxes)])
+        scores = np.concatenate([scores, np.array(extra_scores, np.float32)])
+    return Detections(boxes.astype(np.float32), scores.astype(np.float32))
+
+
+MOVE_SLACK = 0.1
+"""px per px of a camera move: a box moved with the picture (:func:`moved`) also grows per side by
+1 px plus this share of the move, for what the picture's one shift does not hold: the reading's own
+error (~1 px at 1/4 scale), a face nearer or farther than the background, a rotation or zoom."""
+
+
+def moved(faces: Detections, by) -> Detections:
+    """``faces`` moved by ``by`` = (dx, dy) px, the picture's shift (:class:`StillCamera`), each
+    box grown per side by 1 px + :data:`MOVE_SLACK` x the move; unchanged for no move."""
+    d = np.asarray(by, np.float32).reshape(2)
+    if not d.any():
+        return faces
+    m = 2.0 + MOVE_SLACK * float(np.hypot(*d))
+    return Detections(faces.boxes + np.concatenate([d - m, d + m]), faces.scores)
 
 
 class Tracker:

@@ -111,6 +111,25 @@ def test_still_camera_tells_a_still_picture_from_shake_and_cuts():
     assert not cam.still(shaken)
     assert cam.still(shaken)
     assert not cam.still(scene(1))  # a cut
+    # the shift itself: what was at p is at p + shift; a cut or a move beyond max_follow is None
+    cam = StillCamera()
+    assert cam.shift(scene(0)) is None
+    np.testing.assert_allclose(cam.shift(np.roll(scene(0), (-3, 6), axis=(0, 1))), [6, -3], atol=0.6)
+    assert cam.shift(scene(1)) is None
+    assert cam.shift(np.roll(scene(1), (0, 40), axis=(0, 1))) is None  # 40 px > 0.03 x 320
+
+
+def test_moved_and_joined_boxes():
+    from faceanon.tracking import MOVE_SLACK, joined, moved
+
+    faces = det([10, 10, 40, 40], [100, 100, 120, 120])
+    assert moved(faces, (0, 0)) is faces
+    m = 2.0 + MOVE_SLACK * 5.0  # the reading's slack grows with the move
+    np.testing.assert_allclose(moved(faces, (3, -4)).boxes[0], [13 - m, 6 - m, 43 + m, 36 + m], rtol=1e-6)
+    # the same faces covered two ways become one box each; a face only one covering has stays
+    out = joined(faces, det([14, 12, 44, 42], [300, 300, 320, 320]))
+    np.testing.assert_allclose(out.boxes, [[10, 10, 44, 42], [100, 100, 120, 120], [300, 300, 320, 320]])
+    assert joined(det(), faces) is faces and joined(faces, det()) is faces
 
 
 def test_updates_several_frames_apart_keep_velocity_and_hold_per_frame():
