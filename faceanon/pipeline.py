@@ -473,10 +473,13 @@ def run(
     are those of calling :meth:`Anonymizer.process` frame by frame, except that a frame's detector
     is told where the tracked faces should be (:meth:`Anonymizer.expected`) from the tracker's state
     when the frame is sent, a few frames before its turn, and except with the tracker's
-    ``detect_every`` N > 1: then only every N-th frame (and the last, and any frame whose picture
-    moved: :class:`~faceanon.tracking.StillCamera`) is detected, and each frame between gets
-    :func:`faceanon.tracking.bridge` of the detected frames on either side (which is why up to
-    N x ``detect_workers`` frames are read ahead). The caller owns opening/closing
+    ``detect_every`` N > 1: then only every N-th frame (and the last, and any frame whose picture's
+    move from the one before cannot be read: a cut or a fast pan, :class:`~faceanon.tracking.StillCamera`)
+    is detected, and each frame between gets :func:`faceanon.tracking.bridge` of the detected frames
+    on either side, their faces moved with the picture's shift to this frame
+    (:func:`~faceanon.tracking.moved`) and joined with the bridge of the faces where they were
+    (:func:`~faceanon.tracking.joined`: a face that moves with the camera). Up to N x
+    ``detect_workers`` frames are read ahead. The caller owns opening/closing
     source and sink (so it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
     """
     workers = max(1, int(detect_workers or anonymizer.detect_workers))

@@ -11,8 +11,9 @@ to ``hold_grow_max``, so it neither runs away nor swells; a frame's cost stays w
 of what the faces in it cost when detected.
 
 :func:`bridge` gives the faces of a frame that was not detected (``TrackingConfig.detect_every``)
-from the detected frames on either side of it; :class:`StillCamera` says which frames may be so
-bridged.
+from the detected frames on either side of it; :class:`StillCamera` reads how far the picture moved
+between frames, so those faces can be moved with it (:func:`moved`), and says which frames cannot
+be bridged (cuts, fast pans).
 """
 
 from __future__ import annotations
