@@ -101,12 +101,14 @@ class RefineConfig:
 
 DETECT_EVERY_CLASSIC = 2
 """blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame after
-a cut or a fast pan); the frame between covers every face found on either side of it, along its path
-and moved with the camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`). On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames,
-2-core AVX2 CPU) blur went from 1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the
-faces moving 4x faster 0.967 -> 0.966; with 4 px of camera shake (bridged through the camera's
-motion) 1.52x -> 2.23x, recall 0.993 -> 0.995 (detecting every shaken frame instead: 1.60x). Every 3rd frame: 2.98x but recall 0.985 (a 20-px face the detector finds in few
-frames is tried a third as often), so not the default. README "Speed: detecting every other frame"."""
+a cut or a fast pan); the frame between covers every face found on either side of it, along its
+path and moved with the camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`).
+On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames, 2-core AVX2 CPU) blur went from
+1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the faces moving 4x faster 0.967 -> 0.966;
+with 4 px of camera shake (bridged through the camera's motion) 1.52x -> 2.23x, recall 0.993 ->
+0.995 (detecting every shaken frame instead: 1.60x). Every 3rd frame: 2.98x but recall 0.985 (a
+20-px face the detector finds in few frames is tried a third as often), so not the default. README
+"Speed: detecting every other frame"."""
 
 
 def resolve_detect_every(mode: str, detect_every: int | None) -> int:

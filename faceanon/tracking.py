@@ -130,6 +130,7 @@ class StillCamera:
 
     def __init__(self, max_shift: float = 2.0, min_response: float = 0.5, scale: int = 4,
                  max_follow: float = 0.03):
+        # max_shift: a move of at most this many px counts as none (run: a still camera)
         self.max_shift, self.min_response, self.scale = max_shift, min_response, scale
         self.max_follow = max_follow
         self._prev: np.ndarray | None = None
@@ -151,11 +152,6 @@ class StillCamera:
         if response < self.min_response or np.hypot(*d) > self.max_follow * max(h, w):
             return None
         return d
-
-    def still(self, frame: np.ndarray) -> bool:
-        """Whether the picture stayed within ``max_shift`` px of the previous frame's."""
-        d = self.shift(frame)
-        return d is not None and bool(np.hypot(*d) <= self.max_shift)
 
 
 def joined(a: Detections, b: Detections) -> Detections:

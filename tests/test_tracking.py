@@ -89,7 +89,7 @@ def test_bridge_never_pairs_faces_far_apart_or_of_very_different_size():
                                                                    [5, 0, 105, 100]]))
 
 
-def test_still_camera_tells_a_still_picture_from_shake_and_cuts():
+def test_still_camera_reads_the_pictures_shift_and_tells_cuts():
     import cv2
 
     from faceanon.tracking import StillCamera
@@ -103,15 +103,15 @@ def test_still_camera_tells_a_still_picture_from_shake_and_cuts():
         return img
 
     cam = StillCamera()
-    assert not cam.still(scene(0))  # nothing to compare with yet
+    assert cam.shift(scene(0)) is None  # nothing to compare with yet
     moved = scene(0)
     moved[100:130, 100:130] = 255  # a face moving in a still picture
-    assert cam.still(moved)
+    assert np.hypot(*cam.shift(moved)) <= cam.max_shift
     shaken = np.roll(moved, (0, 6), axis=(0, 1))  # the whole picture 6 px to the right
-    assert not cam.still(shaken)
-    assert cam.still(shaken)
-    assert not cam.still(scene(1))  # a cut
-    # the shift itself: what was at p is at p + shift; a cut or a move beyond max_follow is None
+    np.testing.assert_allclose(cam.shift(shaken), [6, 0], atol=0.6)
+    assert np.hypot(*cam.shift(shaken)) <= cam.max_shift
+    assert cam.shift(scene(1)) is None  # a cut
+    # what was at p is at p + shift; a move beyond max_follow is None
     cam = StillCamera()
     assert cam.shift(scene(0)) is None
     np.testing.assert_allclose(cam.shift(np.roll(scene(0), (-3, 6), axis=(0, 1))), [6, -3], atol=0.6)
