@@ -61,12 +61,14 @@ class FrameResult:
     """What :meth:`Anonymizer.process` did to one frame.
 
     frame: the anonymized (H, W, 3) uint8 RGB frame (a new array).
-    faces: detections of this frame after refinement (frame px).
+    faces: detections of this frame after refinement (frame px); in a frame between detected ones
+        (``between``) the bridged regions instead, which are not face boxes.
     regions: (N, 4) float32 face boxes anonymized, including tracker-held ones, smallest first.
     held: how many of ``regions`` were held by the tracker (not detected in this frame).
     fallbacks: how many faces were blurred instead of synthesized (synth mode).
     masks: [(region, alpha)] exactly as pasted: integer region box and its (h, w) float32 matte.
     timings: seconds per stage: detect, refine, replace, composite.
+    between: the frame was not detected (``detect_every``): its regions were bridged.
     """
 
     frame: Frame
@@ -76,6 +78,7 @@ class FrameResult:
     fallbacks: int = 0
     masks: list[tuple[tuple[int, int, int, int], np.ndarray]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+    between: bool = False
 
 
 class Anonymizer:
@@ -200,6 +203,7 @@ class Anonymizer:
             fallbacks=fallbacks,
             masks=[(region, alpha) for region, _, alpha in jobs],
             timings=timings,
+            between=between,
         )
 
     # -- replacement --------------------------------------------------------------------------

@@ -547,3 +547,19 @@ def test_run_measures_the_stream_path_the_cli_writes(tmp_path, example_clip, mon
     assert res.exit_code == 0, res.output
     assert calls == [2]  # one stream, detecting every 2nd frame as the CLI's blur does
     assert json.loads((tmp_path / "rep" / "report.json").read_text())["speed"]["frames"] == 6
+
+
+def test_a_frame_between_detected_ones_is_measured_on_faces_not_on_its_bridged_regions(astro):
+    """--run: a detected frame's result gives the faces measured; a frame between detected ones
+    carries bridged regions (larger than the face), so the pipeline's detector looks itself."""
+    from faceanon.pipeline import FrameResult
+
+    box = astro_box()
+    big = np.array([[box[0] - 60, box[1] - 60, box[2] + 60, box[3] + 60]], np.float32)
+    opt = E.EvalOptions(vo=False)
+    for between, want in ((False, big[0]), (True, box)):
+        result = FrameResult(frame=astro, faces=Detections(big, np.ones(1, np.float32)), regions=big,
+                             between=between)
+        m = E.measure(0, astro, blur_face(astro, box), detector=FixedDetector([box]), recognizer=None,
+                      options=opt, result=result)
+        assert [np.allclose(f.extent, want, atol=1.0) for f in m.faces] == [True]

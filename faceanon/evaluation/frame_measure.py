@@ -215,8 +215,9 @@ def measure(k: int, original: np.ndarray, anonymized: np.ndarray, *, detector, r
     """
     opt = options
     h, w = original.shape[:2]
+    # a frame between detected ones carries bridged regions, not faces: the detector looks itself
     found = _detect_all(original, detector, recognizer, opt.hog_upsample,
-                        None if result is None else result.faces)
+                        None if result is None or getattr(result, "between", False) else result.faces)
     faces, dropped = merge_faces(found, hog_alone_min_margin=opt.hog_alone_min_margin)
     hog_min = 1.0 / (1.0 + np.exp(-opt.hog_alone_min_margin))
     out_found = _detect_all(anonymized, detector, recognizer, opt.hog_upsample)
