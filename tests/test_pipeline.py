@@ -315,6 +315,26 @@ class WhiteSquares:
         return Detections(np.array(boxes, np.float32).reshape(-1, 4), np.full(len(boxes), 0.9, np.float32))
 
 
+def run_solid(frames, config: TrackingConfig, detector=None):
+    """``pipeline.run`` in solid mode (a covered pixel is 0) over ``frames`` with ``detector``
+    (default :class:`WhiteSquares`); returns (detector, output frames)."""
+    from faceanon.pipeline import run
+
+    class Sink(list):
+        write = list.append
+
+    det, sink = detector or WhiteSquares(), Sink()
+    anon = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE, tracker=Tracker(config))
+    assert run(iter(frames), anon, sink) == len(frames)
+    return det, sink
+
+
+def assert_covered(outputs, truth) -> None:
+    for out, faces in zip(outputs, truth, strict=True):
+        for x1, y1, x2, y2 in faces:
+            assert (out[y1:y2, x1:x2] == 0).all()  # solid: every pixel of every face replaced
+
+
 def room(h=240, w=320, seed=0):
     """A still scene with structure (coloured boxes) for the camera-motion check."""
     import cv2
@@ -331,7 +351,6 @@ def room(h=240, w=320, seed=0):
 def test_detect_every_covers_each_face_in_every_frame_between(every):
     """Detect every N-th frame: a face moving, one coming into view and one leaving are covered in
     the frames between, exactly where they are; the last frame is detected too."""
-    from faceanon.pipeline import run
 
     n = 10
     frames, truth = [], []
@@ -347,17 +366,9 @@ def test_detect_every_covers_each_face_in_every_frame_between(every):
         frames.append(f)
         truth.append(faces)
 
-    class Sink(list):
-        write = list.append
-
-    det, sink = WhiteSquares(), Sink()
-    anon = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE,
-                      tracker=Tracker(TrackingConfig(hold_frames=0, detect_every=every)))
-    assert run(iter(frames), anon, sink) == n
+    det, sink = run_solid(frames, TrackingConfig(hold_frames=0, detect_every=every))
     assert det.calls == len(range(0, n, every)) + ((n - 1) % every != 0)
-    for out, faces in zip(sink, truth, strict=True):
-        for x1, y1, x2, y2 in faces:
-            assert (out[y1:y2, x1:x2] == 0).all()  # solid: every pixel of every face replaced
+    assert_covered(sink, truth)
 
 
 @pytest.mark.parametrize("cut", [False, True])
@@ -366,7 +377,6 @@ def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut):
     one that moves with the camera stays put on screen. The frames between are bridged where the
     faces would be if they moved with the picture, and where they would be if they did not: both
     faces are covered in every frame. A cut is detected itself."""
-    from faceanon.pipeline import run
 
     frames, truth = [], []
     for i in range(6):
@@ -378,17 +388,9 @@ def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut):
         frames.append(f)
         truth.append(faces)
 
-    class Sink(list):
-        write = list.append
-
-    det, sink = WhiteSquares(), Sink()
-    anon = Anonymizer(det, composite=CompositeConfig(mode="solid"), refine=NO_REFINE,
-                      tracker=Tracker(TrackingConfig(hold_frames=0, detect_every=2)))
-    assert run(iter(frames), anon, sink) == 6
+    det, sink = run_solid(frames, TrackingConfig(hold_frames=0, detect_every=2))
     assert det.calls == 4  # frames 0, 2, 4 and the last; with the cut 0, 2, 3 (the cut) and 5
-    for out, faces in zip(sink, truth, strict=True):
-        for x1, y1, x2, y2 in faces:
-            assert (out[y1:y2, x1:x2] == 0).all()
+    assert_covered(sink, truth)
     with pytest.raises(ConfigError):
         load_anonymizer("synth", detect_every=2)
     with pytest.raises(ConfigError):
@@ -452,19 +454,6 @@ def test_only_synth_mode_refines_boxes():
         load_anonymizer("blur", threshold=1.0)  # checked once, by DetectionConfig
 
 
-class SquaresSeenLarge:
-    """Near-white squares (>= 250) found when at least 40 px in the image given, pure-white ones at
-    any size (see tests/test_detection.py): a small face found only in its easy frames."""
-
-    def detect(self, frame):
-        import cv2
-
-        n, labels, stats, _ = cv2.connectedComponentsWithStats((frame >= 250).all(-1).astype(np.uint8))
-        boxes = [[x, y, x + w, y + h] for k, (x, y, w, h, area) in enumerate(stats[1:], 1)
-                 if area >= 16 and (max(w, h) >= 40 or (frame[labels == k] == 255).all())]
-        return Detections(np.array(boxes, np.float32).reshape(-1, 4), np.full(len(boxes), 0.9, np.float32))
-
-
 @pytest.mark.parametrize("every", [1, 2])
 def test_a_tracked_small_face_the_whole_pass_loses_is_found_where_it_should_be(every):
     """A 20 px face found in the first 3 frames only (then near-white: the whole-frame pass misses
@@ -472,8 +461,9 @@ def test_a_tracked_small_face_the_whole_pass_loses_is_found_where_it_should_be(e
     it on an upscaled crop where the tracker expects it (it moves 2 px per frame). (Found in the
     first frame only, it is not: the frames read ahead are sent to the detector before the tracker
     has seen that frame, so it has no expected box for them, and the hold does not know its speed.)"""
+    from test_detection import SquaresSeenLarge
+
     from faceanon.detection import TiledDetector
-    from faceanon.pipeline import run
 
     frames, boxes = [], []
     for i in range(16):
@@ -483,13 +473,7 @@ def test_a_tracked_small_face_the_whole_pass_loses_is_found_where_it_should_be(e
         frames.append(f)
         boxes.append((x, 100, x + 20, 120))
 
-    class Sink(list):
-        write = list.append
-
-    sink = Sink()
-    anon = Anonymizer(TiledDetector(SquaresSeenLarge(), threshold=0.5), composite=CompositeConfig(mode="solid"),
-                      refine=NO_REFINE, tracker=Tracker(TrackingConfig(detect_every=every)))
-    assert run(iter(frames), anon, sink) == 16
+    _, sink = run_solid(frames, TrackingConfig(detect_every=every), TiledDetector(SquaresSeenLarge(), threshold=0.5))
     for out, src, (x1, y1, x2, y2) in zip(sink, frames, boxes, strict=True):
         # the recheck's box is the square's to ~1 px (found upscaled); the feathered edge covers the rest
         assert (out[y1 + 2:y2 - 2, x1 + 2:x2 - 2] == 0).all()

@@ -215,10 +215,9 @@ class TiledDetector:
             if len(d):
                 dh = d.boxes[:, 3] - d.boxes[:, 1]
                 keep = (dh >= 0.5 * eh[i]) & (dh <= 2.0 * eh[i])
-                piece = _on_inner_edge(d.boxes, cuts[i][1], w, h)
-                if len(found) and piece.any():
-                    piece &= _inside(d.boxes, found) >= 0.5
-                out = out.concat(d.select(keep & ~(piece if len(found) else np.zeros(len(d), bool))))
+                if len(found):  # drop the pieces of faces found already
+                    keep &= ~(_on_inner_edge(d.boxes, cuts[i][1], w, h) & (_inside(d.boxes, found) >= 0.5))
+                out = out.concat(d.select(keep))
         return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
     def _tiles(self, image: Frame) -> Detections:
