@@ -174,10 +174,12 @@ class TrackingConfig:
     smoothing: weight of the previous box in the exponential smoothing (0 = no smoothing).
     hold_frames: frames a track keeps being anonymized after its last detection.
     hold_grow: per held frame, the held box grows by this fraction of its last detected size (the
-        face may move), up to ``hold_grow_max`` in all: a held box's area, and so the cost of
-        anonymizing it, stays within (1 + hold_grow_max)^2 of the face's.
+        face may move), up to ``hold_grow_max`` in all.
     hold_speed: the held box moves with the face's last centre velocity, limited to this fraction
-        of its size per frame (a jittery last match cannot throw the box across the frame).
+        of its size per frame (a jittery last match cannot throw the box across the frame), and
+        still covers where the face was last seen (that move may have been the camera's): a held
+        box spans at most ``hold_speed`` x ``hold_frames`` + 1 face sizes on each axis, times
+        1 + ``hold_grow_max``, so the cost of anonymizing it stays bounded by the face's.
     detect_every: in a video run (:func:`faceanon.pipeline.run`), detect every this many frames;
         the frames between get the faces of the detected frames on both sides of them, joined and
         grown by ``bridge_grow`` of the face's size per side and frame (:func:`faceanon.tracking.bridge`).

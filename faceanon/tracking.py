@@ -6,9 +6,11 @@ detection (the smoothed box is unioned with the raw one), so smoothing can stead
 but never uncover part of it when the face moves.
 
 The hold is bounded: a held box moves with the face's last centre velocity (at most
-``hold_speed`` x its size per frame) and grows by ``hold_grow`` of the face's size per held frame up
-to ``hold_grow_max``, so it neither runs away nor swells; a frame's cost stays within a fixed factor
-of what the faces in it cost when detected.
+``hold_speed`` x its size per frame), still covers where the face was last seen (under a shaking
+camera the last move was the picture's, not the face's: strict misses of the shake clip, detecting
+every frame, 68 of 1440 without this, 8 with it), and grows by ``hold_grow`` of the face's size per
+held frame up to ``hold_grow_max``, so it neither runs away nor swells; a frame's cost stays within a
+fixed factor of what the faces in it cost when detected.
 
 :func:`bridge` gives the faces of a frame that was not detected (``TrackingConfig.detect_every``)
 from the detected frames on either side of it; :class:`StillCamera` reads how far the picture moved
@@ -34,7 +36,8 @@ class Track:
     box: np.ndarray  # (4,) smoothed box
     velocity: np.ndarray  # (4,) per-frame change of the raw detection
     score: float
-    raw: np.ndarray  # (4,) last raw detection
+    raw: np.ndarray  # (4,) last raw detection (moved on with the face while held)
+    seen: np.ndarray  # (4,) the last raw detection where it was found (not moved on)
     misses: int = 0  # frames since the last detection
     hits: int = 1
 
@@ -62,6 +65,17 @@ def _hold_shift(velocity: np.ndarray, raw: np.ndarray, max_speed: float) -> np.n
     return np.concatenate([v, v]).astype(np.float32)
 
 
+def _apart(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(len(a), len(b)) distances of the boxes' centres (the larger axis) in units of the larger
+    box's size, and the ratios of their heights (>= 1)."""
+    ax, ay, aw, ah = geometry.center_size(a)
+    bx, by, bw, bh = geometry.center_size(b)
+    size = np.maximum(np.maximum(aw, ah)[:, None], np.maximum(bw, bh)[None, :])
+    dist = np.maximum(np.abs(ax[:, None] - bx[None, :]), np.abs(ay[:, None] - by[None, :])) / np.maximum(size, 1e-6)
+    ratio = np.maximum(ah[:, None], bh[None, :]) / np.maximum(np.minimum(ah[:, None], bh[None, :]), 1e-6)
+    return dist, ratio
+
+
 BRIDGE_MATCH = 2.0
 """bridge: a face before and one after are the same when their centres lie within this share of the
 larger one's size of each other, times the frames between them (``gap`` - 1), and their heights
@@ -87,11 +101,7 @@ def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Dete
     a, b = before.boxes, after.boxes
     pairs: list[tuple[int, int]] = []
     if len(a) and len(b):
-        ax, ay, aw, ah = geometry.center_size(a)
-        bx, by, bw, bh = geometry.center_size(b)
-        size = np.maximum(np.maximum(aw, ah)[:, None], np.maximum(bw, bh)[None, :])
-        dist = np.maximum(np.abs(ax[:, None] - bx[None, :]), np.abs(ay[:, None] - by[None, :])) / size
-        ratio = np.maximum(ah[:, None], bh[None, :]) / np.maximum(np.minimum(ah[:, None], bh[None, :]), 1e-6)
+        dist, ratio = _apart(a, b)
         ok = (dist <= BRIDGE_MATCH * (gap - 1)) & (ratio <= 2.0)
         for i, j in sorted(zip(*np.nonzero(ok)), key=lambda ij: dist[ij]):
             if all(i != p and j != q for p, q in pairs):
@@ -196,6 +206,41 @@ def moved(faces: Detections, by) -> Detections:
     return Detections(faces.boxes + np.concatenate([d - m, d + m]), faces.scores)
 
 
+TRACK_REACH = 1.0
+"""Tracker, across a gap of frames not detected (``frames`` > 1): a detection that overlaps no
+track's predicted box (IoU below ``iou_match``) still continues the nearest unmatched track seen
+once (no velocity yet) whose centre lies within this share of the larger box's size per frame of the
+gap, at a height within a factor 1.5. A small face outruns IoU across a gap: a 15 x 20 px face
+moving 3.4 px per frame, detected every 3rd frame, overlapped its new track's box by IoU 0.2 and
+started another still-standing track at each pass, so its hold and its expected-face recheck stayed
+behind it. Tracks that have a velocity are left to IoU on their prediction: continued by distance
+too, a shaking camera's jumps became their velocities (strict misses of the shake clip at every 2nd
+frame 7 with this rule, 43 without it)."""
+
+
+def _associate(predicted: np.ndarray, boxes: np.ndarray, iou_match: float, frames: int,
+               young: np.ndarray) -> list[tuple[int, int]]:
+    """(track, detection) pairs: greedy by IoU of predicted box and detection (at least
+    ``iou_match``), then the rest greedy by centre distance (:data:`TRACK_REACH`)."""
+    pairs: list[tuple[int, int]] = []
+    used_t: set[int] = set()
+    used_d: set[int] = set()
+
+    def take(order, ok) -> None:
+        for i, j in order:
+            if ok[i, j] and i not in used_t and j not in used_d:
+                used_t.add(int(i))
+                used_d.add(int(j))
+                pairs.append((int(i), int(j)))
+
+    overlap = geometry.iou(predicted, boxes)
+    take(sorted(np.ndindex(overlap.shape), key=lambda ij: -overlap[ij]), overlap >= iou_match)
+    dist, ratio = _apart(predicted, boxes)
+    ok = (dist <= TRACK_REACH * frames) & (ratio <= 1.5) & young[:, None] & (frames > 1)
+    take(sorted(np.ndindex(dist.shape), key=lambda ij: dist[ij]), ok)
+    return pairs
+
+
 class Tracker:
     """Greedy IoU tracker with exponential box smoothing and a hold of ``hold_frames``."""
 
@@ -233,21 +278,14 @@ class Tracker:
             # Match on where the face should be now (last detection + its motion), not on the
             # smoothed box, which lags behind a moving face.
             predicted = np.stack([t.raw + frames * t.velocity for t in self.tracks])
-            overlap = geometry.iou(predicted, boxes)
-            pairs = sorted(
-                ((overlap[i, j], i, j) for i in range(overlap.shape[0]) for j in range(overlap.shape[1])),
-                reverse=True,
-            )
-            used_t: set[int] = set()
-            for value, i, j in pairs:
-                if value < cfg.iou_match or i in used_t or j in matched_det:
-                    continue
-                used_t.add(i)
+            young = np.array([t.hits == 1 for t in self.tracks])
+            for i, j in _associate(predicted, boxes, cfg.iou_match, frames, young):
                 matched_det.add(j)
                 t = self.tracks[i]
                 raw = boxes[j]
                 t.velocity = ((raw - t.raw) / frames).astype(np.float32)
                 t.raw = raw.copy()
+                t.seen = raw.copy()
                 t.box = (cfg.smoothing * (t.box + frames * t.velocity) + (1 - cfg.smoothing) * raw).astype(np.float32)
                 t.score = float(detections.scores[j])
                 t.misses = 0
@@ -267,7 +305,7 @@ class Tracker:
             t.raw = (t.raw + shift).astype(np.float32)
             t.box = (t.box + shift).astype(np.float32)
             grow = 1.0 + min(cfg.hold_grow * t.misses, cfg.hold_grow_max)
-            held_box = geometry.expand(_union(t.box, t.raw), grow)[0]
+            held_box = geometry.expand(_union(_union(t.box, t.raw), t.seen), grow)[0]
             if frame_size is not None:
                 held_box = geometry.clip(held_box, *frame_size)[0]
                 if geometry.area(held_box)[0] <= 0:
@@ -278,7 +316,7 @@ class Tracker:
             if j in matched_det:
                 continue
             box = boxes[j].copy()
-            t = Track(self._next_id, box, np.zeros(4, np.float32), float(detections.scores[j]), box.copy())
+            t = Track(self._next_id, box, np.zeros(4, np.float32), float(detections.scores[j]), box.copy(), box.copy())
             self._next_id += 1
             alive.append(t)
             out.append(Tracked(t.box.copy(), t.id, t.score, held=False))

@@ -211,10 +211,12 @@ def test_hold_extrapolates_with_velocity_and_grows_the_box():
     held = [tr.update(Detections.empty(), (640, 480))[0] for _ in range(10)]
     assert all(h.held for h in held)
     for m, h in enumerate(held, start=1):
+        # moves on with the face (x 124 + 6m .. 164 + 6m) and, fail closed, still covers where it
+        # was seen (124 .. 164): the camera may have moved, not the face
         cx = (h.box[0] + h.box[2]) / 2
-        assert cx == pytest.approx(144 + 6 * m, abs=0.01)  # moves on with the face
+        assert cx == pytest.approx(144 + 3 * m, abs=0.01)
         grow = min(0.04 * m, 0.25)  # grows, up to hold_grow_max of the face's size
-        assert h.box[2] - h.box[0] == pytest.approx(40 * (1 + grow), abs=0.01)
+        assert h.box[2] - h.box[0] == pytest.approx((40 + 6 * m) * (1 + grow), abs=0.01)
         assert h.box[3] - h.box[1] == pytest.approx(40 * (1 + grow), abs=0.01)
     assert out[0].box[2] - out[0].box[0] == pytest.approx(40)
 
@@ -225,7 +227,8 @@ def test_hold_speed_is_limited_and_the_hold_ends():
     tr.update(Detections([[118, 100, 158, 140]], [0.9]), (640, 480))  # 18 px / frame, limit 10 px
     held = [tr.update(Detections.empty(), (640, 480)) for _ in range(4)]
     centres = [(h[0].box[0] + h[0].box[2]) / 2 for h in held[:3]]
-    np.testing.assert_allclose(centres, [148, 158, 168], atol=0.01)
+    # 10 px per frame from 118..158 on, the box also covering 118..158 (where it was seen)
+    np.testing.assert_allclose(centres, [143, 148, 153], atol=0.01)
     assert held[3] == []  # hold_frames over: the box is gone (no ghost)
 
 

@@ -138,7 +138,8 @@ def test_updates_several_frames_apart_keep_velocity_and_hold_per_frame():
     t.update(det([112, 100, 152, 140]), (640, 480), frames=2)  # 6 px per frame
     assert t.tracks[0].velocity[0] == 6
     held = t.update(Detections.empty(), (640, 480), frames=2)
-    assert held[0].held and held[0].box[0] == 124  # two frames on at 6 px per frame
+    assert held[0].held  # two frames on at 6 px per frame, and (fail closed) where it was seen
+    np.testing.assert_array_equal(held[0].box, [112, 100, 164, 140])
     assert len(t.update(Detections.empty(), (640, 480), frames=2)) == 1  # 4 frames missed: still held
     assert t.update(Detections.empty(), (640, 480), frames=2) == []  # 6 > hold_frames
 
@@ -169,3 +170,35 @@ def test_expected_boxes_follow_each_tracks_motion():
     np.testing.assert_allclose(t.expected(3), [[26, 14, 46, 34]])
     t.update(Detections.empty())  # held: still expected, moved on
     assert len(t.expected(1)) == 1
+
+
+def test_a_small_fast_face_across_a_gap_keeps_its_track_and_velocity():
+    # 15 x 20 px, 3.4 px per frame, detected every 3rd frame: IoU 0.2 with its track's still box
+    t = Tracker(TrackingConfig(hold_frames=8, smoothing=0.0))
+    box = np.array([542, 156, 557, 176], np.float32)
+    for k in range(4):
+        t.update(det(box - [10.2 * k, 0, 10.2 * k, 0]), (1280, 720), frames=3)
+    assert len(t.tracks) == 1 and t.tracks[0].hits == 4
+    np.testing.assert_allclose(t.tracks[0].velocity, [-3.4, 0, -3.4, 0], atol=1e-4)
+    np.testing.assert_allclose(t.expected(3)[0], box - [40.8, 0, 40.8, 0], atol=1e-3)
+    # consecutive frames, or a track that already has a velocity, stay with IoU alone (a shaking
+    # camera's jumps would become velocities)
+    t = Tracker(TrackingConfig(smoothing=0.0))
+    t.update(det(box), (1280, 720))
+    t.update(det(box - [10.2, 0, 10.2, 0]), (1280, 720))
+    assert len(t.tracks) == 2
+    t = Tracker(TrackingConfig(smoothing=0.0))
+    for dx in (0, 2, 4):
+        t.update(det(box + [dx, 0, dx, 0]), (1280, 720))
+    t.update(det(box - [10, 0, 10, 0]), (1280, 720), frames=2)  # against its motion: a new face
+    assert len(t.tracks) == 2 and t.tracks[0].misses == 2
+
+
+def test_a_held_face_is_covered_where_it_was_seen_too():
+    # a shaking camera: the face's last move was the camera's jump, not its own
+    t = Tracker(TrackingConfig(hold_frames=4, smoothing=0.0, hold_grow=0.0, hold_speed=1.0))
+    t.update(det([100, 100, 120, 120]), (640, 480))
+    t.update(det([106, 100, 126, 120]), (640, 480))
+    held = t.update(Detections.empty(), (640, 480))[0]
+    assert held.held
+    np.testing.assert_array_equal(held.box, [106, 100, 132, 120])
