@@ -99,16 +99,24 @@ class RefineConfig:
         return self.crop_size / self.crop_scale if self.tight_px is None else float(self.tight_px)
 
 
-DETECT_EVERY_CLASSIC = 2
-"""blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame after
-a cut or a fast pan); the frame between covers every face found on either side of it, along its
-path and moved with the camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`).
-On the crowded 720p clip (benchmarks/bench_crowd.py, 120 frames, 2-core AVX2 CPU) blur went from
-1.47x to 2.38x deface's fps, recall 0.994 -> 0.998; with the faces moving 4x faster 0.967 -> 0.966;
-with 4 px of camera shake (bridged through the camera's motion) 1.52x -> 2.23x, recall 0.993 ->
-0.995 (detecting every shaken frame instead: 1.60x). Every 3rd frame: 2.98x but recall 0.985 (a
-20-px face the detector finds in few frames is tried a third as often), so not the default. README
-"Speed: detecting every other frame"."""
+DETECT_EVERY_CLASSIC = 3
+"""blur, mosaic, solid in a video run: the detector runs on every 3rd frame (at least every
+:data:`DETECT_EVERY_MOVING`-th while the camera moves, and on each frame after a cut or a fast pan);
+a frame between covers every face found on either side of it, along its path and moved with the
+camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`). Every 3rd frame
+became the default once the tracker kept a small fast face's track across the gap
+(:data:`faceanon.tracking.TRACK_REACH`): strict misses of 1440 face-frames on the crowded 720p clip
+(benchmarks/bench_crowd.py, 120 frames) 27 -> 11 (every 2nd frame 6, every frame 12), summed over
+the four stress clips 99 for the previous default (every 2nd frame) against 71. README "Speed:
+detecting every 3rd frame"."""
+
+
+DETECT_EVERY_MOVING = 2
+"""While the picture moves (a shaking or panning camera, :class:`faceanon.tracking.StillCamera`), a
+video run detects at least every this many frames, whatever ``detect_every`` says: a frame between
+is then bridged through the camera's measured move, and the tracker's hold follows the camera less
+well. Strict misses of the shake clip (bench_crowd.py --shake 4): 7 of 1440 detecting every 2nd
+frame, 35 every 3rd."""
 
 
 def resolve_detect_every(mode: str, detect_every: int | None) -> int:

@@ -26,6 +26,7 @@ import numpy as np
 
 from faceanon import compositing, geometry
 from faceanon.config import (
+    DETECT_EVERY_MOVING,
     SYNTH_EVERY,
     CompositeConfig,
     DetectionConfig,
@@ -477,9 +478,10 @@ def run(
     are those of calling :meth:`Anonymizer.process` frame by frame, except that a frame's detector
     is told where the tracked faces should be (:meth:`Anonymizer.expected`) from the tracker's state
     when the frame is sent, a few frames before its turn, and except with the tracker's
-    ``detect_every`` N > 1: then only every N-th frame (and the last, and any frame whose picture's
-    move from the one before cannot be read: a cut or a fast pan, :class:`~faceanon.tracking.StillCamera`)
-    is detected, and each frame between gets :func:`faceanon.tracking.bridge` of the detected frames
+    ``detect_every`` N > 1: then only every N-th frame (at least every
+    :data:`~faceanon.config.DETECT_EVERY_MOVING`-th while the picture moves, and the last, and any
+    frame whose picture's move from the one before cannot be read: a cut or a fast pan,
+    :class:`~faceanon.tracking.StillCamera`) is detected, and each frame between gets :func:`faceanon.tracking.bridge` of the detected frames
     on either side, their faces moved with the picture's shift to this frame
     (:func:`~faceanon.tracking.moved`) and joined with the bridge of the faces where they were
     (:func:`~faceanon.tracking.joined`: a face that moves with the camera). Up to N x
@@ -497,6 +499,7 @@ def run(
     ahead: deque = deque()
     camera = StillCamera() if every > 1 else None
     read, last = 0, 0  # frames read; index of the last frame sent to detection
+    moving = False  # the picture moved since the last frame sent to detection
     before = (0, None)  # (index, regions) of the last detected frame finished (the tracker's state)
 
     def find(index: int, frame):
@@ -504,7 +507,7 @@ def run(
         return detect.submit(anonymizer.find, frame, anonymizer.expected(max(1, index - before[0])))
 
     def read_ahead() -> None:
-        nonlocal read, last
+        nonlocal read, last, moving
         while sum(f is not None for _, _, f, _ in ahead) < workers:
             frame = next(frames, None)
             if frame is None:
@@ -516,9 +519,12 @@ def run(
             shift = camera.shift(frame) if camera is not None else None
             if shift is not None and np.hypot(*shift) <= camera.max_shift:
                 shift = np.zeros(2, np.float32)  # still: faces move on their own paths only
-            detected = read == 0 or shift is None or read - last >= every
+            moving = moving or (shift is not None and bool(shift.any()))
+            gap = min(every, DETECT_EVERY_MOVING) if moving else every
+            detected = read == 0 or shift is None or read - last >= gap
             ahead.append((read, frame, find(read, frame) if detected else None, shift))
-            last = read if detected else last
+            if detected:
+                last, moving = read, False
             read += 1
 
     with ThreadPoolExecutor(workers, "faceanon-detect") as detect, ThreadPoolExecutor(1, "faceanon-write") as write:

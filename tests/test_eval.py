@@ -532,6 +532,7 @@ def test_run_measures_the_stream_path_the_cli_writes(tmp_path, example_clip, mon
     """eval --run anonymizes through pipeline.run, like `faceanon` (so blur's frames between detected
     ones are what is measured), not frame by frame."""
     from faceanon import pipeline
+    from faceanon.config import DETECT_EVERY_CLASSIC
 
     calls = []
     real_run = pipeline.run
@@ -545,7 +546,7 @@ def test_run_measures_the_stream_path_the_cli_writes(tmp_path, example_clip, mon
     res = _cli(["--run", str(example_clip), "--mode", "blur", "--max-frames", "6", "--no-vo",
                 "-r", str(tmp_path / "rep"), "-q"])
     assert res.exit_code == 0, res.output
-    assert calls == [2]  # one stream, detecting every 2nd frame as the CLI's blur does
+    assert calls == [DETECT_EVERY_CLASSIC]  # one stream, detecting as the CLI's blur does
     assert json.loads((tmp_path / "rep" / "report.json").read_text())["speed"]["frames"] == 6
 
 

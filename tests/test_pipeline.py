@@ -374,12 +374,17 @@ def test_detect_every_covers_each_face_in_every_frame_between(every):
     assert_covered(sink, truth)
 
 
+@pytest.mark.parametrize("every", [2, 3])
 @pytest.mark.parametrize("cut", [False, True])
-def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut):
+def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut, every):
     """The camera shakes by 9 px every other frame: a face that is part of the scene jumps with it,
     one that moves with the camera stays put on screen. The frames between are bridged where the
     faces would be if they moved with the picture, and where they would be if they did not: both
-    faces are covered in every frame. A cut is detected itself."""
+    faces are covered in every frame. A cut is detected itself. While the picture moves, at least
+    every DETECT_EVERY_MOVING-th frame is detected, whatever detect_every says."""
+    from faceanon.config import DETECT_EVERY_MOVING
+
+    assert DETECT_EVERY_MOVING == 2
 
     frames, truth = [], []
     for i in range(6):
@@ -391,7 +396,7 @@ def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut):
         frames.append(f)
         truth.append(faces)
 
-    det, sink = run_solid(frames, TrackingConfig(hold_frames=0, detect_every=2))
+    det, sink = run_solid(frames, TrackingConfig(hold_frames=0, detect_every=every))
     assert det.calls == 4  # frames 0, 2, 4 and the last; with the cut 0, 2, 3 (the cut) and 5
     assert_covered(sink, truth)
     with pytest.raises(ConfigError):

@@ -251,9 +251,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                                "its last drawing is pasted into the current crop, and a still face "
                                "keeps it until its crop changes (1: every frame, slowest).")
 @click.option("--detect-every", "detect_every", type=int, default=None, metavar="N",
-              help="Video: run the detector on every N-th frame (and on every frame after a cut or a fast pan); a "
-                   "frame between covers every face found on either side of it, along its path, with the "
-                   "camera's motion and without it. Default 2 "
+              help="Video: run the detector on every N-th frame (at least every 2nd while the camera moves, and "
+                   "on every frame after a cut or a fast pan); a frame between covers every face found on "
+                   "either side of it, along its path, with the camera's motion and without it. Default 3 "
                    "for blur, mosaic and solid, 1 (every frame) for synth, which takes no other value.")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
