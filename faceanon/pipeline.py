@@ -481,11 +481,11 @@ def run(
     ``detect_every`` N > 1: then only every N-th frame (at least every
     :data:`~faceanon.config.DETECT_EVERY_MOVING`-th while the picture moves, and the last, and any
     frame whose picture's move from the one before cannot be read: a cut or a fast pan,
-    :class:`~faceanon.tracking.StillCamera`) is detected, and each frame between gets :func:`faceanon.tracking.bridge` of the detected frames
-    on either side, their faces moved with the picture's shift to this frame
-    (:func:`~faceanon.tracking.moved`) and joined with the bridge of the faces where they were
-    (:func:`~faceanon.tracking.joined`: a face that moves with the camera). Up to N x
-    ``detect_workers`` frames are read ahead. The caller owns opening/closing
+    :class:`~faceanon.tracking.StillCamera`) is detected, and each frame between gets
+    :func:`faceanon.tracking.bridge` of the detected frames on either side, their faces moved with
+    the picture's shift to this frame (:func:`~faceanon.tracking.moved`) and joined with the bridge
+    of the faces where they were (:func:`~faceanon.tracking.joined`: a face that moves with the
+    camera). Up to N x ``detect_workers`` frames are read ahead. The caller owns opening/closing
     source and sink (so it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
     """
     workers = max(1, int(detect_workers or anonymizer.detect_workers))
