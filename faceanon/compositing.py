@@ -150,13 +150,8 @@ def blurred(crop: np.ndarray, face_px: float) -> np.ndarray:
     h, w = crop.shape[:2]
     f = max(1.0, face_px / 6.0)
     small = cv2.resize(crop, (max(1, round(w / f)), max(1, round(h / f))), interpolation=cv2.INTER_AREA)
-    # The Gaussian (sigma = face / 12) runs at half size and is scaled up: what it leaves has no
-    # detail a bilinear x2 could not carry (0.2-0.45 grey levels mean difference from the full-size
-    # smoothing), at a third of the cost for a 48-px face (0.32 -> 0.10 ms).
-    half = (max(1, w // 2), max(1, h // 2))
-    up = cv2.resize(small, half, interpolation=cv2.INTER_LINEAR)
-    smooth = cv2.GaussianBlur(up, (0, 0), sigmaX=max(0.5, face_px / 24.0))
-    return cv2.resize(smooth, (w, h), interpolation=cv2.INTER_LINEAR)
+    up = cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR)
+    return cv2.GaussianBlur(up, (0, 0), sigmaX=max(1.0, face_px / 12.0))
 
 
 def mosaic(crop: np.ndarray, face_px: float, blocks: int = 8) -> np.ndarray:

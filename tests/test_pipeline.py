@@ -431,13 +431,11 @@ def test_blur_of_a_large_face_leaves_no_detail_and_costs_no_more_than_its_area()
 
     # as smooth as the full-size blur: no more high-frequency energy than it (and far less than the crop)
     assert detail(out) <= 1.5 * detail(full) + 0.5 < detail(crop)
-    px = compositing.BLUR_PX - 8  # at or below BLUR_PX: the direct blur (its smoothing at half size)
+    px = compositing.BLUR_PX - 8  # at or below BLUR_PX: the direct blur, unchanged
     f = px / 6.0
     tiny = cv2.resize(crop[:40, :40], (round(40 / f), round(40 / f)), interpolation=cv2.INTER_AREA)
     direct = cv2.GaussianBlur(cv2.resize(tiny, (40, 40), interpolation=cv2.INTER_LINEAR), (0, 0), sigmaX=px / 12)
-    out = compositing.blurred(crop[:40, :40], px)
-    assert np.abs(out.astype(np.float32) - direct).mean() < 1.0
-    assert detail(out) <= detail(direct) + 0.1
+    np.testing.assert_array_equal(compositing.blurred(crop[:40, :40], px), direct)
 
 
 @pytest.mark.gpu
