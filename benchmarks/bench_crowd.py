@@ -158,16 +158,24 @@ def decode(path: Path):
         yield from src
 
 
+def anonymized(original: np.ndarray, output: np.ndarray, boxes) -> list[bool]:
+    """For each placed face box: at least ``COVERED`` of its inner box (the central 60 %) changed by
+    more than ``CHANGED`` levels (max over RGB) from ``original`` to ``output``."""
+    diff = np.abs(original.astype(np.int16) - output.astype(np.int16)).max(axis=2)
+    out = []
+    for x1, y1, x2, y2 in boxes:
+        dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
+        ix1, iy1 = max(int(x1 + dx), 0), max(int(y1 + dy), 0)
+        ix2, iy2 = min(int(np.ceil(x2 - dx)), W), min(int(np.ceil(y2 - dy)), H)
+        out.append(float((diff[iy1:iy2, ix1:ix2] > CHANGED).mean()) >= COVERED)
+    return out
+
+
 def coverage(clip: Path, out: Path, truth) -> tuple[float, dict[str, float]]:
     """Fraction of placed faces anonymized over all frames, and per face-height band."""
     hits, bands = [], {"20-40": [], "40-80": [], "80-150": []}
     for boxes, a, b in zip(truth, decode(clip), decode(out)):
-        diff = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=2)
-        for x1, y1, x2, y2 in boxes:
-            dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
-            ix1, iy1 = max(int(x1 + dx), 0), max(int(y1 + dy), 0)
-            ix2, iy2 = min(int(np.ceil(x2 - dx)), W), min(int(np.ceil(y2 - dy)), H)
-            ok = float((diff[iy1:iy2, ix1:ix2] > CHANGED).mean()) >= COVERED
+        for (_, y1, _, y2), ok in zip(boxes, anonymized(a, b, boxes)):
             hits.append(ok)
             h = y2 - y1
             bands["20-40" if h < 40 else "40-80" if h < 80 else "80-150"].append(ok)

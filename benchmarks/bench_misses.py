@@ -1,0 +1,85 @@
+"""The strict count: face-frames left uncovered on the pipeline's own frames, before encoding.
+
+    .venv/bin/python benchmarks/bench_misses.py [--every 1,2,3] [--clips crowd,still,speed4,shake4]
+        [--mode blur] [--keep DIR]
+    PYTHONPATH=<tree of an earlier commit> .venv/bin/python benchmarks/bench_misses.py   # that version
+
+The clips are bench_crowd.py's (built here with its ``make_clip``, seed 0; never committed):
+"crowd" (120 frames), "still" (``--speed 0.2``, 60 frames), "speed4" (``--speed 4``) and "shake4"
+(``--shake 4``). Each is decoded once and run through ``pipeline.run`` in this process, as the CLI
+runs it, for each ``--detect-every`` value; each output frame is compared with its decoded input
+by bench_crowd's test (``anonymized``: half the inner box changed by more than 12 levels). x264's
+noise no longer helps a half-covered face pass, so this is stricter than bench_crowd's recall.
+It prints misses (of all placed face-frames), recall, the mean changed pixels per frame (how much
+the blur covers) and CPU seconds of the run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_crowd import CHANGED, anonymized, make_clip  # noqa: E402
+
+from faceanon import media, pipeline  # noqa: E402
+
+CLIPS = {  # name: (frames, make_clip keywords)
+    "crowd": (120, {}),
+    "still": (60, {"speed": 0.2}),
+    "speed4": (120, {"speed": 4.0}),
+    "shake4": (120, {"shake": 4.0}),
+}
+
+
+def count(frames: list[np.ndarray], truth, mode: str, every: int) -> tuple[int, int, float, float]:
+    """(misses, face-frames, mean changed px per frame, CPU s) of one in-process run."""
+    anon = pipeline.load_anonymizer(mode, detect_every=every, detect_workers=None)
+    hits: list[bool] = []
+    changed: list[int] = []
+
+    class Sink:
+        def write(self, out):
+            t = len(changed)
+            diff = np.abs(frames[t].astype(np.int16) - out.astype(np.int16)).max(axis=2)
+            changed.append(int((diff > CHANGED).sum()))
+            hits.extend(anonymized(frames[t], out, truth[t]))
+
+    t0 = time.process_time()
+    pipeline.run(frames, anon, Sink())
+    return len(hits) - sum(hits), len(hits), float(np.mean(changed)), time.process_time() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--every", default="1,2,3", help="--detect-every values to run")
+    ap.add_argument("--clips", default=",".join(CLIPS))
+    ap.add_argument("--mode", default="blur")
+    ap.add_argument("--keep", default=None, help="build the clips in this folder (reused when there)")
+    args = ap.parse_args()
+    everies = [int(e) for e in args.every.split(",")]
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(args.keep or tmp)
+        folder.mkdir(parents=True, exist_ok=True)
+        print(f"faceanon from {Path(pipeline.__file__).parent}, mode {args.mode}")
+        print("| clip | detect every | misses | face-frames | recall | changed px per frame | CPU s |")
+        print("|---|---|---|---|---|---|---|")
+        for name in args.clips.split(","):
+            n, kw = CLIPS[name]
+            path = folder / f"{name}.mp4"
+            truth = make_clip(path, n, 12, **kw)  # the same seed: the same clip and boxes each time
+            with media.open_source(str(path)) as src:
+                frames = list(src)
+            for every in everies:
+                misses, total, px, cpu = count(frames, truth, args.mode, every)
+                print(f"| {name} | {every} | {misses} | {total} | {1 - misses / total:.4f} | {px:.0f} | {cpu:.1f} |",
+                      flush=True)
+
+
+if __name__ == "__main__":
+    main()
