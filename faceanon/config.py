@@ -107,7 +107,7 @@ camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`
 became the default once the tracker kept a small fast face's track across the gap
 (:data:`faceanon.tracking.TRACK_REACH`): strict misses of 1440 face-frames on the crowded 720p clip
 (benchmarks/bench_crowd.py, 120 frames) 27 -> 11 (every 2nd frame 6, every frame 12), summed over
-the four stress clips 99 for the previous default (every 2nd frame) against 71. README "Speed:
+the four stress clips 99 for the previous default (every 2nd frame) against 70. README "Speed:
 detecting every 3rd frame"."""
 
 

@@ -215,29 +215,31 @@ moving 3.4 px per frame, detected every 3rd frame, overlapped its new track's bo
 started another still-standing track at each pass, so its hold and its expected-face recheck stayed
 behind it. Tracks that have a velocity are left to IoU on their prediction: continued by distance
 too, a shaking camera's jumps became their velocities (strict misses of the shake clip at every 2nd
-frame 7 with this rule, 43 without it)."""
+frame 7 with this rule, 43 without it). The track it continues is also held where it was, as an
+unmatched track would be (the guess may be wrong): the same misses on the crowd, near-still and
+4x-speed clips, at 10 % more blurred area at 4x speed."""
 
 
 def _associate(predicted: np.ndarray, boxes: np.ndarray, iou_match: float, frames: int,
-               young: np.ndarray) -> list[tuple[int, int]]:
-    """(track, detection) pairs: greedy by IoU of predicted box and detection (at least
-    ``iou_match``), then the rest greedy by centre distance (:data:`TRACK_REACH`)."""
-    pairs: list[tuple[int, int]] = []
+               young: np.ndarray) -> list[tuple[int, int, bool]]:
+    """(track, detection, by distance) triples: greedy by IoU of predicted box and detection (at
+    least ``iou_match``), then the rest greedy by centre distance (:data:`TRACK_REACH`)."""
+    pairs: list[tuple[int, int, bool]] = []
     used_t: set[int] = set()
     used_d: set[int] = set()
 
-    def take(order, ok) -> None:
+    def take(order, ok, by_distance: bool) -> None:
         for i, j in order:
             if ok[i, j] and i not in used_t and j not in used_d:
                 used_t.add(int(i))
                 used_d.add(int(j))
-                pairs.append((int(i), int(j)))
+                pairs.append((int(i), int(j), by_distance))
 
     overlap = geometry.iou(predicted, boxes)
-    take(sorted(np.ndindex(overlap.shape), key=lambda ij: -overlap[ij]), overlap >= iou_match)
+    take(sorted(np.ndindex(overlap.shape), key=lambda ij: -overlap[ij]), overlap >= iou_match, False)
     dist, ratio = _apart(predicted, boxes)
     ok = (dist <= TRACK_REACH * frames) & (ratio <= 1.5) & young[:, None] & (frames > 1)
-    take(sorted(np.ndindex(dist.shape), key=lambda ij: dist[ij]), ok)
+    take(sorted(np.ndindex(dist.shape), key=lambda ij: dist[ij]), ok, True)
     return pairs
 
 
@@ -279,9 +281,17 @@ class Tracker:
             # smoothed box, which lags behind a moving face.
             predicted = np.stack([t.raw + frames * t.velocity for t in self.tracks])
             young = np.array([t.hits == 1 for t in self.tracks])
-            for i, j in _associate(predicted, boxes, cfg.iou_match, frames, young):
+            ghosts: list[Track] = []
+            for i, j, by_distance in _associate(predicted, boxes, cfg.iou_match, frames, young):
                 matched_det.add(j)
                 t = self.tracks[i]
+                if by_distance:
+                    # Fail closed: the distance rule guesses that this is the same face. If it is
+                    # another one (two small faces side by side, this one missed), the face that
+                    # was here still gets its hold, as an unmatched track would.
+                    ghosts.append(Track(self._next_id, t.box.copy(), t.velocity.copy(), t.score, t.raw.copy(),
+                                        t.seen.copy(), t.misses, t.hits))
+                    self._next_id += 1
                 raw = boxes[j]
                 t.velocity = ((raw - t.raw) / frames).astype(np.float32)
                 t.raw = raw.copy()
@@ -291,6 +301,7 @@ class Tracker:
                 t.misses = 0
                 t.hits += 1
                 out.append(Tracked(_union(t.box, raw), t.id, t.score, held=False))
+            self.tracks = self.tracks + ghosts
         alive: list[Track] = []
         for t in self.tracks:
             if any(o.track_id == t.id for o in out):

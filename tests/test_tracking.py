@@ -202,3 +202,17 @@ def test_a_held_face_is_covered_where_it_was_seen_too():
     held = t.update(Detections.empty(), (640, 480))[0]
     assert held.held
     np.testing.assert_array_equal(held.box, [106, 100, 132, 120])
+
+
+def test_a_track_continued_by_distance_is_still_held_where_it_was():
+    """Two small faces side by side: A found once, then missed while B, new, is found next to it.
+    The distance rule continues A's track to B, and A stays held where it was (fail closed)."""
+    t = Tracker(TrackingConfig(hold_frames=8, smoothing=0.0, hold_grow=0.0))
+    a = [500, 160, 515, 180]
+    b = [520, 160, 535, 180]  # 20 px away: IoU 0 with A's still box, within reach at a 3-frame gap
+    t.update(det(a), (1280, 720))
+    out = t.update(det(b), (1280, 720), frames=3)
+    held = [o for o in out if o.held]
+    assert len(held) == 1 and len(out) == 2
+    np.testing.assert_array_equal(held[0].box, a)
+    assert len({o.track_id for o in out}) == 2
