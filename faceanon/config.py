@@ -115,8 +115,8 @@ DETECT_EVERY_MOVING = 2
 """While the picture moves (a shaking or panning camera, :class:`faceanon.tracking.StillCamera`), a
 video run detects at least every this many frames, whatever ``detect_every`` says: a frame between
 is then bridged through the camera's measured move, and the tracker's hold follows the camera less
-well. Strict misses of the shake clip (bench_crowd.py --shake 4): 7 of 1440 detecting every 2nd
-frame, 35 every 3rd."""
+well. Strict misses of the shake clip (benchmarks/bench_misses.py, shake4): 6 of 1440 detecting
+every 2nd frame, 34 every 3rd."""
 
 
 def resolve_detect_every(mode: str, detect_every: int | None) -> int:

@@ -215,9 +215,10 @@ moving 3.4 px per frame, detected every 3rd frame, overlapped its new track's bo
 started another still-standing track at each pass, so its hold and its expected-face recheck stayed
 behind it. Tracks that have a velocity are left to IoU on their prediction: continued by distance
 too, a shaking camera's jumps became their velocities (strict misses of the shake clip at every 2nd
-frame 7 with this rule, 43 without it). The track it continues is also held where it was, as an
-unmatched track would be (the guess may be wrong): the same misses on the crowd, near-still and
-4x-speed clips, at 10 % more blurred area at 4x speed."""
+frame 7 with this rule, 43 without it, before the held copy below). The track it continues is
+also held where it was, as an unmatched track would be (the guess may be wrong): the same misses on
+the crowd, near-still and 4x-speed clips, one fewer on the shake clip, at 10 % more blurred area at
+4x speed."""
 
 
 def _associate(predicted: np.ndarray, boxes: np.ndarray, iou_match: float, frames: int,
