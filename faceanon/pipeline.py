@@ -17,9 +17,10 @@ import dataclasses
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -462,6 +463,15 @@ def detect_split(threads: int | None, workers: int | None = None) -> tuple[int, 
     return workers, max(1, total // workers)
 
 
+class _Ahead(NamedTuple):
+    """A frame read ahead in :func:`run`."""
+
+    index: int
+    frame: Frame
+    found: Future | None  # of Anonymizer.find(frame); None: a frame between detected ones
+    shift: np.ndarray | None  # the picture's move from the frame before (StillCamera.shift)
+
+
 def run(
     source: Iterable[Frame],
     anonymizer: Anonymizer,
@@ -494,9 +504,10 @@ def run(
     anonymizer.reset()
     n = 0
     frames = iter(source)
-    # (index, frame, future of find(frame)) in stream order; the future is None for a frame between
-    # detected ones (detect_every > 1), which takes its faces from the detected frames on either side.
-    ahead: deque = deque()
+    # Frames read ahead, in stream order; ``found`` (the future of find(frame)) is None for a frame
+    # between detected ones (detect_every > 1), which takes its faces from the detected frames on
+    # either side.
+    ahead: deque[_Ahead] = deque()
     camera = StillCamera() if every > 1 else None
     read, last = 0, 0  # frames read; index of the last frame sent to detection
     moving = False  # the picture moved since the last frame sent to detection
@@ -508,11 +519,11 @@ def run(
 
     def read_ahead() -> None:
         nonlocal read, last, moving
-        while sum(f is not None for _, _, f, _ in ahead) < workers:
+        while sum(e.found is not None for e in ahead) < workers:
             frame = next(frames, None)
             if frame is None:
-                if ahead and ahead[-1][2] is None:  # the last frame is always detected
-                    ahead[-1] = (*ahead[-1][:2], find(*ahead[-1][:2]), ahead[-1][3])
+                if ahead and ahead[-1].found is None:  # the last frame is always detected
+                    ahead[-1] = ahead[-1]._replace(found=find(ahead[-1].index, ahead[-1].frame))
                 return
             # Detected: the first frame, every `every`-th after the last detected one, and any frame
             # whose picture's move from the one before cannot be read (a cut, a fast pan).
@@ -522,7 +533,7 @@ def run(
             moving = moving or (shift is not None and bool(shift.any()))
             gap = min(every, DETECT_EVERY_MOVING) if moving else every
             detected = read == 0 or shift is None or read - last >= gap
-            ahead.append((read, frame, find(read, frame) if detected else None, shift))
+            ahead.append(_Ahead(read, frame, find(read, frame) if detected else None, shift))
             if detected:
                 last, moving = read, False
             read += 1
@@ -539,13 +550,13 @@ def run(
                     # The regions of the last detected frame (held faces included) joined with the
                     # faces the next detected frame finds, both moved with the picture to this frame.
                     since = since + shift
-                    k = next(i for i, e in enumerate(ahead) if e[2] is not None)
-                    after_index, after, after_shift = ahead[k][0], ahead[k][2], ahead[k][3]
+                    k = next(i for i, e in enumerate(ahead) if e.found is not None)
+                    after = ahead[k]
                     # the after frame's own shift is None after a cut: its faces are then taken as they are
-                    to_after = sum((e[3] for e in list(ahead)[:k]), np.zeros(2, np.float32))
-                    if after_shift is not None:
-                        to_after = to_after + after_shift
-                    gap, grow, seen = after_index - before[0], tracker.config.bridge_grow, after.result()[0]
+                    to_after = sum((e.shift for e in list(ahead)[:k]), np.zeros(2, np.float32))
+                    if after.shift is not None:
+                        to_after = to_after + after.shift
+                    gap, grow, seen = after.index - before[0], tracker.config.bridge_grow, after.found.result()[0]
                     faces = bridge(moved(before[1], since), moved(seen, -to_after), gap, grow)
                     if since.any() or to_after.any():
                         # ... and, fail closed, where they would be had they not moved with the
@@ -565,7 +576,7 @@ def run(
             if written is not None:
                 written.result()
         finally:
-            for _, _, future, _ in ahead:
-                if future is not None:
-                    future.cancel()
+            for e in ahead:
+                if e.found is not None:
+                    e.found.cancel()
     return n

@@ -238,9 +238,10 @@ def _associate(predicted: np.ndarray, boxes: np.ndarray, iou_match: float, frame
 
     overlap = geometry.iou(predicted, boxes)
     take(sorted(np.ndindex(overlap.shape), key=lambda ij: -overlap[ij]), overlap >= iou_match, False)
-    dist, ratio = _apart(predicted, boxes)
-    ok = (dist <= TRACK_REACH * frames) & (ratio <= 1.5) & young[:, None] & (frames > 1)
-    take(sorted(np.ndindex(dist.shape), key=lambda ij: dist[ij]), ok, True)
+    if frames > 1 and young.any():
+        dist, ratio = _apart(predicted, boxes)
+        ok = (dist <= TRACK_REACH * frames) & (ratio <= 1.5) & young[:, None]
+        take(sorted(np.ndindex(dist.shape), key=lambda ij: dist[ij]), ok, True)
     return pairs
 
 
@@ -280,7 +281,7 @@ class Tracker:
         if self.tracks and len(boxes):
             # Match on where the face should be now (last detection + its motion), not on the
             # smoothed box, which lags behind a moving face.
-            predicted = np.stack([t.raw + frames * t.velocity for t in self.tracks])
+            predicted = self.expected(frames)
             young = np.array([t.hits == 1 for t in self.tracks])
             ghosts: list[Track] = []
             for i, j, by_distance in _associate(predicted, boxes, cfg.iou_match, frames, young):

@@ -156,6 +156,15 @@ class TiledDetector:
             out = out.select(geometry.nms(out.boxes, out.scores, self.nms_iou))
         return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
+    def _redetect(self, image: Frame, boxes: np.ndarray) -> list[tuple[Detections, tuple]]:
+        """For each box: the faces at ``threshold`` (image px) on a square crop ``recheck_context``
+        x its size resized to ``recheck_size`` px, one network call for all, with the crop box."""
+        size = (self.recheck_size, self.recheck_size)
+        cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(boxes, self.recheck_context))]
+        found = detect_many(self.fine, [p for p, _ in cuts])
+        return [(from_crop(d.select(d.scores >= self.threshold), crop, size), crop)
+                for d, (_, crop) in zip(found, cuts, strict=True)]
+
     def _recheck(self, image: Frame, weak: Detections, strong: np.ndarray) -> Detections:
         _, _, _, bh = geometry.center_size(weak.boxes)
         keep = bh <= self.recheck_below
@@ -165,11 +174,8 @@ class TiledDetector:
         if len(weak) == 0:
             return empty()
         weak = weak.select(np.argsort(-weak.scores, kind="stable")[: self.recheck_max])
-        size = (self.recheck_size, self.recheck_size)
-        cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(weak.boxes, self.recheck_context))]
         out = empty()
-        for i, d in enumerate(detect_many(self.fine, [p for p, _ in cuts])):
-            d = from_crop(d.select(d.scores >= self.threshold), cuts[i][1], size)
+        for i, (d, _) in enumerate(self._redetect(image, weak.boxes)):
             if len(d) == 0:
                 continue
             overlap = geometry.iou(weak.boxes[i], d.boxes)[0]
@@ -207,16 +213,13 @@ class TiledDetector:
         expected, eh = expected[todo][: self.recheck_max], eh[todo][: self.recheck_max]
         if len(expected) == 0:
             return empty()
-        size = (self.recheck_size, self.recheck_size)
-        cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(expected, self.recheck_context))]
         out = empty()
-        for i, d in enumerate(detect_many(self.fine, [p for p, _ in cuts])):
-            d = from_crop(d.select(d.scores >= self.threshold), cuts[i][1], size)
+        for i, (d, crop) in enumerate(self._redetect(image, expected)):
             if len(d):
                 dh = d.boxes[:, 3] - d.boxes[:, 1]
                 keep = (dh >= 0.5 * eh[i]) & (dh <= 2.0 * eh[i])
                 if len(found):  # drop the pieces of faces found already
-                    keep &= ~(_on_inner_edge(d.boxes, cuts[i][1], w, h) & (_inside(d.boxes, found) >= 0.5))
+                    keep &= ~(_on_inner_edge(d.boxes, crop, w, h) & (_inside(d.boxes, found) >= 0.5))
                 out = out.concat(d.select(keep))
         return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
