@@ -1,7 +1,7 @@
 """Crowded 720p video: faceanon against the peer (deface 1.5.0) and plain decode+encode, one run.
 
     python benchmarks/bench_crowd.py [--frames 240] [--faces 12] [--runs copy,deface,blur,default]
-        [--faceanon-args "..."] [--keep DIR] [--base DIR] [--speed 1]
+        [--faceanon-args "..."] [--keep DIR] [--base DIR] [--speed 1] [--repeat 1]
 
 Runs "blur-eN" (e.g. blur-e2) are ``faceanon --mode blur --detect-every N``. ``--speed K`` moves the
 faces K times faster (1-3.5 px per frame at K = 1), ``--shake PX`` moves the whole picture by
@@ -12,6 +12,8 @@ the int8 detector file (``DetectionConfig.precision``), through the library as t
 ``--base DIR``: also run "blur@base" / "default@base" (for those of blur / default in ``--runs``),
 the same commands with faceanon imported
 from DIR (e.g. ``git archive <commit> | tar -x -C DIR``: an earlier version, same run, same clip).
+``--repeat N`` runs the whole list N times in rounds and ends with the medians: each ratio is taken
+within its round, so a drift of the machine's speed between rounds does not enter it.
 
 The clip (built here, never committed): 1280x720 at 30 fps, a real photo background (scikit-image
 coffee / chelsea, enlarged, with sensor noise), ``--faces`` real faces (scikit-image astronaut,
@@ -256,8 +258,12 @@ def main() -> None:
     ap.add_argument("--base", default=None, help="also run faceanon imported from this source folder")
     ap.add_argument("--speed", type=float, default=1.0, help="face motion, x the default 1-3.5 px per frame")
     ap.add_argument("--shake", type=float, default=0.0, help="camera shake: the picture moves by N(0, PX) px per frame")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="rounds of all runs, back to back; then a table of medians over the rounds")
     ap.add_argument("--copy-worker", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.repeat < 1:
+        ap.error("--repeat must be at least 1")
     if args.copy_worker:
         copy_worker(*args.copy_worker)
         return
@@ -291,19 +297,42 @@ def main() -> None:
         print(f"clip: {W}x{H}, {args.frames} frames, {args.faces} faces per frame ({min(sizes)}-{max(sizes)} px "
               f"tall, moving {args.speed:g}x 1-3.5 px per frame, camera shake {args.shake:g} px), "
               f"a scene cut at frame {args.frames // 2}; load before: {os.getloadavg()[0]:.2f}")
-        print("| run | fps | x deface | x copy | peak RSS MB | recall | 20-40 px | 40-80 px | 80-150 px |")
-        print("|---|---|---|---|---|---|---|---|---|", flush=True)
-        rows: dict[str, float] = {}
-        for name in runs:
-            out = Path(cmds[name][cmds[name].index("-o") + 1]) if "-o" in cmds[name] else d / f"{name}.mp4"
-            out.unlink(missing_ok=True)
-            env = {**os.environ, "PYTHONPATH": args.base} if name.endswith("@base") else None
-            wall, rss, _ = timed(cmds[name], env)
-            rows[name] = fps = args.frames / wall
-            cov, bands = coverage(clip, out, truth)
-            ratio = [f"{fps / rows[b]:.2f}" if b in rows else "-" for b in ("deface", "copy")]
-            print(f"| {name} | {fps:.2f} | {ratio[0]} | {ratio[1]} | {rss:.0f} | {cov:.3f} | "
-                  + " | ".join(f"{v:.3f}" for v in bands.values()) + " |", flush=True)
+        header = "| run | fps | x deface | x copy | peak RSS MB | recall | 20-40 px | 40-80 px | 80-150 px |"
+        print(header + ("" if args.repeat == 1 else " round |"))
+        print("|---|---|---|---|---|---|---|---|---|" + ("" if args.repeat == 1 else "---|"), flush=True)
+        fps_of: dict[str, list[float]] = {name: [] for name in runs}
+        ratios: dict[str, dict[str, list[float]]] = {b: {name: [] for name in runs} for b in ("deface", "copy")}
+        last: dict[str, tuple] = {}
+        for round_ in range(args.repeat):
+            rows: dict[str, float] = {}
+            for name in runs:
+                out = Path(cmds[name][cmds[name].index("-o") + 1]) if "-o" in cmds[name] else d / f"{name}.mp4"
+                out.unlink(missing_ok=True)
+                env = {**os.environ, "PYTHONPATH": args.base} if name.endswith("@base") else None
+                wall, rss, _ = timed(cmds[name], env)
+                rows[name] = fps = args.frames / wall
+                fps_of[name].append(fps)
+                for b in ratios:
+                    if b in rows:
+                        ratios[b][name].append(fps / rows[b])
+                cov, bands = coverage(clip, out, truth)
+                last[name] = (rss, cov, bands)
+                ratio = [f"{fps / rows[b]:.2f}" if b in rows else "-" for b in ("deface", "copy")]
+                print(f"| {name} | {fps:.2f} | {ratio[0]} | {ratio[1]} | {rss:.0f} | {cov:.3f} | "
+                      + " | ".join(f"{v:.3f}" for v in bands.values()) + " |"
+                      + ("" if args.repeat == 1 else f" {round_ + 1} |"), flush=True)
+        if args.repeat > 1:
+            # Each ratio is taken within its round (the runs back to back), then the median over the
+            # rounds: this machine's speed drifts by 10-25 % over minutes.
+            print(f"\nmedian of {args.repeat} rounds (ratios within each round; min-max in brackets):\n")
+            print(header)
+            print("|---|---|---|---|---|---|---|---|---|")
+            for name in runs:
+                rss, cov, bands = last[name]
+                cells = [f"{np.median(v):.2f} ({min(v):.2f}-{max(v):.2f})" if (v := ratios[b][name]) else "-"
+                         for b in ("deface", "copy")]
+                print(f"| {name} | {np.median(fps_of[name]):.2f} | {cells[0]} | {cells[1]} | {rss:.0f} | {cov:.3f} | "
+                      + " | ".join(f"{v:.3f}" for v in bands.values()) + " |")
         print(f"load after: {os.getloadavg()[0]:.2f}")
         if extra:
             print(f"faceanon extra arguments: {shlex.join(extra)}")

@@ -6,7 +6,8 @@
 
 The clips are bench_crowd.py's (built here with its ``make_clip``, seed 0; never committed):
 "crowd" (120 frames), "still" (``--speed 0.2``, 60 frames), "speed4" (``--speed 4``) and "shake4"
-(``--shake 4``). Each is decoded once and run through ``pipeline.run`` in this process, as the CLI
+(``--shake 4``); "crowd300" (not in the default list) is the crowd clip at 300 frames. Each is
+decoded once and run through ``pipeline.run`` in this process, as the CLI
 runs it, for each ``--detect-every`` value; each output frame is compared with its decoded input
 by bench_crowd's test (``anonymized``: half the inner box changed by more than 12 levels). x264's
 noise no longer helps a half-covered face pass, so this is stricter than bench_crowd's recall.
@@ -34,7 +35,9 @@ CLIPS = {  # name: (frames, make_clip keywords)
     "still": (60, {"speed": 0.2}),
     "speed4": (120, {"speed": 4.0}),
     "shake4": (120, {"shake": 4.0}),
+    "crowd300": (300, {}),  # the issue's length: the crowd clip's faces, 300 frames (not in the default list)
 }
+DEFAULT_CLIPS = "crowd,still,speed4,shake4"
 
 
 def count(frames: list[np.ndarray], truth, mode: str, every: int) -> tuple[int, int, float, float]:
@@ -58,7 +61,7 @@ def count(frames: list[np.ndarray], truth, mode: str, every: int) -> tuple[int, 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--every", default="1,2,3", help="--detect-every values to run")
-    ap.add_argument("--clips", default=",".join(CLIPS))
+    ap.add_argument("--clips", default=DEFAULT_CLIPS, help=f"of {', '.join(CLIPS)}")
     ap.add_argument("--mode", default="blur")
     ap.add_argument("--keep", default=None, help="build the clips in this folder (reused when there)")
     args = ap.parse_args()
