@@ -99,16 +99,15 @@ class RefineConfig:
         return self.crop_size / self.crop_scale if self.tight_px is None else float(self.tight_px)
 
 
-DETECT_EVERY_CLASSIC = 3
-"""blur, mosaic, solid in a video run: the detector runs on every 3rd frame (at least every
-:data:`DETECT_EVERY_MOVING`-th while the camera moves, and on each frame after a cut or a fast pan);
-a frame between covers every face found on either side of it, along its path and moved with the
-camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`). Every 3rd frame
-became the default once the tracker kept a small fast face's track across the gap
-(:data:`faceanon.tracking.TRACK_REACH`): strict misses of 1440 face-frames on the crowded 720p clip
-(benchmarks/bench_crowd.py, 120 frames) 27 -> 11 (every 2nd frame 6, every frame 12), summed over
-the four stress clips 99 for the previous default (every 2nd frame) against 70. README "Speed:
-detecting every 3rd frame"."""
+DETECT_EVERY_CLASSIC = 2
+"""blur, mosaic, solid in a video run: the detector runs on every 2nd frame (and on each frame after
+a cut or a fast pan); a frame between covers every face found on either side of it, along its path
+and moved with the camera (:func:`faceanon.tracking.bridge`, :class:`faceanon.tracking.StillCamera`).
+Every 3rd frame (the default for one version) lost a 20-px face that the detector finds in only a
+quarter of the frames: on the crowded 720p clip at its full 300 frames (benchmarks/bench_misses.py
+--clips crowd300) it left 52 face-frames of 3600 uncovered, against 15 at every 2nd frame and 20
+at every frame; every 2nd frame also misses no more than every 3rd on the four shorter stress clips
+(60 against 70 face-frames). README "Speed: back to every 2nd frame"."""
 
 
 DETECT_EVERY_MOVING = 2

@@ -405,6 +405,15 @@ def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut, every):
         TrackingConfig(detect_every=0)
 
 
+def test_classic_modes_detect_every_2nd_frame_by_default():
+    """The README's default: every 3rd frame lost a 20-px face the detector finds in one frame of
+    four (bench_misses.py --clips crowd300: 52 face-frames against 15), so blur, mosaic and solid
+    detect every 2nd frame unless told otherwise."""
+    for mode in ("blur", "mosaic", "solid"):
+        assert load_anonymizer(mode).tracker.config.detect_every == 2
+    assert load_anonymizer("blur", detect_every=3).tracker.config.detect_every == 3
+
+
 def test_classic_modes_start_without_torch():
     """blur / mosaic / solid on the CPU never import torch (~1.8 s and ~190 MB of a short run)."""
     code = ("import sys; from faceanon.pipeline import load_anonymizer; a = load_anonymizer('blur'); "

@@ -253,7 +253,7 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
 @click.option("--detect-every", "detect_every", type=int, default=None, metavar="N",
               help="Video: run the detector on every N-th frame (at least every 2nd while the camera moves, and "
                    "on every frame after a cut or a fast pan); a frame between covers every face found on "
-                   "either side of it, along its path, with the camera's motion and without it. Default 3 "
+                   "either side of it, along its path, with the camera's motion and without it. Default 2 "
                    "for blur, mosaic and solid, 1 (every frame) for synth, which takes no other value.")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
