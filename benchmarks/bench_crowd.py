@@ -13,7 +13,8 @@ the int8 detector file (``DetectionConfig.precision``), through the library as t
 the same commands with faceanon imported
 from DIR (e.g. ``git archive <commit> | tar -x -C DIR``: an earlier version, same run, same clip).
 ``--repeat N`` runs the whole list N times in rounds and ends with the medians: each ratio is taken
-within its round, so a drift of the machine's speed between rounds does not enter it.
+within its round, so a drift of the machine's speed between rounds does not enter it. Recall is
+scored in the last round only (the outputs do not change from round to round).
 
 The clip (built here, never committed): 1280x720 at 30 fps, a real photo background (scikit-image
 coffee / chelsea, enlarged, with sensor noise), ``--faces`` real faces (scikit-image astronaut,
@@ -315,11 +316,13 @@ def main() -> None:
                 for b in ratios:
                     if b in rows:
                         ratios[b][name].append(fps / rows[b])
-                cov, bands = coverage(clip, out, truth)
-                last[name] = (rss, cov, bands)
                 ratio = [f"{fps / rows[b]:.2f}" if b in rows else "-" for b in ("deface", "copy")]
-                print(f"| {name} | {fps:.2f} | {ratio[0]} | {ratio[1]} | {rss:.0f} | {cov:.3f} | "
-                      + " | ".join(f"{v:.3f}" for v in bands.values()) + " |"
+                recall = "- | - | - | -"  # the outputs are the same in every round: scored in the last only
+                if round_ == args.repeat - 1:
+                    cov, bands = coverage(clip, out, truth)
+                    last[name] = (rss, cov, bands)
+                    recall = f"{cov:.3f} | " + " | ".join(f"{v:.3f}" for v in bands.values())
+                print(f"| {name} | {fps:.2f} | {ratio[0]} | {ratio[1]} | {rss:.0f} | {recall} |"
                       + ("" if args.repeat == 1 else f" {round_ + 1} |"), flush=True)
         if args.repeat > 1:
             # Each ratio is taken within its round (the runs back to back), then the median over the
