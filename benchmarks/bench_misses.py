@@ -1,7 +1,7 @@
 """The strict count: face-frames left uncovered on the pipeline's own frames, before encoding.
 
     .venv/bin/python benchmarks/bench_misses.py [--every 1,2,3] [--clips crowd,still,speed4,shake4]
-        [--mode blur] [--keep DIR]
+        [--mode blur] [--keep DIR] [--workers 1]
     PYTHONPATH=<tree of an earlier commit> .venv/bin/python benchmarks/bench_misses.py   # that version
 
 The clips are bench_crowd.py's (built here with its ``make_clip``, seed 0; never committed):
@@ -13,6 +13,12 @@ by bench_crowd's test (``anonymized``: half the inner box changed by more than 1
 noise no longer helps a half-covered face pass, so this is stricter than bench_crowd's recall.
 It prints misses (of all placed face-frames), recall, the mean changed pixels per frame (how much
 the blur covers) and CPU seconds of the run.
+
+"outside": face-frames whose inner box lies less than 90 % inside the boxes the tool anonymized in
+that frame (``FrameResult.regions``; :func:`outside`). The pixel test also fails a face that was
+blurred but barely changed (a low-contrast 20-px face under its own tight box: the blur moved less
+than half its inner box by 12 levels); "outside" fails only faces the tool did not cover. "both":
+the face-frames that fail both tests, the surest misses.
 """
 
 from __future__ import annotations
@@ -40,10 +46,32 @@ CLIPS = {  # name: (frames, make_clip keywords)
 DEFAULT_CLIPS = "crowd,still,speed4,shake4"
 
 
-def count(frames: list[np.ndarray], truth, mode: str, every: int) -> tuple[int, int, float, float]:
-    """(misses, face-frames, mean changed px per frame, CPU s) of one in-process run."""
-    anon = pipeline.load_anonymizer(mode, detect_every=every, detect_workers=None)
+INSIDE = 0.9  # share of a placed face's inner box that must lie inside the anonymized boxes
+
+
+def outside(regions: np.ndarray, boxes, size: tuple[int, int]) -> list[bool]:
+    """For each placed face box: less than :data:`INSIDE` of its inner box (the central 60 %, as
+    bench_crowd's ``anonymized``) lies inside the union of ``regions`` ((N, 4) frame px)."""
+    w, h = size
+    covered = np.zeros((h, w), bool)
+    for x1, y1, x2, y2 in np.round(np.asarray(regions, np.float32).reshape(-1, 4)).astype(int):
+        covered[max(y1, 0):max(y2, 0), max(x1, 0):max(x2, 0)] = True
+    out = []
+    for x1, y1, x2, y2 in boxes:
+        dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
+        ix1, iy1 = max(int(x1 + dx), 0), max(int(y1 + dy), 0)
+        ix2, iy2 = min(int(np.ceil(x2 - dx)), w), min(int(np.ceil(y2 - dy)), h)
+        out.append(float(covered[iy1:iy2, ix1:ix2].mean()) < INSIDE)
+    return out
+
+
+def count(frames: list[np.ndarray], truth, mode: str, every: int,
+          workers: int | None = None) -> tuple[int, int, int, int, float, float]:
+    """(misses, outside, both, face-frames, mean changed px per frame, CPU s) of one in-process run;
+    ``workers``: frames detected at once (None: the CLI's choice; 1: the library's default)."""
+    anon = pipeline.load_anonymizer(mode, detect_every=every, detect_workers=workers)
     hits: list[bool] = []
+    out_of: list[bool] = []
     changed: list[int] = []
 
     class Sink:
@@ -53,9 +81,17 @@ def count(frames: list[np.ndarray], truth, mode: str, every: int) -> tuple[int, 
             changed.append(int((diff > CHANGED).sum()))
             hits.extend(anonymized(frames[t], out, truth[t]))
 
+    done = 0
+
+    def progress(result) -> None:  # called once per frame, in order, before the frame is written
+        nonlocal done
+        out_of.extend(outside(result.regions, truth[done], frames[done].shape[1::-1]))
+        done += 1
+
     t0 = time.process_time()
-    pipeline.run(frames, anon, Sink())
-    return len(hits) - sum(hits), len(hits), float(np.mean(changed)), time.process_time() - t0
+    pipeline.run(frames, anon, Sink(), progress=progress)
+    both = sum(o and not hit for o, hit in zip(out_of, hits, strict=True))
+    return len(hits) - sum(hits), sum(out_of), both, len(hits), float(np.mean(changed)), time.process_time() - t0
 
 
 def main() -> None:
@@ -64,14 +100,17 @@ def main() -> None:
     ap.add_argument("--clips", default=DEFAULT_CLIPS, help=f"of {', '.join(CLIPS)}")
     ap.add_argument("--mode", default="blur")
     ap.add_argument("--keep", default=None, help="build the clips in this folder (reused when there)")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="frames detected at once (default: the CLI's; 1: load_anonymizer's default)")
     args = ap.parse_args()
     everies = [int(e) for e in args.every.split(",")]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(args.keep or tmp)
         folder.mkdir(parents=True, exist_ok=True)
-        print(f"faceanon from {Path(pipeline.__file__).parent}, mode {args.mode}")
-        print("| clip | detect every | misses | face-frames | recall | changed px per frame | CPU s |")
-        print("|---|---|---|---|---|---|---|")
+        print(f"faceanon from {Path(pipeline.__file__).parent}, mode {args.mode}, detect workers "
+              f"{args.workers or 'as the CLI'}")
+        print("| clip | detect every | misses | outside | both | face-frames | recall | changed px per frame | CPU s |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for name in args.clips.split(","):
             n, kw = CLIPS[name]
             path = folder / f"{name}.mp4"
@@ -79,9 +118,9 @@ def main() -> None:
             with media.open_source(str(path)) as src:
                 frames = list(src)
             for every in everies:
-                misses, total, px, cpu = count(frames, truth, args.mode, every)
-                print(f"| {name} | {every} | {misses} | {total} | {1 - misses / total:.4f} | {px:.0f} | {cpu:.1f} |",
-                      flush=True)
+                misses, out_of, both, total, px, cpu = count(frames, truth, args.mode, every, args.workers)
+                print(f"| {name} | {every} | {misses} | {out_of} | {both} | {total} | {1 - misses / total:.4f} "
+                      f"| {px:.0f} | {cpu:.1f} |", flush=True)
 
 
 if __name__ == "__main__":

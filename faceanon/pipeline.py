@@ -114,6 +114,10 @@ class Anonymizer:
         self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray]] = {}
         self._frames = 0  # frames finished since reset(): each tracked frame gets fresh grain
         self._tracked_at = 0  # self._frames at the tracker's last update (frames between: detect_every)
+        # the picture's move from frame to frame (a tracked video), and its sum since the tracker's
+        # last update: the tracker follows faces relative to the picture (Tracker.update's shift)
+        self.camera = StillCamera() if tracker is not None else None
+        self._moved = np.zeros(2, np.float32)
 
     @property
     def mode(self) -> str:
@@ -128,17 +132,35 @@ class Anonymizer:
         self._regions.clear()
         self._frames = 0
         self._tracked_at = 0
+        if self.camera is not None:
+            self.camera = StillCamera()
+        self._moved = np.zeros(2, np.float32)
 
     def __call__(self, frame: Frame) -> Frame:
         return self.process(frame).frame
 
     def process(self, frame: Frame) -> FrameResult:
-        return self.finish(frame, *self.find(frame, self.expected(1)))
+        shift = self.picture_shift(frame)
+        return self.finish(frame, *self.find(frame, self.expected(1, shift)), shift=shift)
 
-    def expected(self, frames: int) -> np.ndarray | None:
-        """Where the tracked faces should be ``frames`` frames after the tracker's last update
-        (:meth:`faceanon.tracking.Tracker.expected`), for :meth:`find`; None without a tracker."""
-        return None if self.tracker is None else self.tracker.expected(frames)
+    def picture_shift(self, frame: Frame) -> np.ndarray | None:
+        """(dx, dy) px the whole picture moved since the previous frame given here
+        (:meth:`faceanon.tracking.StillCamera.shift`), zero for a move of at most
+        ``StillCamera.max_shift`` (a still camera: faces move on their own paths only); None when it
+        cannot be read (the first frame, a cut, a fast pan) or without a tracker. Frames must come
+        in stream order, each once: :meth:`process` and :func:`run` call it."""
+        if self.camera is None:
+            return None
+        shift = self.camera.shift(check_frame(frame))
+        if shift is not None and np.hypot(*shift) <= self.camera.max_shift:
+            shift = np.zeros(2, np.float32)
+        return shift
+
+    def expected(self, frames: int, shift=None) -> np.ndarray | None:
+        """Where the tracked faces should be ``frames`` frames after the tracker's last update, the
+        picture having moved by ``shift`` since (:meth:`faceanon.tracking.Tracker.expected`), for
+        :meth:`find`; None without a tracker."""
+        return None if self.tracker is None else self.tracker.expected(frames, shift)
 
     def find(self, frame: Frame, expected: np.ndarray | None = None) -> tuple[Detections, dict[str, float]]:
         """Steps 1-2 of :meth:`process`: detect and refine (no state: it may run ahead, in another
@@ -163,22 +185,26 @@ class Anonymizer:
         return faces, timings
 
     def finish(self, frame: Frame, faces: Detections, timings: dict[str, float], *,
-               between: bool = False) -> FrameResult:
+               between: bool = False, shift=None) -> FrameResult:
         """The rest of :meth:`process` for ``faces = find(frame)``: track, replace, paste. Frames
         must come in stream order (the tracker's state). ``between``: ``faces`` are the regions of a
         frame that was not detected (:func:`run`'s ``detect_every``, :func:`faceanon.tracking.bridge`):
-        anonymized as they are, and the tracker, which follows the detected frames, is not updated."""
+        anonymized as they are, and the tracker, which follows the detected frames, is not updated.
+        ``shift``: the picture's move from the frame before (:meth:`picture_shift`; None: none read)."""
         h, w = frame.shape[:2]
         timings = dict(timings)
         self._frames += 1
+        if shift is not None:
+            self._moved = self._moved + np.asarray(shift, np.float32)
         if between:
             resolve_detect_every(self.mode, 2)  # synth refuses frames between (G needs their own box)
             boxes = geometry.clip(faces.boxes, w, h)
             tracked = [Tracked(b, -1, float(sc), False)
                        for b, sc in zip(boxes, faces.scores) if geometry.area(b)[0] > 0]
         elif self.tracker is not None:
-            tracked = self.tracker.update(faces, (w, h), frames=self._frames - self._tracked_at)
+            tracked = self.tracker.update(faces, (w, h), frames=self._frames - self._tracked_at, shift=self._moved)
             self._tracked_at = self._frames
+            self._moved = np.zeros(2, np.float32)
         else:
             tracked = [Tracked(b, i, float(s), False) for i, (b, s) in enumerate(zip(faces.boxes, faces.scores))]
         # Paste smallest first so a larger face in front overwrites a smaller one behind it.
@@ -508,14 +534,17 @@ def run(
     # between detected ones (detect_every > 1), which takes its faces from the detected frames on
     # either side.
     ahead: deque[_Ahead] = deque()
-    camera = StillCamera() if every > 1 else None
     read, last = 0, 0  # frames read; index of the last frame sent to detection
     moving = False  # the picture moved since the last frame sent to detection
     before = (0, None)  # (index, regions) of the last detected frame finished (the tracker's state)
+    at: dict[int, np.ndarray] = {}  # frame index -> the picture's summed move since frame 0
 
     def find(index: int, frame):
         # where the tracked faces should be by then, from the tracker's state now (this thread)
-        return detect.submit(anonymizer.find, frame, anonymizer.expected(max(1, index - before[0])))
+        for old in [i for i in at if i < before[0]]:
+            del at[old]
+        expected = anonymizer.expected(max(1, index - before[0]), at[index] - at[before[0]])
+        return detect.submit(anonymizer.find, frame, expected)
 
     def read_ahead() -> None:
         nonlocal read, last, moving
@@ -527,9 +556,8 @@ def run(
                 return
             # Detected: the first frame, every `every`-th after the last detected one, and any frame
             # whose picture's move from the one before cannot be read (a cut, a fast pan).
-            shift = camera.shift(frame) if camera is not None else None
-            if shift is not None and np.hypot(*shift) <= camera.max_shift:
-                shift = np.zeros(2, np.float32)  # still: faces move on their own paths only
+            shift = anonymizer.picture_shift(frame)
+            at[read] = at.get(read - 1, np.zeros(2, np.float32)) + (0 if shift is None else shift)
             moving = moving or (shift is not None and bool(shift.any()))
             gap = min(every, DETECT_EVERY_MOVING) if moving else every
             detected = read == 0 or shift is None or read - last >= gap
@@ -562,10 +590,11 @@ def run(
                         # ... and, fail closed, where they would be had they not moved with the
                         # picture: a face that moves with the camera (a selfie, a rider) stays put
                         faces = joined(faces, bridge(before[1], seen, gap, grow))
-                    result = anonymizer.finish(current, faces, {"detect": 0.0, "refine": 0.0}, between=True)
+                    result = anonymizer.finish(current, faces, {"detect": 0.0, "refine": 0.0}, between=True,
+                                               shift=shift)
                 else:
                     since = np.zeros(2, np.float32)
-                    result = anonymizer.finish(current, *found.result())
+                    result = anonymizer.finish(current, *found.result(), shift=shift)
                     before = (index, Detections(result.regions, np.ones(len(result.regions), np.float32)))
                 if written is not None:
                     written.result()

@@ -12,6 +12,14 @@ every frame, 68 of 1440 without this, 8 with it), and grows by ``hold_grow`` of 
 held frame up to ``hold_grow_max``, so it neither runs away nor swells; a frame's cost stays within a
 fixed factor of what the faces in it cost when detected.
 
+Tracks follow the camera: given the picture's shift since the last update (``Tracker.update``'s
+``shift``, :class:`StillCamera`), velocities are the faces' own, relative to the picture, and every
+track (its expected box, its held box, where it was last seen) moves with the picture. A face found
+again after a hold takes its velocity from where it was last seen, not from where the hold guessed
+it to be. Faces outside the boxes anonymized (``bench_misses.py``'s "outside", every 2nd frame):
+on the shake clip 8 -> 1 of 1440, one frame at a time 8 -> 1 (the clip's one dlib leak, frames
+38-40, gone); on two held-out seeds of the crowd and shake clips 357 -> 268 in all.
+
 :func:`bridge` gives the faces of a frame that was not detected (``TrackingConfig.detect_every``)
 from the detected frames on either side of it; :class:`StillCamera` reads how far the picture moved
 between frames, so those faces can be moved with it (:func:`moved`), and says which frames cannot
@@ -63,6 +71,14 @@ def _hold_shift(velocity: np.ndarray, raw: np.ndarray, max_speed: float) -> np.n
     size = np.array([raw[2] - raw[0], raw[3] - raw[1]], np.float32)
     v = np.clip(v, -max_speed * size, max_speed * size)
     return np.concatenate([v, v]).astype(np.float32)
+
+
+def _picture(shift) -> np.ndarray:
+    """(4,) float32 box offset for the picture's move ``shift`` = (dx, dy) (None: none)."""
+    if shift is None:
+        return np.zeros(4, np.float32)
+    d = np.asarray(shift, np.float32).reshape(2)
+    return np.concatenate([d, d])
 
 
 def _apart(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -257,31 +273,40 @@ class Tracker:
         self.tracks = []
         self._next_id = 0
 
-    def expected(self, frames: int = 1) -> np.ndarray:
+    def expected(self, frames: int = 1, shift=None) -> np.ndarray:
         """(N, 4) where each live track's face should be ``frames`` frames after the last update:
-        its last detection moved on by its velocity (held tracks included). The detector rechecks
-        these where its whole-frame pass finds nothing (``TiledDetector.detect``'s ``expected``)."""
+        its last detection moved on by its own velocity and by ``shift`` = (dx, dy), the picture's
+        move since that update (:class:`StillCamera`; None: no move), held tracks included. The
+        detector rechecks these where its whole-frame pass finds nothing (``TiledDetector.detect``'s
+        ``expected``)."""
         if not self.tracks:
             return np.zeros((0, 4), np.float32)
-        return np.stack([t.raw + frames * t.velocity for t in self.tracks]).astype(np.float32)
+        d = _picture(shift)
+        return np.stack([t.raw + frames * t.velocity + d for t in self.tracks]).astype(np.float32)
 
     def update(self, detections: Detections, frame_size: tuple[int, int] | None = None,
-               frames: int = 1) -> list[Tracked]:
+               frames: int = 1, shift=None) -> list[Tracked]:
         """Feed this frame's detections; returns every region to anonymize now (detected + held).
 
         ``frame_size = (width, height)`` clips held boxes to the frame when given. ``frames``: how
         many frames on from the last update this one is (> 1 when the frames between were not
         detected, ``TrackingConfig.detect_every``): velocities, the hold's moves and its length stay
-        per frame of video.
+        per frame of video. ``shift``: (dx, dy) px the picture moved since the last update
+        (:class:`StillCamera`; None: no move read). Velocities are then the faces' own, relative to
+        the picture, and every track, held ones and where they were last seen included, moves
+        with the picture: under a shaking camera the last move of a face is mostly the camera's,
+        and a held face or its recheck (:meth:`expected`) that followed it would look in the wrong
+        place.
         """
         cfg = self.config
         boxes = detections.boxes
+        d = _picture(shift)
         matched_det: set[int] = set()
         out: list[Tracked] = []
         if self.tracks and len(boxes):
             # Match on where the face should be now (last detection + its motion), not on the
             # smoothed box, which lags behind a moving face.
-            predicted = self.expected(frames)
+            predicted = self.expected(frames, shift)
             young = np.array([t.hits == 1 for t in self.tracks])
             ghosts: list[Track] = []
             for i, j, by_distance in _associate(predicted, boxes, cfg.iou_match, frames, young):
@@ -295,10 +320,13 @@ class Tracker:
                                         t.seen.copy(), t.misses, t.hits))
                     self._next_id += 1
                 raw = boxes[j]
-                t.velocity = ((raw - t.raw) / frames).astype(np.float32)
+                # the face's own motion since it was last seen (where a held track was guessed to
+                # be is no measurement: a velocity from it drifts with each miss)
+                t.velocity = ((raw - t.seen - d) / (t.misses + frames)).astype(np.float32)
                 t.raw = raw.copy()
                 t.seen = raw.copy()
-                t.box = (cfg.smoothing * (t.box + frames * t.velocity) + (1 - cfg.smoothing) * raw).astype(np.float32)
+                t.box = (cfg.smoothing * (t.box + frames * t.velocity + d)
+                         + (1 - cfg.smoothing) * raw).astype(np.float32)
                 t.score = float(detections.scores[j])
                 t.misses = 0
                 t.hits += 1
@@ -314,9 +342,10 @@ class Tracker:
                 continue
             # Lost this frame: move on with the face and grow (bounded), so a face that keeps
             # moving stays covered while the box's size stays that of the face.
-            shift = frames * _hold_shift(t.velocity, t.raw, cfg.hold_speed)
-            t.raw = (t.raw + shift).astype(np.float32)
-            t.box = (t.box + shift).astype(np.float32)
+            step = frames * _hold_shift(t.velocity, t.raw, cfg.hold_speed) + d
+            t.raw = (t.raw + step).astype(np.float32)
+            t.box = (t.box + step).astype(np.float32)
+            t.seen = (t.seen + d).astype(np.float32)
             grow = 1.0 + min(cfg.hold_grow * t.misses, cfg.hold_grow_max)
             held_box = geometry.expand(_union(_union(t.box, t.raw), t.seen), grow)[0]
             if frame_size is not None:

@@ -495,3 +495,37 @@ def test_a_tracked_small_face_the_whole_pass_loses_is_found_where_it_should_be(e
         # the recheck's box is the square's to ~1 px (found upscaled); the feathered edge covers the rest
         assert (out[y1 + 2:y2 - 2, x1 + 2:x2 - 2] == 0).all()
         assert (out[y1:y2, x1:x2] != src[y1:y2, x1:x2]).any(-1).mean() > 0.9
+
+
+@pytest.mark.parametrize("every", [1, 2])
+@pytest.mark.parametrize("one_by_one", [False, True])
+def test_a_small_face_the_pass_loses_under_a_shaking_camera_is_rechecked_where_the_picture_took_it(
+        every, one_by_one):
+    """A hand-held camera: the whole picture jumps by up to 18 px from frame to frame, a 20 px face
+    in the scene with it. Found in the first 3 frames only (then near-white: the whole-frame pass
+    misses it), it stays covered in all 16, past the hold of 8: the tracker follows the picture's
+    shift (StillCamera), so each recheck looks where the camera took the face, not where its last
+    jump would have carried it. Frame by frame (``process``, the library's way) and in ``run``."""
+    from test_detection import SquaresSeenLarge
+
+    from faceanon.detection import TiledDetector
+
+    scene = room(480, 640)
+    offsets = [0, 12, -4, 10, -6, 12, 0, -8, 8, -10, 6, 12, -2, 10, -6, 4]  # the camera's x per frame
+    frames, boxes = [], []
+    for i, dx in enumerate(offsets):
+        x = 300 + 2 * i  # the face's own walk, in the scene
+        f = scene.copy()
+        f[200:220, x:x + 20] = 255 if i < 3 else 254
+        frames.append(np.ascontiguousarray(np.roll(f, dx, axis=1)))
+        boxes.append((x + dx, 200, x + dx + 20, 220))
+
+    detector = TiledDetector(SquaresSeenLarge(), threshold=0.5)
+    if one_by_one:
+        anon = Anonymizer(detector, composite=CompositeConfig(mode="solid"), refine=NO_REFINE,
+                          tracker=Tracker(TrackingConfig(detect_every=every)))
+        outputs = [anon.process(f).frame for f in frames]
+    else:
+        _, outputs = run_solid(frames, TrackingConfig(detect_every=every), detector)
+    for i, (out, (x1, y1, x2, y2)) in enumerate(zip(outputs, boxes, strict=True)):
+        assert (out[y1 + 2:y2 - 2, x1 + 2:x2 - 2] == 0).all(), f"frame {i}"

@@ -216,3 +216,24 @@ def test_a_track_continued_by_distance_is_still_held_where_it_was():
     assert len(held) == 1 and len(out) == 2
     np.testing.assert_array_equal(held[0].box, a)
     assert len({o.track_id for o in out}) == 2
+
+
+def test_tracks_follow_the_pictures_shift_and_keep_the_faces_own_velocity():
+    """A face still in the scene under a shaking camera: with the picture's shift given, its
+    velocity stays its own (zero), and its expected box, its held box and where it was last seen
+    all move with the picture."""
+    t = Tracker(TrackingConfig(smoothing=0.0, hold_grow=0.0))
+    t.update(det([100, 100, 120, 120]), (640, 480))
+    t.update(det([112, 100, 132, 120]), (640, 480), shift=(12, 0))  # the camera jumped: not the face
+    np.testing.assert_allclose(t.tracks[0].velocity, 0, atol=1e-6)
+    np.testing.assert_allclose(t.expected(1, shift=(-7, 3)), [[105, 103, 125, 123]])
+    np.testing.assert_allclose(t.expected(1), [[112, 100, 132, 120]])  # no shift given: no move
+    held = t.update(Detections.empty(), (640, 480), shift=(-7, 3))[0]
+    assert held.held
+    np.testing.assert_allclose(held.box, [105, 103, 125, 123])
+    np.testing.assert_allclose(t.tracks[0].seen, [105, 103, 125, 123])
+    # found again after the hold, 3 frames on: its velocity is from where it was last seen
+    t.update(Detections.empty(), (640, 480))
+    t.update(det([111, 103, 131, 123]), (640, 480))
+    np.testing.assert_allclose(t.tracks[0].velocity, [2, 0, 2, 0], atol=1e-5)
+
