@@ -1,10 +1,11 @@
 """The strict count: face-frames left uncovered on the pipeline's own frames, before encoding.
 
     .venv/bin/python benchmarks/bench_misses.py [--every 1,2,3] [--clips crowd,still,speed4,shake4]
-        [--mode blur] [--keep DIR] [--workers 1]
+        [--mode blur] [--keep DIR] [--workers 1] [--seeds 1,2]
     PYTHONPATH=<tree of an earlier commit> .venv/bin/python benchmarks/bench_misses.py   # that version
 
-The clips are bench_crowd.py's (built here with its ``make_clip``, seed 0; never committed):
+The clips are bench_crowd.py's (built here with its ``make_clip``, seed 0 unless ``--seeds``; never
+committed; the defaults were tuned on seed 0, so seeds 1 and 2 are held out):
 "crowd" (120 frames), "still" (``--speed 0.2``, 60 frames), "speed4" (``--speed 4``) and "shake4"
 (``--shake 4``); "crowd300" (not in the default list) is the crowd clip at 300 frames. Each is
 decoded once and run through ``pipeline.run`` in this process, as the CLI
@@ -100,6 +101,8 @@ def main() -> None:
     ap.add_argument("--clips", default=DEFAULT_CLIPS, help=f"of {', '.join(CLIPS)}")
     ap.add_argument("--mode", default="blur")
     ap.add_argument("--keep", default=None, help="build the clips in this folder (reused when there)")
+    ap.add_argument("--seeds", default="0",
+                    help="clip seeds (make_clip's): 0 is the clips the defaults were tuned on; 1,2 held out")
     ap.add_argument("--workers", type=int, default=None,
                     help="frames detected at once (default: the CLI's; 1: load_anonymizer's default)")
     args = ap.parse_args()
@@ -109,18 +112,20 @@ def main() -> None:
         folder.mkdir(parents=True, exist_ok=True)
         print(f"faceanon from {Path(pipeline.__file__).parent}, mode {args.mode}, detect workers "
               f"{args.workers or 'as the CLI'}")
-        print("| clip | detect every | misses | outside | both | face-frames | recall | changed px per frame | CPU s |")
-        print("|---|---|---|---|---|---|---|---|---|")
-        for name in args.clips.split(","):
-            n, kw = CLIPS[name]
-            path = folder / f"{name}.mp4"
-            truth = make_clip(path, n, 12, **kw)  # the same seed: the same clip and boxes each time
-            with media.open_source(str(path)) as src:
-                frames = list(src)
-            for every in everies:
-                misses, out_of, both, total, px, cpu = count(frames, truth, args.mode, every, args.workers)
-                print(f"| {name} | {every} | {misses} | {out_of} | {both} | {total} | {1 - misses / total:.4f} "
-                      f"| {px:.0f} | {cpu:.1f} |", flush=True)
+        print("| clip | seed | detect every | misses | outside | both | face-frames | recall | changed px per frame "
+              "| CPU s |")
+        print("|---|---|---|---|---|---|---|---|---|---|")
+        for seed in (int(v) for v in args.seeds.split(",")):
+            for name in args.clips.split(","):
+                n, kw = CLIPS[name]
+                path = folder / (f"{name}.mp4" if seed == 0 else f"{name}_seed{seed}.mp4")
+                truth = make_clip(path, n, 12, seed=seed, **kw)  # a seed gives the same clip and boxes each time
+                with media.open_source(str(path)) as src:
+                    frames = list(src)
+                for every in everies:
+                    misses, out_of, both, total, px, cpu = count(frames, truth, args.mode, every, args.workers)
+                    print(f"| {name} | {seed} | {every} | {misses} | {out_of} | {both} | {total} "
+                          f"| {1 - misses / total:.4f} | {px:.0f} | {cpu:.1f} |", flush=True)
 
 
 if __name__ == "__main__":
