@@ -614,3 +614,28 @@ def test_an_expected_recheck_drops_the_piece_of_a_found_face_its_crop_cuts():
     frame[195:225, 330:360] = 254  # 30 px: missed by the whole pass; its piece in the crop is kept
     found = TiledDetector(SquaresSeenLarge(), threshold=0.5).detect(frame, expected=[[300, 200, 320, 220]])
     assert len(found) == 2 and found.boxes[:, 2].max() == pytest.approx(340, abs=1.5)
+
+
+def test_a_face_where_the_tracker_expects_one_needs_a_lower_score_on_its_recheck_crop():
+    """A small face that scores 0.4 on an upscaled crop: kept where the tracker expects a face
+    (EXPECTED_THRESHOLD 0.3), not as a weak candidate of the whole pass (threshold 0.5)."""
+    from faceanon.detection.tiled import EXPECTED_THRESHOLD
+
+    class Weak:  # a 20 px square: 0.05 in the whole frame, 0.4 on a 128 px crop
+        def detect(self, frame):
+            n, _, stats, _ = cv2.connectedComponentsWithStats((frame >= 250).all(-1).astype(np.uint8))
+            boxes = [[x, y, x + w, y + h] for x, y, w, h, _ in stats[1:]]
+            score = 0.4 if max(frame.shape[:2]) <= 128 else 0.05
+            return Detections(np.array(boxes, np.float32).reshape(-1, 4), np.full(len(boxes), score, np.float32))
+
+    assert EXPECTED_THRESHOLD == 0.3
+    frame = np.full((480, 640, 3), 90, np.uint8)
+    frame[200:220, 300:320] = 254
+    det = TiledDetector(Weak(), threshold=0.5)
+    assert len(det.detect(frame)) == 0  # rechecked as a candidate: 0.4 < 0.5
+    found = det.detect(frame, expected=[[304, 203, 324, 223]])
+    assert len(found) == 1 and found.scores[0] == pytest.approx(0.4)
+    np.testing.assert_allclose(found.boxes[0], [300, 200, 320, 220], atol=1.5)
+    assert len(TiledDetector(Weak(), threshold=0.5, expected_threshold=0.5).detect(
+        frame, expected=[[304, 203, 324, 223]])) == 0
+    assert TiledDetector(Weak(), threshold=0.2).expected_threshold == 0.2  # never above threshold

@@ -27,6 +27,15 @@ pass, so the same faces are found with the memory of a ~1.6-Mpixel pass (a 4000x
 one pass peaked at 3 GB, benchmarks/bench_memory.py)."""
 PASS_TILE = 1280
 
+EXPECTED_THRESHOLD = 0.3
+"""The score a face found on the recheck crop of an *expected* box (a tracked face the whole-frame
+pass missed) needs, instead of ``threshold``: the tracker already says a face is there, and a small
+one scores near the threshold. Faces left outside the anonymized boxes at 0.5 / 0.3 / 0.2
+(``bench_misses.py --every 2``, in-process, one run each): 300-frame crowd clip 30 / 7 / 8 of 3600;
+held-out seeds 1 and 2 of the crowd and shake clips 26 / 7 / 8, 57 / 50 / 43, 36 / 34 / 34,
+36 / 38 / 37 of 1440; the blurred area per frame the same to 0.1 %, so no false faces were kept.
+0.3: the higher of the two that measured alike."""
+
 COVERED = 0.7
 """A weak candidate with this share of its area inside a strong detection is not rechecked: all it
 could find lies in a region that is anonymized anyway."""
@@ -45,6 +54,9 @@ class TiledDetector:
     ``tile_overlap`` (``geometry.tiles``), each upscaled by ``tile_scale`` (costs ``tile_scale``\\
     :sup:`2` times a full pass). Tile detections touching an inner tile edge are dropped (the face
     lies whole in a neighbour).
+
+    ``expected_threshold``: what a face found where the tracker expects one needs on its recheck crop
+    (at most ``threshold``; :data:`EXPECTED_THRESHOLD`).
 
     Recheck: candidates from the whole-frame pass with score in [candidate threshold,
     ``threshold``), height <= ``recheck_below`` px and less than ``COVERED`` of their area inside a
@@ -69,12 +81,13 @@ class TiledDetector:
                  tile_overlap: float = 0.25, tile_scale: float = 2.0, recheck_below: float = 48.0,
                  recheck_max: int = 48, recheck_context: float = 3.0, recheck_size: int = 128,
                  fine: Detector | None = None, max_pass_pixels: int = MAX_PASS_PIXELS,
-                 pass_tile: int = PASS_TILE) -> None:
+                 pass_tile: int = PASS_TILE, expected_threshold: float = EXPECTED_THRESHOLD) -> None:
         self.inner = inner
         self.max_pass_pixels = int(max_pass_pixels)
         self.pass_tile = int(pass_tile)
         self.fine = inner if fine is None else fine
         self.threshold = float(threshold)
+        self.expected_threshold = min(float(expected_threshold), self.threshold)
         self.nms_iou = float(nms_iou)
         self.detect_size = detect_size
         self.tiles = tiles
@@ -156,13 +169,13 @@ class TiledDetector:
             out = out.select(geometry.nms(out.boxes, out.scores, self.nms_iou))
         return Detections(geometry.clip(out.boxes, w, h), out.scores, out.landmarks)
 
-    def _redetect(self, image: Frame, boxes: np.ndarray) -> list[tuple[Detections, tuple]]:
+    def _redetect(self, image: Frame, boxes: np.ndarray, threshold: float) -> list[tuple[Detections, tuple]]:
         """For each box: the faces at ``threshold`` (image px) on a square crop ``recheck_context``
         x its size resized to ``recheck_size`` px, one network call for all, with the crop box."""
         size = (self.recheck_size, self.recheck_size)
         cuts = [cut(image, c, size) for c in geometry.square(geometry.expand(boxes, self.recheck_context))]
         found = detect_many(self.fine, [p for p, _ in cuts])
-        return [(from_crop(d.select(d.scores >= self.threshold), crop, size), crop)
+        return [(from_crop(d.select(d.scores >= threshold), crop, size), crop)
                 for d, (_, crop) in zip(found, cuts, strict=True)]
 
     def _recheck(self, image: Frame, weak: Detections, strong: np.ndarray) -> Detections:
@@ -175,7 +188,7 @@ class TiledDetector:
             return empty()
         weak = weak.select(np.argsort(-weak.scores, kind="stable")[: self.recheck_max])
         out = empty()
-        for i, (d, _) in enumerate(self._redetect(image, weak.boxes)):
+        for i, (d, _) in enumerate(self._redetect(image, weak.boxes, self.threshold)):
             if len(d) == 0:
                 continue
             overlap = geometry.iou(weak.boxes[i], d.boxes)[0]
@@ -188,13 +201,14 @@ class TiledDetector:
     def _recheck_expected(self, image: Frame, expected: np.ndarray, found: np.ndarray) -> Detections:
         """Re-detect each ``expected`` box (image px) that no face ``found`` already matches, on a
         crop ``recheck_context`` x its size resized to ``recheck_size`` px, as :meth:`_recheck`
-        does for weak candidates. A face of 0.5-2x the expected height found there at ``threshold``
-        is kept wherever in the crop (the expected box is a prediction: the face may be off it),
-        except a piece, cut by the crop's edge, of a face found already (it could win the NMS over
-        that face's whole box; a piece of a face not found otherwise is kept: it covers part of
-        it). Why: a small face scores near the threshold, so the whole-frame pass
-        finds it in some frames only (a 20-px face of the crowded benchmark clip in 55 % of them),
-        and a face the tracker knows is worth a second look where it should be."""
+        does for weak candidates. A face of 0.5-2x the expected height found there at
+        ``expected_threshold`` (:data:`EXPECTED_THRESHOLD`) is kept wherever in the crop (the
+        expected box is a prediction: the face may be off it), except a piece, cut by the crop's
+        edge, of a face found already (it could win the NMS over that face's whole box; a piece of
+        a face not found otherwise is kept: it covers part of it). Why: a small face scores near
+        the threshold, so the whole-frame pass finds it in some frames only (a 20-px face of the
+        crowded benchmark clip in 55 % of them), and a face the tracker knows is worth a second
+        look where it should be."""
         h, w = image.shape[:2]
         expected = geometry.clip(expected, w, h)
         ex, ey, _, eh = geometry.center_size(expected)
@@ -214,7 +228,7 @@ class TiledDetector:
         if len(expected) == 0:
             return empty()
         out = empty()
-        for i, (d, crop) in enumerate(self._redetect(image, expected)):
+        for i, (d, crop) in enumerate(self._redetect(image, expected, self.expected_threshold)):
             if len(d):
                 dh = d.boxes[:, 3] - d.boxes[:, 1]
                 keep = (dh >= 0.5 * eh[i]) & (dh <= 2.0 * eh[i])
