@@ -165,13 +165,15 @@ def anonymized(original: np.ndarray, output: np.ndarray, boxes) -> list[bool]:
     """For each placed face box: at least ``COVERED`` of its inner box (the central 60 %) changed by
     more than ``CHANGED`` levels (max over RGB) from ``original`` to ``output``."""
     diff = np.abs(original.astype(np.int16) - output.astype(np.int16)).max(axis=2)
-    out = []
-    for x1, y1, x2, y2 in boxes:
-        dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
-        ix1, iy1 = max(int(x1 + dx), 0), max(int(y1 + dy), 0)
-        ix2, iy2 = min(int(np.ceil(x2 - dx)), W), min(int(np.ceil(y2 - dy)), H)
-        out.append(float((diff[iy1:iy2, ix1:ix2] > CHANGED).mean()) >= COVERED)
-    return out
+    return [float((diff[inner(box, W, H)] > CHANGED).mean()) >= COVERED for box in boxes]
+
+
+def inner(box, w: int, h: int) -> tuple[slice, slice]:
+    """(rows, columns) of a placed face box's inner box (its central 60 %) in a ``w`` x ``h`` frame."""
+    x1, y1, x2, y2 = box
+    dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
+    return (slice(max(int(y1 + dy), 0), min(int(np.ceil(y2 - dy)), h)),
+            slice(max(int(x1 + dx), 0), min(int(np.ceil(x2 - dx)), w)))
 
 
 def coverage(clip: Path, out: Path, truth) -> tuple[float, dict[str, float]]:

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_crowd import CHANGED, anonymized, make_clip  # noqa: E402
+from bench_crowd import CHANGED, anonymized, inner, make_clip  # noqa: E402
 
 from faceanon import media, pipeline  # noqa: E402
 
@@ -57,13 +57,7 @@ def outside(regions: np.ndarray, boxes, size: tuple[int, int]) -> list[bool]:
     covered = np.zeros((h, w), bool)
     for x1, y1, x2, y2 in np.round(np.asarray(regions, np.float32).reshape(-1, 4)).astype(int):
         covered[max(y1, 0):max(y2, 0), max(x1, 0):max(x2, 0)] = True
-    out = []
-    for x1, y1, x2, y2 in boxes:
-        dx, dy = 0.2 * (x2 - x1), 0.2 * (y2 - y1)
-        ix1, iy1 = max(int(x1 + dx), 0), max(int(y1 + dy), 0)
-        ix2, iy2 = min(int(np.ceil(x2 - dx)), w), min(int(np.ceil(y2 - dy)), h)
-        out.append(float(covered[iy1:iy2, ix1:ix2].mean()) < INSIDE)
-    return out
+    return [float(covered[inner(box, w, h)].mean()) < INSIDE for box in boxes]
 
 
 def count(frames: list[np.ndarray], truth, mode: str, every: int,

@@ -537,7 +537,7 @@ def run(
     read, last = 0, 0  # frames read; index of the last frame sent to detection
     moving = False  # the picture moved since the last frame sent to detection
     before = (0, None)  # (index, regions) of the last detected frame finished (the tracker's state)
-    at: dict[int, np.ndarray] = {}  # frame index -> the picture's summed move since frame 0
+    at: dict[int, np.ndarray] = {}  # frame index -> the picture's summed move since frame 0 (cuts add none)
 
     def find(index: int, frame):
         # where the tracked faces should be by then, from the tracker's state now (this thread)
@@ -570,20 +570,16 @@ def run(
         try:
             read_ahead()
             written = None
-            since = np.zeros(2, np.float32)  # the picture's shift from the last detected frame to this one
             while ahead:
                 index, current, found, shift = ahead.popleft()
                 read_ahead()
                 if found is None:
                     # The regions of the last detected frame (held faces included) joined with the
                     # faces the next detected frame finds, both moved with the picture to this frame.
-                    since = since + shift
-                    k = next(i for i, e in enumerate(ahead) if e.found is not None)
-                    after = ahead[k]
-                    # the after frame's own shift is None after a cut: its faces are then taken as they are
-                    to_after = sum((e.shift for e in list(ahead)[:k]), np.zeros(2, np.float32))
-                    if after.shift is not None:
-                        to_after = to_after + after.shift
+                    after = next(e for e in ahead if e.found is not None)
+                    # the picture's moves from the last detected frame to this one and from here to
+                    # the next (a cut adds none: the after frame's faces are then taken as they are)
+                    since, to_after = at[index] - at[before[0]], at[after.index] - at[index]
                     gap, grow, seen = after.index - before[0], tracker.config.bridge_grow, after.found.result()[0]
                     faces = bridge(moved(before[1], since), moved(seen, -to_after), gap, grow)
                     if since.any() or to_after.any():
@@ -593,7 +589,6 @@ def run(
                     result = anonymizer.finish(current, faces, {"detect": 0.0, "refine": 0.0}, between=True,
                                                shift=shift)
                 else:
-                    since = np.zeros(2, np.float32)
                     result = anonymizer.finish(current, *found.result(), shift=shift)
                     before = (index, Detections(result.regions, np.ones(len(result.regions), np.float32)))
                 if written is not None:
