@@ -155,7 +155,12 @@ class Synthesizer:
                     for module, inputs in ((self.G, (x,)), (self.G_s, g_s_inputs))]
 
         def call(model):
-            return lambda *tensors: torch.from_numpy(model(*(t.float().cpu().numpy() for t in tensors))[0])
+            def run(*tensors):
+                arrays = [t.float().cpu().numpy() for t in tensors]
+                n = len(arrays[0])
+                return torch.from_numpy(np.concatenate([model(*(a[i:i + BATCH] for a in arrays))[0]
+                                                        for i in range(0, n, BATCH)]))
+            return run
 
         return call(compiled[0]), call(compiled[1])
 
@@ -332,6 +337,12 @@ class Synthesizer:
         g = torch.Generator(device="cpu")
         return torch.stack([torch.randn(self.z_dim, generator=g.manual_seed(self.seed * 1_000_003 + k))
                             for k in keys])
+
+
+BATCH = 4
+"""Faces per OpenVINO call of G or G^s, at most. A compile with a free batch size keeps the
+activations of the largest batch it has run; after a scene cut of a crowded clip every face is new
+and due at once (16 at 1080p)."""
 
 
 STILL = 4.0

@@ -97,6 +97,30 @@ def test_openvino_synthesizer_draws_what_the_torch_one_draws(tmp_path, monkeypat
     assert (tmp_path / "openvino").is_dir()
 
 
+def test_openvino_synthesizer_runs_at_most_batch_faces_per_call(tmp_path, monkeypatch):
+    """More faces than synthesis.BATCH (a crowd after a scene cut) go through G and G^s in chunks,
+    so the compile never holds a larger batch's activations, with the answers of one big call."""
+    from faceanon import synthesis
+
+    monkeypatch.setenv("FACEANON_CACHE", str(tmp_path))
+    crops = np.random.default_rng(1).integers(0, 256, (5, S, S, 3), dtype=np.uint8)
+    whole = tiny_synthesizer("openvino", bf16=False)(crops)
+    batches = []
+    real_call = inference.OpenVinoModel.__call__
+
+    def spy(self, *arrays):
+        batches.append(len(arrays[0]))
+        return real_call(self, *arrays)
+
+    monkeypatch.setattr(synthesis, "BATCH", 2)
+    chunked_synth = tiny_synthesizer("openvino", bf16=False)
+    monkeypatch.setattr(inference.OpenVinoModel, "__call__", spy)
+    chunked = chunked_synth(crops)
+    assert batches == [2, 2, 1, 2, 2, 1]  # G, then G^s, each in chunks of at most 2
+    for a, b in zip(whole, chunked, strict=True):
+        np.testing.assert_allclose(a.astype(float), b.astype(float), atol=1)
+
+
 def test_openvino_engine_is_cpu_only_and_engines_are_named():
     G = models.build("resnet_generator", in_channels=3, out_channels=N_PARTS, ngf=4, n_blocks=1)
     G_s = models.build("context_spade_generator", size=S, label_channels=N_PARTS, nf=4, spade_hidden=8)
