@@ -104,7 +104,8 @@ def test_openvino_synthesizer_runs_at_most_batch_faces_per_call(tmp_path, monkey
 
     monkeypatch.setenv("FACEANON_CACHE", str(tmp_path))
     crops = np.random.default_rng(1).integers(0, 256, (5, S, S, 3), dtype=np.uint8)
-    whole = tiny_synthesizer("openvino", bf16=False)(crops)
+    monkeypatch.setattr(synthesis, "BATCH", 5)
+    whole = tiny_synthesizer("openvino", bf16=False)(crops)  # one call of all five
     batches = []
     real_call = inference.OpenVinoModel.__call__
 
