@@ -200,14 +200,14 @@ def segmentation(dataset: Path, weights_dirs) -> int:
     from faceanon.training.data import PartsDataset
 
     for w in weights_dirs:
-        synth = synthesis.load_synthesizer(Path(w), parts="own")
-        ds = PartsDataset(dataset, synth.input_size)
+        G, _, size = synthesis.load_generators(Path(w))
+        ds = PartsDataset(dataset, size)
         cm = 0
         for i in range(len(ds)):
             img, truth = ds.load(i)
             with torch.inference_mode():
                 x = torch.from_numpy(img[None]).permute(0, 3, 1, 2).float() / 127.5 - 1
-                cm = cm + confusion(synth.G(x).argmax(1)[0].numpy().astype(np.uint8), truth)
+                cm = cm + confusion(G(x).argmax(1)[0].numpy().astype(np.uint8), truth)
         t = iou_table(cm)
         print(f"{w}: mIoU {t['mIoU']:.3f}, pixel acc {t['pixel_acc']:.3f} on {len(ds)} faces; "
               + ", ".join(f"{k} {v:.2f}" for k, v in t.items() if k not in ("mIoU", "pixel_acc")))

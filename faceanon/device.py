@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import os
+import sys
 
 from faceanon.errors import DeviceError
 
@@ -29,8 +30,19 @@ def cpu_bf16() -> bool:
     return any(bool(getattr(cpu, name, lambda: False)()) for name in checks)
 
 
+GPU_NODES = ("/dev/nvidiactl", "/dev/nvidia0", "/proc/driver/nvidia", "/dev/dxg", "/dev/kfd")
+"""Device nodes of a GPU driver on Linux (NVIDIA; WSL2's CUDA; ROCm): without any, torch.cuda
+cannot be available."""
+
+
 def resolve_device(device: str = "auto") -> str:
-    """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA or an unknown name -> DeviceError."""
+    """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA or an unknown name -> DeviceError.
+
+    On Linux with no GPU driver (:data:`GPU_NODES`) "auto" is "cpu" without importing torch: the
+    default mode runs its networks in OpenVINO, and torch alone is ~185 MB of RSS and ~1.8 s."""
+    if device == "cpu" or (device == "auto" and sys.platform.startswith("linux")
+                           and not any(map(os.path.exists, GPU_NODES))):
+        return "cpu"
     import torch
 
     if device == "auto":

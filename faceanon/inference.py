@@ -132,13 +132,23 @@ class OpenVinoModel:
         return cls(model, **kwargs)
 
     @classmethod
-    def from_torch(cls, module, example_inputs: tuple, *, cache: Path | None = None, **kwargs) -> OpenVinoModel:
-        """Trace ``module`` (eval mode, float32) on ``example_inputs`` (torch tensors; their first
-        dimension, the batch, stays free). The traced network is cached as OpenVINO IR in ``cache``
-        (default ``$FACEANON_CACHE/openvino``); a cache that cannot be read or written is skipped,
-        never an error."""
+    def from_ir(cls, path: Path, **kwargs) -> OpenVinoModel:
+        """Read OpenVINO IR (``path`` the .xml, its weights the .bin beside it), e.g. one
+        :func:`save_ir` wrote; a file OpenVINO cannot read is a WeightsError."""
         import openvino as ov
-        import torch
+
+        try:
+            model = ov.Core().read_model(str(path))
+        except Exception as e:  # OpenVINO raises its own RuntimeError subclasses
+            raise WeightsError(f"OpenVINO cannot read {path}: {type(e).__name__}: {e}") from None
+        return cls(model, **kwargs)
+
+    @classmethod
+    def from_torch(cls, module, example_inputs: tuple, *, cache: Path | None = None, **kwargs) -> OpenVinoModel:
+        """Trace ``module`` (:func:`trace`). The traced network is cached as OpenVINO IR in ``cache``
+        (default ``$FACEANON_CACHE/openvino``), keyed by a hash of the module's weights and the
+        input shapes; a cache that cannot be read or written is skipped, never an error."""
+        import openvino as ov
 
         from faceanon.registry import cache_dir
 
@@ -152,17 +162,9 @@ class OpenVinoModel:
             except Exception:  # a damaged cache entry: trace again below and overwrite it
                 model = None
         if model is None:
-            with torch.no_grad(), warnings.catch_warnings():
-                warnings.simplefilter("ignore")  # the tracer's notes on our shape checks are not the user's business
-                model = ov.convert_model(module.float().eval(), example_input=tuple(example_inputs))
-            model.reshape({model.inputs[i]: ov.PartialShape([-1, *s]) for i, s in enumerate(shapes)})
+            model = trace(module, example_inputs)
             try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                # one temporary name per process and thread: folder workers trace at once
-                tmp = path.with_suffix(f".{os.getpid()}-{threading.get_ident()}.tmp.xml")
-                ov.save_model(model, str(tmp), compress_to_fp16=False)
-                tmp.with_suffix(".bin").replace(path.with_suffix(".bin"))
-                tmp.replace(path)
+                save_ir(model, path)
                 _prune(path.parent)
             except OSError:
                 pass
@@ -208,6 +210,31 @@ class OpenVinoModel:
         request = self._request(tuple(a.shape for a in arrays))
         request.infer(arrays)
         return [request.get_tensor(o).data.copy() for o in request.model_outputs]
+
+
+def trace(module, example_inputs: tuple):
+    """An OpenVINO model of torch ``module`` (eval mode, float32) traced on ``example_inputs`` (torch
+    tensors); their first dimension, the batch, stays free."""
+    import openvino as ov
+    import torch
+
+    with torch.no_grad(), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the tracer's notes on our shape checks are not the user's business
+        model = ov.convert_model(module.float().eval(), example_input=tuple(example_inputs))
+    model.reshape({model.inputs[i]: ov.PartialShape([-1, *t.shape[1:]]) for i, t in enumerate(example_inputs)})
+    return model
+
+
+def save_ir(model, path: Path) -> None:
+    """Write ``model`` as IR at ``path`` (.xml, and its .bin beside it), fp32 weights, through a
+    temporary name per process and thread (folder workers write at once). OSError when it cannot."""
+    import openvino as ov
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}-{threading.get_ident()}.tmp.xml")
+    ov.save_model(model, str(tmp), compress_to_fp16=False)
+    tmp.with_suffix(".bin").replace(path.with_suffix(".bin"))
+    tmp.replace(path)
 
 
 def _fingerprint(module, shapes) -> str:

@@ -458,7 +458,7 @@ def load_anonymizer(
         # for them (a refined box is ~5-10 % tighter, so one of 0.75 x the floor stays below it).
         refine = dataclasses.replace(refine, min_px=REFINE_FLOOR * min_synth_px)
         synthesizer.every = int(synth_every)
-    if synthesizer is not None and workers > 1:
+    if synthesizer is not None and synthesizer.engine == "torch" and workers > 1:
         import torch
 
         # Beside two detecting threads, torch on both cores: crowd clip 4.17 -> 2.73 fps (bench_stream.py).

@@ -8,8 +8,15 @@ crop's identity never reaches G^s except through the part map, which carries sha
 from __future__ import annotations
 
 import copy
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
 import warnings
 from pathlib import Path
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -76,7 +83,12 @@ def save_donors(path: Path, parts: np.ndarray, **provenance) -> Path:
 
 
 class Synthesizer:
-    """Wraps ready G and G^s modules (eval mode, float32, on ``device``).
+    """G^s ∘ G on (N, S, S, 3) uint8 crops, in numpy around two networks.
+
+    ``G`` and ``G_s`` are torch modules (eval mode, float32): run by torch on ``device`` (bf16
+    autocast on a CPU with native bf16), or compiled by OpenVINO (``engine="openvino"``, traced
+    here). Or ``compiled``: their OpenVINO IR (:func:`compiled_generators`, engine "openvino"),
+    which is how :func:`load_synthesizer` builds the default, with no torch in the process.
 
     ``input_size`` is S: crops must be (N, S, S, 3) uint8 RGB. ``seed`` fixes the noise z G^s draws
     (when it takes any), so a run is reproducible; with ``keys`` (the tracker's ids) each face's z
@@ -85,35 +97,49 @@ class Synthesizer:
     come from donor ``key % K`` (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
     """
 
-    def __init__(self, G, G_s, *, input_size: int, device: str = "cpu", seed: int = 0,
+    def __init__(self, G=None, G_s=None, *, input_size: int | None = None,
+                 compiled: CompiledGenerators | None = None, device: str = "cpu", seed: int = 0,
                  donors: np.ndarray | None = None, bf16: bool = True, engine: str = "torch",
                  threads: int | None = None):
-        import torch
-
-        self.G = G.to(device).eval().to(memory_format=torch.channels_last)
-        self.G_s = G_s.to(device).eval().to(memory_format=torch.channels_last)
-        self.context = bool(getattr(G_s, "takes_context", False))
-        # bf16 autocast only where the CPU computes bf16 natively (else torch emulates it, ~5x slower).
-        self.bf16 = bf16 and (device != "cpu" or cpu_bf16())
-        self.input_size = int(input_size)
-        self.device = device
-        self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
         if engine not in ENGINES:
             raise DeviceError(f"unknown synthesis engine {engine!r} (choose from {', '.join(ENGINES)})")
         if engine == "openvino" and device != "cpu":
             raise DeviceError("the openvino synthesis engine runs on the CPU only")
-        # What runs G and G^s: the modules themselves (torch, bf16 autocast on a CPU with native
-        # bf16), or their OpenVINO compiles (bf16 when ``bf16`` and OpenVINO has the kernels;
-        # ~2.8x torch's speed). ``precision`` says which the CPU runs.
-        self.engine = engine
-        self._run_G, self._run_G_s = self.G, self.G_s
+        modules = G is not None and G_s is not None and input_size is not None
+        if modules == (compiled is not None) or (compiled is not None and engine != "openvino"):
+            raise ValueError("give G, G_s (torch modules) and input_size, or compiled (their IR) with engine openvino")
+        if compiled is not None:
+            input_size, self.context, self.z_dim = compiled.input_size, compiled.context, compiled.z_dim
+        else:
+            self.context = bool(getattr(G_s, "takes_context", False))
+            self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
+        self.input_size = int(input_size)
+        # What runs G and G^s (numpy float32 in and out), and in which precision the CPU runs them.
         if engine == "openvino":
-            from faceanon.inference import bf16_supported
+            # ~2.8x torch's speed; bf16 when asked and OpenVINO has the kernels
+            from faceanon.inference import OpenVinoModel, bf16_supported
 
             self.precision = "bf16" if bf16 and bf16_supported() else "fp32"
-            self._run_G, self._run_G_s = self._compile(threads)
+            self.bf16 = self.precision == "bf16"
+            kwargs = {"precision": self.precision, "threads": threads}
+            if compiled is not None:
+                models = [OpenVinoModel.from_ir(path, **kwargs) for path in (compiled.G, compiled.G_s)]
+            else:  # traced here once (cached by the modules' fingerprint)
+                examples = _example_inputs(self.input_size, self.context, self.z_dim)
+                models = [OpenVinoModel.from_torch(_plain(m), x, **kwargs)
+                          for m, x in zip((G, G_s), examples, strict=True)]
+            self._run_G, self._run_G_s = (_batched(m) for m in models)
         else:
+            import torch
+
+            self.G = G.to(device).eval().to(memory_format=torch.channels_last)
+            self.G_s = G_s.to(device).eval().to(memory_format=torch.channels_last)
+            # bf16 autocast only where the CPU computes bf16 natively (else torch emulates it, ~5x
+            # slower); read on every call, so it can be switched off on a built Synthesizer.
+            self.bf16 = bf16 and (device != "cpu" or cpu_bf16())
             self.precision = "bf16" if self.bf16 and device == "cpu" else "fp32"
+            self._run_G, self._run_G_s = self._torch_call(self.G), self._torch_call(self.G_s)
+        self.engine, self.device = engine, device
         self.donors = donors
         self._count = 0
         # per track (key): running mean of G's class probabilities and of the drawn face, so a
@@ -132,37 +158,25 @@ class Synthesizer:
         self.still: float | None = STILL
         self._frame = 0
         self.seed = int(seed)
-        self._gen = torch.Generator(device="cpu").manual_seed(self.seed)
+        self._rng = np.random.default_rng(self.seed)
 
-    def _compile(self, threads: int | None):
-        """OpenVINO compiles of G and G^s in ``self.precision``, each called like the module (torch
-        tensors in and out)."""
-        import torch
+    def _torch_call(self, module):
+        """``module`` as a numpy function: float32 arrays in (4-D ones as channels_last tensors on
+        ``self.device``), float32 array out; bf16 autocast while ``self.bf16`` on the CPU."""
 
-        from faceanon.inference import OpenVinoModel
-        from faceanon.models.spade import remove_spectral_norm
+        def run(*arrays: np.ndarray) -> np.ndarray:
+            import contextlib
 
-        s, n = self.input_size, N_PARTS
-        x, seg, mask = torch.zeros(1, 3, s, s), torch.zeros(1, n, s, s), torch.ones(1, 1, s, s)
-        if self.context:
-            g_s_inputs = (seg, x, mask)
-        else:
-            g_s_inputs = (seg, torch.zeros(1, self.z_dim)) if self.z_dim else (seg,)
-        # traced without spectral-norm parametrizations (folded into plain weights: the same
-        # eval-mode network; OpenVINO has no rule for the power iteration's vdot)
-        compiled = [OpenVinoModel.from_torch(remove_spectral_norm(copy.deepcopy(module).cpu()), inputs,
-                                             precision=self.precision, threads=threads)
-                    for module, inputs in ((self.G, (x,)), (self.G_s, g_s_inputs))]
+            import torch
 
-        def call(model):
-            def run(*tensors):
-                arrays = [t.float().cpu().numpy() for t in tensors]
-                n = len(arrays[0])
-                return torch.from_numpy(np.concatenate([model(*(a[i:i + BATCH] for a in arrays))[0]
-                                                        for i in range(0, n, BATCH)]))
-            return run
+            cast = torch.autocast("cpu", dtype=torch.bfloat16) if self.bf16 and self.device == "cpu" \
+                else contextlib.nullcontext()
+            with torch.inference_mode(), cast:
+                tensors = [torch.from_numpy(a).to(self.device) for a in arrays]
+                tensors = [t.contiguous(memory_format=torch.channels_last) if t.ndim == 4 else t for t in tensors]
+                return module(*tensors).float().cpu().numpy()
 
-        return call(compiled[0]), call(compiled[1])
+        return run
 
     @property
     def donors(self) -> np.ndarray | None:
@@ -207,8 +221,6 @@ class Synthesizer:
     def _every_nth(self, crops: np.ndarray, keys: list[int], boxes) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`__call__` for tracked faces with ``every`` > 1: redraw the faces due this frame
         (new tracks, and each track every ``every``-th frame), reuse the last drawing of the others."""
-        import torch
-
         frame, self._frame = self._frame, self._frame + 1
         self.forget(set(self._memory) - set(keys))
         s = self.input_size
@@ -234,58 +246,51 @@ class Synthesizer:
                                                              forget=False)
         for i in reused:
             _, drawn, (labels[i], masks[i]), _ = self._memory[keys[i]]
-            x = torch.from_numpy(crops[i]).permute(2, 0, 1).float() / 127.5 - 1.0
-            m = torch.from_numpy(masks[i])[None]
-            faces[i] = _to_uint8((m * drawn.cpu() + (1 - m) * x)[None])[0]
+            m = masks[i][None]
+            faces[i] = _to_uint8((m * drawn + (1 - m) * _to_unit(crops[i:i + 1])[0])[None])[0]
         return faces, labels, masks
 
     def _draw(self, crops: np.ndarray, keys=None, boxes=None, forget: bool = True):
         """Run G and G^s on every crop (the body of :meth:`__call__`)."""
-        import torch
-
         n, s = crops.shape[0], self.input_size
-        with torch.inference_mode(), self._autocast():
-            x = torch.from_numpy(crops).to(self.device).permute(0, 3, 1, 2).float() / 127.5 - 1.0
-            probs = self._run_G(x.contiguous(memory_format=torch.channels_last)).float().softmax(1)
-            if keys is not None and forget:  # tracks not in this frame have ended: their means go
-                self.forget(set(self._memory) - {int(k) for k in keys})
-            if self.context and keys is not None:
-                probs = torch.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
-            own = probs.permute(0, 2, 3, 1).cpu().numpy().argmax(-1).astype(np.uint8)  # numpy's: 4x torch's here
-            hulls = [None] * n
-            if self.donors is not None or self.context:  # each face's hull once, for parts and mask
-                none = np.zeros((s, s), bool)
-                hulls = [h if (h := face_hull(o)) is not None else none for o in own]
-            labels = own
-            if self.donors is not None:
-                donor_keys = keys
-                if donor_keys is None:
-                    donor_keys = range(self._count, self._count + n)
-                    self._count += n
-                picks = [int(k) % len(self.donors) for k in donor_keys]
-                labels = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d], hull=h,
-                                                    donor_anchors=self._donor_anchors[d])
-                                   for o, d, h in zip(own, picks, hulls, strict=True)])
-            onehot = torch.nn.functional.one_hot(torch.from_numpy(labels).long().to(self.device), N_PARTS)
-            onehot = onehot.permute(0, 3, 1, 2).float()
-            if self.context:
-                masks = np.stack([face_mask(o, b, hull=h)
-                                  for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
-                m = torch.from_numpy(masks).to(self.device)[:, None]
-                fake = self._run_G_s(onehot, x * (1 - m), m).float()
-                if keys is not None:
-                    fake = torch.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
-                    for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
-                        mem = self._memory[int(k)]
-                        mem[2] = (lab, mk)  # for the frames that reuse this drawing
-                        mem[3] = _grey(crop)  # what it was drawn from (the "still" test)
-                fake = m * fake + (1 - m) * x
-            else:
-                masks = np.ones((n, s, s), np.float32)
-                fake = (self._run_G_s(onehot, self._noise(n, keys).to(self.device)) if self.z_dim
-                        else self._run_G_s(onehot)).float()
-            faces = _to_uint8(fake)
-        return faces, labels, masks
+        x = _to_unit(crops)
+        probs = _softmax(self._run_G(x))
+        if keys is not None and forget:  # tracks not in this frame have ended: their means go
+            self.forget(set(self._memory) - {int(k) for k in keys})
+        if self.context and keys is not None:
+            probs = np.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
+        own = probs.argmax(1).astype(np.uint8)
+        hulls = [None] * n
+        if self.donors is not None or self.context:  # each face's hull once, for parts and mask
+            none = np.zeros((s, s), bool)
+            hulls = [h if (h := face_hull(o)) is not None else none for o in own]
+        labels = own
+        if self.donors is not None:
+            donor_keys = keys
+            if donor_keys is None:
+                donor_keys = range(self._count, self._count + n)
+                self._count += n
+            picks = [int(k) % len(self.donors) for k in donor_keys]
+            labels = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d], hull=h,
+                                                donor_anchors=self._donor_anchors[d])
+                               for o, d, h in zip(own, picks, hulls, strict=True)])
+        onehot = (labels[:, None] == np.arange(N_PARTS, dtype=np.uint8)[:, None, None]).astype(np.float32)
+        if self.context:
+            masks = np.stack([face_mask(o, b, hull=h)
+                              for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
+            m = masks[:, None]
+            fake = self._run_G_s(onehot, x * (1 - m), m)
+            if keys is not None:
+                fake = np.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
+                for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
+                    mem = self._memory[int(k)]
+                    mem[2] = (lab, mk)  # for the frames that reuse this drawing
+                    mem[3] = _grey(crop)  # what it was drawn from (the "still" test)
+            fake = m * fake + (1 - m) * x
+        else:
+            masks = np.ones((n, s, s), np.float32)
+            fake = self._run_G_s(onehot, self._noise(n, keys)) if self.z_dim else self._run_G_s(onehot)
+        return _to_uint8(fake), labels, masks
 
     def unchanged(self, key: int, crop: np.ndarray) -> bool:
         """Whether track ``key`` has a drawing, made from a crop that ``crop`` ((S, S, 3) uint8)
@@ -316,27 +321,15 @@ class Synthesizer:
         for k in keys or ():
             self._memory.pop(int(k), None)
 
-    def _autocast(self):
-        import contextlib
-
-        import torch
-
-        if self.bf16 and self.device == "cpu":
-            return torch.autocast("cpu", dtype=torch.bfloat16)
-        return contextlib.nullcontext()
-
-    def _noise(self, n: int, keys):
-        """(n, z_dim) float32 CPU noise: from the running generator, or one fixed z per key."""
-        import torch
-
+    def _noise(self, n: int, keys) -> np.ndarray:
+        """(n, z_dim) float32 noise: from the running generator, or one fixed z per key."""
         if keys is None:
-            return torch.randn(n, self.z_dim, generator=self._gen)
+            return self._rng.standard_normal((n, self.z_dim), dtype=np.float32)
         keys = [int(k) for k in keys]
         if len(keys) != n:
             raise ValueError(f"expected {n} keys, got {len(keys)}")
-        g = torch.Generator(device="cpu")
-        return torch.stack([torch.randn(self.z_dim, generator=g.manual_seed(self.seed * 1_000_003 + k))
-                            for k in keys])
+        return np.stack([np.random.default_rng([self.seed % 2**32, k % 2**63]).standard_normal(
+            self.z_dim, dtype=np.float32) for k in keys])
 
 
 BATCH = 4
@@ -380,9 +373,160 @@ def _changed(crop: np.ndarray, seen: np.ndarray, mask: np.ndarray, still: float)
     return bool(_change_map(crop, seen, mask, still).any())
 
 
-def _to_uint8(images) -> np.ndarray:
-    """(N, 3, S, S) torch images in [-1, 1] -> (N, S, S, 3) uint8 RGB."""
-    return ((images.clamp(-1, 1) + 1) * 127.5).round().byte().permute(0, 2, 3, 1).cpu().numpy()
+def _to_unit(crops: np.ndarray) -> np.ndarray:
+    """(N, S, S, 3) uint8 RGB -> (N, 3, S, S) float32 in [-1, 1], what G takes."""
+    return np.ascontiguousarray(crops.transpose(0, 3, 1, 2), np.float32) / 127.5 - 1.0
+
+
+def _to_uint8(images: np.ndarray) -> np.ndarray:
+    """(N, 3, S, S) float32 images in [-1, 1] -> (N, S, S, 3) uint8 RGB."""
+    out = ((np.clip(images, -1, 1) + 1) * 127.5).round().astype(np.uint8)
+    return np.ascontiguousarray(out.transpose(0, 2, 3, 1))
+
+
+def _softmax(logits: np.ndarray) -> np.ndarray:
+    """Softmax over axis 1 (G's part classes), float32."""
+    e = np.exp(logits - logits.max(1, keepdims=True))
+    return e / e.sum(1, keepdims=True)
+
+
+def _example_inputs(s: int, context: bool, z_dim: int) -> tuple[tuple, tuple]:
+    """Torch inputs (batch 1) to trace G and G^s at S = ``s``."""
+    import torch
+
+    x, seg, mask = torch.zeros(1, 3, s, s), torch.zeros(1, N_PARTS, s, s), torch.ones(1, 1, s, s)
+    if context:
+        return (x,), (seg, x, mask)
+    return (x,), ((seg, torch.zeros(1, z_dim)) if z_dim else (seg,))
+
+
+def _plain(module):
+    """A CPU copy of ``module`` without spectral-norm parametrizations (folded into plain weights:
+    the same eval-mode network; OpenVINO has no rule for the power iteration's vdot)."""
+    from faceanon.models.spade import remove_spectral_norm
+
+    return remove_spectral_norm(copy.deepcopy(module).cpu())
+
+
+def _batched(model):
+    """An OpenVinoModel as ``run(*arrays) -> array`` (its first output), at most :data:`BATCH`
+    faces per call."""
+
+    def run(*arrays: np.ndarray) -> np.ndarray:
+        n = len(arrays[0])
+        return np.concatenate([model(*(a[i:i + BATCH] for a in arrays))[0] for i in range(0, n, BATCH)])
+
+    return run
+
+
+class CompiledGenerators(NamedTuple):
+    """G and G^s of a weights folder as OpenVINO IR (:func:`compiled_generators`)."""
+
+    G: Path  # the IR's .xml
+    G_s: Path
+    input_size: int
+    context: bool  # G^s takes (part map, context, mask)
+    z_dim: int  # else (part map, z) when z_dim > 0, else (part map)
+
+
+IR_FORMAT = 1
+"""Bump when what :func:`_trace_main` writes changes; part of the IR cache key."""
+IR_KEEP = 4
+"""Weights folders whose IR the cache keeps (the most recently used)."""
+
+
+def compiled_generators(directory: Path | None = None, *, timeout: float = 600) -> CompiledGenerators:
+    """G and G^s of ``directory`` as OpenVINO IR, from the cache (``$FACEANON_CACHE/openvino/
+    generators/<key>``): the key hashes the two files' sha256 (verified here), the network code
+    (``faceanon/models``), OpenVINO's version and :data:`IR_FORMAT`. A miss is traced in a child
+    process (``python -m faceanon.synthesis``, ~5 s), so this process never imports torch: torch
+    alone is ~185 MB of RSS. Raises WeightsError for weights that fail their check and
+    RuntimeError when the child fails (the caller can trace in-process instead)."""
+    import openvino as ov
+
+    from faceanon.registry import cache_dir
+
+    directory = Path(directory) if directory is not None else weights.weights_dir()
+    key = hashlib.sha256(f"{IR_FORMAT}|{ov.__version__}".encode())
+    for name in (G_FILE, G_S_FILE):
+        weights.resolve(name, directory)  # sha256-verified
+        key.update(weights.read_manifest(directory)[name]["sha256"].encode())
+    for src in sorted((Path(__file__).resolve().parent / "models").glob("*.py")):
+        key.update(src.read_bytes())
+    folder = cache_dir() / "openvino" / "generators" / key.hexdigest()[:32]
+    for attempt in (0, 1):
+        try:
+            meta = json.loads((folder / "meta.json").read_text())
+            compiled = CompiledGenerators(folder / "G.xml", folder / "G_s.xml", int(meta["input_size"]),
+                                          bool(meta["context"]), int(meta["z_dim"]))
+            if compiled.G.is_file() and compiled.G_s.is_file():
+                os.utime(folder)  # most recently used: kept by _prune_folders
+                return compiled
+        except (OSError, ValueError, KeyError, TypeError):
+            pass
+        if attempt == 0:  # missing or damaged: trace (again)
+            shutil.rmtree(folder, ignore_errors=True)
+            _trace_in_child(directory, folder, timeout)
+    raise RuntimeError(f"no usable G / G^s IR in {folder}")
+
+
+def _trace_in_child(directory: Path, folder: Path, timeout: float) -> None:
+    """Run :func:`_trace_main` in a fresh interpreter that imports this very faceanon."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(Path(__file__).resolve().parent.parent), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    try:
+        done = subprocess.run([sys.executable, "-m", "faceanon.synthesis", str(directory), str(folder)],
+                              stdin=subprocess.DEVNULL, capture_output=True, text=True, env=env, timeout=timeout)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise RuntimeError(f"tracing G / G^s in a child process failed: {e}") from None
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]
+        raise RuntimeError(f"tracing G / G^s in a child process failed: {last}")
+
+
+def _trace_main(directory: str, folder: str) -> None:
+    """Trace the G and G^s of weights folder ``directory`` into IR in ``folder`` (G.xml, G_s.xml
+    with their .bin, meta.json), written under a temporary name and renamed when complete."""
+    from faceanon.inference import save_ir, trace
+
+    G, G_s, size = load_generators(Path(directory))
+    context, z_dim = bool(getattr(G_s, "takes_context", False)), int(getattr(G_s, "z_dim", 0) or 0)
+    folder = Path(folder)
+    tmp = folder.with_name(f"{folder.name}.{os.getpid()}.tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    for name, module, inputs in zip(("G", "G_s"), (G, G_s), _example_inputs(size, context, z_dim), strict=True):
+        save_ir(trace(_plain(module), inputs), tmp / f"{name}.xml")
+    (tmp / "meta.json").write_text(json.dumps({"input_size": size, "context": context, "z_dim": z_dim}))
+    try:
+        tmp.rename(folder)
+    except OSError:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if not (folder / "meta.json").is_file():  # not another process's finished copy
+            raise
+    _prune_folders(folder.parent)
+
+
+def _prune_folders(parent: Path, keep: int = IR_KEEP) -> None:
+    """Delete all but the ``keep`` most recently used IR folders in ``parent``."""
+    entries = sorted((p for p in parent.iterdir() if p.is_dir() and not p.name.endswith(".tmp")),
+                     key=lambda p: p.stat().st_mtime, reverse=True)
+    for old in entries[keep:]:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def load_generators(directory: Path | None):
+    """(G, G^s, S): the folder's generators as torch modules (sha256-verified)."""
+    from faceanon.weights import load_generator
+
+    g_blob = weights.load_named(G_FILE, directory)
+    s_blob = weights.load_named(G_S_FILE, directory)
+    size = int(g_blob.get("meta", {}).get("input_size", 0))
+    if size <= 0 or size != int(s_blob.get("meta", {}).get("input_size", size)):
+        raise WeightsError("G.pt and G_s.pt disagree on (or lack) meta.input_size")
+    try:
+        return load_generator(g_blob), load_generator(s_blob), size
+    except (KeyError, RuntimeError, TypeError, ValueError) as e:
+        raise WeightsError(f"generator weights do not fit their architecture: {e}") from None
 
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
@@ -393,24 +537,14 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
     paper) or "auto" (donor when the donor file is installed). ``engine`` (see
     :class:`Synthesizer`): "auto" is "openvino" on the CPU when OpenVINO is installed (bf16 where the
     CPU has the kernels, :func:`faceanon.inference.bf16_supported`, else fp32: 110 against torch fp32's
-    181 ms per face on an AVX2-only CPU, one thread), else "torch". ``threads``: OpenVINO's threads
-    (None: all cores; torch's own count is the caller's)."""
-    from faceanon.weights import load_generator
-
+    181 ms per face on an AVX2-only CPU, one thread), else "torch". OpenVINO runs the IR cached by
+    :func:`compiled_generators`, without torch in this process; when that fails, G and G^s are
+    traced here. ``threads``: OpenVINO's threads (None: all cores; torch's own count is the caller's)."""
     if not generators_installed(directory):
         raise WeightsError(
             "no generator weights are installed (weights/G.pt and weights/G_s.pt); "
             "use --mode blur, or train them with `faceanon train` and `faceanon export`"
         )
-    g_blob = weights.load_named(G_FILE, directory)
-    s_blob = weights.load_named(G_S_FILE, directory)
-    size = int(g_blob.get("meta", {}).get("input_size", 0))
-    if size <= 0 or size != int(s_blob.get("meta", {}).get("input_size", size)):
-        raise WeightsError("G.pt and G_s.pt disagree on (or lack) meta.input_size")
-    try:
-        G, G_s = load_generator(g_blob), load_generator(s_blob)
-    except (KeyError, RuntimeError, TypeError, ValueError) as e:
-        raise WeightsError(f"generator weights do not fit their architecture: {e}") from None
     if parts == "auto":
         parts = "donor" if donors_installed(directory) else "own"
     if parts not in PARTS_MODES:
@@ -419,6 +553,21 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         raise WeightsError(f"--parts donor needs {DONORS_FILE} in the weights folder "
                            "(make it with `faceanon data donors`), or use --parts own")
     donors = load_donors(directory) if parts == "donor" else None
+    if engine in ("auto", "openvino") and device == "cpu":
+        from faceanon import inference
+
+        if inference.available():
+            try:
+                compiled = compiled_generators(directory)  # WeightsError (a failed check) goes to the caller
+            except RuntimeError:  # the child failed (say, an unwritable cache): traced here below
+                compiled = None
+            if compiled is not None:
+                try:
+                    return Synthesizer(compiled=compiled, engine="openvino", seed=seed, donors=donors,
+                                       threads=threads)
+                except Exception:  # noqa: BLE001 - a damaged cache entry: dropped, traced here below
+                    shutil.rmtree(compiled.G.parent, ignore_errors=True)
+    G, G_s, size = load_generators(directory)
     if engine == "auto":
         from faceanon import inference
 
@@ -432,3 +581,7 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         engine = "torch"
     return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors, engine=engine,
                        threads=threads)
+
+
+if __name__ == "__main__":  # the child process of compiled_generators
+    _trace_main(*sys.argv[1:3])

@@ -79,7 +79,7 @@ class BlobG(torch.nn.Module):
 
 
 def test_context_synthesizer_redraws_only_the_mask(cdir):
-    loaded = synthesis.load_synthesizer(cdir, parts="own")
+    loaded = synthesis.load_synthesizer(cdir, parts="own", engine="torch")  # torch: its G^s module is kept
     assert loaded.context
     synth = synthesis.Synthesizer(BlobG(), loaded.G_s, input_size=S)
     crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)

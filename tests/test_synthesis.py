@@ -3,7 +3,10 @@ via the sha256 manifest, run by the Synthesizer and the Anonymizer in synth mode
 networks: this tests plumbing and contracts, not face quality."""
 
 import json
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -365,9 +368,95 @@ def test_engine_auto_falls_back_to_torch_when_openvino_fails(tmp_path, monkeypat
     def broken(*args, **kwargs):
         raise RuntimeError("no kernels today")
 
-    monkeypatch.setattr(inference.OpenVinoModel, "from_torch", broken)
+    monkeypatch.setattr(inference.OpenVinoModel, "__init__", broken)  # neither cached IR nor a trace compiles
     with pytest.warns(RuntimeWarning, match="running them in torch"):
         synth = synthesis.load_synthesizer(wdir)
     assert synth.engine == "torch"
     faces = synth(np.zeros((1, synth.input_size, synth.input_size, 3), np.uint8))[0]
     assert faces.shape == (1, synth.input_size, synth.input_size, 3)
+
+
+NO_TORCH = """
+import sys
+import numpy as np
+from faceanon import pipeline
+anon = pipeline.load_anonymizer("synth", weights_dir=sys.argv[1], device=sys.argv[2])
+faces = anon.synthesizer(np.load(sys.argv[3]), keys=[1, 2])[0]
+anon.process(np.zeros((96, 128, 3), np.uint8))
+np.save(sys.argv[4], faces)
+print(anon.synthesizer.engine, anon.synthesizer.precision, "torch" in sys.modules)
+"""
+
+
+@pytest.mark.parametrize("device", ["cpu", "auto"])
+def test_default_synthesis_runs_without_torch(tmp_path, device):
+    """The default engine runs G and G^s from OpenVINO IR that a child process traced and cached,
+    so the anonymizing process never imports torch (~185 MB of RSS), on a cold cache as on a warm
+    one, and draws what the same networks traced in-process draw."""
+    from faceanon import inference
+    from faceanon.device import GPU_NODES
+
+    if not inference.available():
+        pytest.skip("OpenVINO is not installed (fast extra)")
+    if device == "auto" and any(Path(p).exists() for p in GPU_NODES):
+        pytest.skip("a GPU driver is present: device auto asks torch for CUDA")
+    wdir = context_weights_dir(tmp_path / "w")
+    crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    np.save(tmp_path / "crops.npy", crops)
+    env = {**os.environ, "FACEANON_CACHE": str(tmp_path / "cache")}
+    for run in ("cold", "warm"):
+        done = subprocess.run([sys.executable, "-c", NO_TORCH, str(wdir), device, str(tmp_path / "crops.npy"),
+                               str(tmp_path / f"{run}.npy")], capture_output=True, text=True, env=env, timeout=300)
+        assert done.returncode == 0, done.stderr
+        engine, precision, has_torch = done.stdout.split()
+        assert (engine, has_torch) == ("openvino", "False"), run
+    assert len(list((tmp_path / "cache" / "openvino" / "generators").glob("*/meta.json"))) == 1
+    G, G_s, size = synthesis.load_generators(wdir)
+    here = synthesis.Synthesizer(G, G_s, input_size=size, engine="openvino", bf16=precision == "bf16")
+    np.testing.assert_array_equal(np.load(tmp_path / "cold.npy"), np.load(tmp_path / "warm.npy"))
+    np.testing.assert_array_equal(np.load(tmp_path / "warm.npy"), here(crops, keys=[1, 2])[0])
+
+
+def context_weights_dir(directory: Path) -> Path:
+    return tiny_weights(directory, g_s=("context_spade_generator",
+                                        dict(size=S, label_channels=N_PARTS, nf=4, spade_hidden=8)))
+
+
+def test_generator_ir_cache_follows_the_weights_and_mends_itself(tmp_path, monkeypatch):
+    from faceanon import inference
+
+    if not inference.available():
+        pytest.skip("OpenVINO is not installed (fast extra)")
+    monkeypatch.setenv("FACEANON_CACHE", str(tmp_path / "cache"))
+    crops = np.random.default_rng(2).integers(0, 256, (3, S, S, 3), dtype=np.uint8)
+    w1, w2 = tiny_weights(tmp_path / "w1", z_dim=4), tiny_weights(tmp_path / "w2", z_dim=2)
+    c1, c2 = synthesis.compiled_generators(w1), synthesis.compiled_generators(w2)
+    assert c1.G_s.parent != c2.G_s.parent and (c1.z_dim, c2.z_dim, c1.context) == (4, 2, False)
+    assert synthesis.compiled_generators(w1) == c1  # a hit: the same entry
+    want = synthesis.load_synthesizer(w1, seed=5)(crops)[0]
+    # a damaged entry is dropped and traced again, never the user's error
+    c1.G_s.with_suffix(".bin").write_bytes(b"damaged")
+    synth = synthesis.load_synthesizer(w1, seed=5)
+    assert synth.engine == "openvino"
+    np.testing.assert_array_equal(synth(crops)[0], want)
+    assert synthesis.compiled_generators(w1).G_s.with_suffix(".bin").stat().st_size > 100
+    # the child cannot trace (say, the cache cannot be written): traced in this process instead
+    monkeypatch.setattr(synthesis, "_trace_in_child", lambda *a: (_ for _ in ()).throw(RuntimeError("no")))
+    w3 = tiny_weights(tmp_path / "w3", z_dim=3)
+    assert synthesis.load_synthesizer(w3).engine == "openvino"
+    # weights that fail their check are the user's error, before any tracing
+    (w3 / synthesis.G_S_FILE).write_bytes((w3 / synthesis.G_S_FILE).read_bytes() + b"x")
+    with pytest.raises(WeightsError, match="sha256"):
+        synthesis.load_synthesizer(w3)
+
+
+def test_device_auto_asks_torch_only_where_a_gpu_driver_is(tmp_path, monkeypatch):
+    from faceanon import device
+
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
+    monkeypatch.setattr(device, "GPU_NODES", (str(tmp_path / "nvidiactl"),))
+    if sys.platform.startswith("linux"):
+        assert device.resolve_device("auto") == "cpu"  # no driver: CUDA cannot be there, torch not asked
+    (tmp_path / "nvidiactl").touch()
+    assert device.resolve_device("auto") == "cuda"
+    assert device.resolve_device("cpu") == "cpu"
