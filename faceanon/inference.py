@@ -8,8 +8,9 @@ G^s, blending) in 22.5 / 21.2 ms against torch bf16 autocast's 52.0 / 40.4 on on
 compiles: a drawn face then takes 110 ms against torch fp32's 181 and torch's emulated bf16
 autocast's 983 (one thread; G^s alone 99 ms, G 28), so nothing autocasts on such a CPU.
 
-A network comes from an ONNX file (:meth:`OpenVinoModel.from_onnx`) or a torch module
-(:meth:`OpenVinoModel.from_torch`: traced once; the result is cached on disk under
+A network comes from an ONNX file (:meth:`OpenVinoModel.from_onnx`), from OpenVINO IR
+(:meth:`OpenVinoModel.from_ir`, e.g. what :func:`save_ir` wrote of a :func:`trace`) or from a torch
+module (:meth:`OpenVinoModel.from_torch`: traced once; the result is cached on disk under
 ``$FACEANON_CACHE/openvino``, keyed by a hash of the module's weights and the input shapes, so a
 second start-up reads it back in ~0.3 s instead of tracing for ~4 s). A compiled model runs one
 request at a time, so each calling thread compiles its own (two detecting threads sharing one

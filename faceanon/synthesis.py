@@ -332,10 +332,11 @@ class Synthesizer:
             self.z_dim, dtype=np.float32) for k in keys])
 
 
-BATCH = 4
+BATCH = 2
 """Faces per OpenVINO call of G or G^s, at most. A compile with a free batch size keeps the
 activations of the largest batch it has run; after a scene cut of a crowded clip every face is new
-and due at once (16 at 1080p)."""
+and due at once (16 at 1080p). 2 against 4: the CLI's peak RSS on 16 crowded 1080p faces 919 against
+962 MB, G + G^s 14.8 against 14.4 ms per face (16 faces a call; scratch timings, 2026-12-20)."""
 
 
 STILL = 4.0
