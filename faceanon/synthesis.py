@@ -455,20 +455,26 @@ def compiled_generators(directory: Path | None = None, *, timeout: float = 600) 
     for src in sorted((Path(__file__).resolve().parent / "models").glob("*.py")):
         key.update(src.read_bytes())
     folder = cache_dir() / "openvino" / "generators" / key.hexdigest()[:32]
-    for attempt in (0, 1):
-        try:
-            meta = json.loads((folder / "meta.json").read_text())
-            compiled = CompiledGenerators(folder / "G.xml", folder / "G_s.xml", int(meta["input_size"]),
-                                          bool(meta["context"]), int(meta["z_dim"]))
-            if compiled.G.is_file() and compiled.G_s.is_file():
-                os.utime(folder)  # most recently used: kept by _prune_folders
-                return compiled
-        except (OSError, ValueError, KeyError, TypeError):
-            pass
-        if attempt == 0:  # missing or damaged: trace (again)
-            shutil.rmtree(folder, ignore_errors=True)
-            _trace_in_child(directory, folder, timeout)
-    raise RuntimeError(f"no usable G / G^s IR in {folder}")
+    compiled = _read_entry(folder)
+    if compiled is None:  # missing or damaged: the child writes a whole new entry in its place
+        _trace_in_child(directory, folder, timeout)
+        compiled = _read_entry(folder)
+        if compiled is None:
+            raise RuntimeError(f"no usable G / G^s IR in {folder}")
+    os.utime(folder)  # most recently used: kept by _prune_folders
+    return compiled
+
+
+def _read_entry(folder: Path) -> CompiledGenerators | None:
+    """The cache entry in ``folder``, or None when it is missing or damaged."""
+    try:
+        meta = json.loads((folder / "meta.json").read_text())
+        compiled = CompiledGenerators(folder / "G.xml", folder / "G_s.xml", int(meta["input_size"]),
+                                      bool(meta["context"]), int(meta["z_dim"]))
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    files = (compiled.G, compiled.G_s, compiled.G.with_suffix(".bin"), compiled.G_s.with_suffix(".bin"))
+    return compiled if all(f.is_file() for f in files) else None
 
 
 def _trace_in_child(directory: Path, folder: Path, timeout: float) -> None:
@@ -498,12 +504,17 @@ def _trace_main(directory: str, folder: str) -> None:
     for name, module, inputs in zip(("G", "G_s"), (G, G_s), _example_inputs(size, context, z_dim), strict=True):
         save_ir(trace(_plain(module), inputs), tmp / f"{name}.xml")
     (tmp / "meta.json").write_text(json.dumps({"input_size": size, "context": context, "z_dim": z_dim}))
+    # Only whole entries are renamed in, so readers never see one half written. The place may hold
+    # another process's finished entry (kept), or a damaged one (replaced).
     try:
+        if folder.exists() and _read_entry(folder) is None:
+            shutil.rmtree(folder, ignore_errors=True)
         tmp.rename(folder)
     except OSError:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if not (folder / "meta.json").is_file():  # not another process's finished copy
+        if _read_entry(folder) is None:
             raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     _prune_folders(folder.parent)
 
 

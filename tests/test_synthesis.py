@@ -433,6 +433,9 @@ def test_generator_ir_cache_follows_the_weights_and_mends_itself(tmp_path, monke
     c1, c2 = synthesis.compiled_generators(w1), synthesis.compiled_generators(w2)
     assert c1.G_s.parent != c2.G_s.parent and (c1.z_dim, c2.z_dim, c1.context) == (4, 2, False)
     assert synthesis.compiled_generators(w1) == c1  # a hit: the same entry
+    (c2.G.parent / "meta.json").write_text("{not json")  # a damaged entry is replaced by a whole new one
+    assert synthesis.compiled_generators(w2) == c2 and json.loads((c2.G.parent / "meta.json").read_text())["z_dim"] == 2
+    assert not list(c2.G.parent.parent.glob("*.tmp"))
     want = synthesis.load_synthesizer(w1, seed=5)(crops)[0]
     # a damaged entry is dropped and traced again, never the user's error
     c1.G_s.with_suffix(".bin").write_bytes(b"damaged")
