@@ -436,7 +436,7 @@ IR_KEEP = 4
 """Weights folders whose IR the cache keeps (the most recently used)."""
 
 
-def compiled_generators(directory: Path | None = None, *, timeout: float = 600) -> CompiledGenerators:
+def compiled_generators(directory: Path | None = None, *, timeout: float = 180) -> CompiledGenerators:
     """G and G^s of ``directory`` as OpenVINO IR, from the cache (``$FACEANON_CACHE/openvino/
     generators/<key>``): the key hashes the two files' sha256 (verified here), the network code
     (``faceanon/models``), OpenVINO's version and :data:`IR_FORMAT`. A miss is traced in a child
@@ -478,7 +478,10 @@ def _read_entry(folder: Path) -> CompiledGenerators | None:
 
 
 def _trace_in_child(directory: Path, folder: Path, timeout: float) -> None:
-    """Run :func:`_trace_main` in a fresh interpreter that imports this very faceanon."""
+    """Run :func:`_trace_main` in a fresh interpreter that imports this very faceanon (not from a
+    frozen application, whose executable is not a Python)."""
+    if getattr(sys, "frozen", False):
+        raise RuntimeError("a frozen application cannot start a Python child process")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(
         [str(Path(__file__).resolve().parent.parent), *filter(None, [os.environ.get("PYTHONPATH")])])}
     try:
@@ -519,10 +522,15 @@ def _trace_main(directory: str, folder: str) -> None:
 
 
 def _prune_folders(parent: Path, keep: int = IR_KEEP) -> None:
-    """Delete all but the ``keep`` most recently used IR folders in ``parent``."""
-    entries = sorted((p for p in parent.iterdir() if p.is_dir() and not p.name.endswith(".tmp")),
-                     key=lambda p: p.stat().st_mtime, reverse=True)
-    for old in entries[keep:]:
+    """Delete all but the ``keep`` most recently used IR folders in ``parent``, and temporary ones
+    over an hour old (a trace that was interrupted)."""
+    import time
+
+    folders = [p for p in parent.iterdir() if p.is_dir()]
+    entries = sorted((p for p in folders if not p.name.endswith(".tmp")), key=lambda p: p.stat().st_mtime,
+                     reverse=True)
+    stale = [p for p in folders if p.name.endswith(".tmp") and time.time() - p.stat().st_mtime > 3600]
+    for old in entries[keep:] + stale:
         shutil.rmtree(old, ignore_errors=True)
 
 

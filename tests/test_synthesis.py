@@ -463,3 +463,15 @@ def test_device_auto_asks_torch_only_where_a_gpu_driver_is(tmp_path, monkeypatch
     (tmp_path / "nvidiactl").touch()
     assert device.resolve_device("auto") == "cuda"
     assert device.resolve_device("cpu") == "cpu"
+
+
+def test_ir_cache_keeps_the_most_recently_used_weights_and_drops_stale_temporaries(tmp_path):
+    for i in range(synthesis.IR_KEEP + 2):
+        (tmp_path / f"entry{i}").mkdir()
+        os.utime(tmp_path / f"entry{i}", (1000 + i, 1000 + i))
+    (tmp_path / "entry9.123.tmp").mkdir()
+    os.utime(tmp_path / "entry9.123.tmp", (1000, 1000))  # an interrupted trace, long ago
+    (tmp_path / "entry8.456.tmp").mkdir()  # a trace under way now
+    synthesis._prune_folders(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        [f"entry{i}" for i in range(2, synthesis.IR_KEEP + 2)] + ["entry8.456.tmp"])
