@@ -478,15 +478,14 @@ def _read_entry(folder: Path) -> CompiledGenerators | None:
 
 
 def _trace_in_child(directory: Path, folder: Path, timeout: float) -> None:
-    """Run :func:`_trace_main` in a fresh interpreter that imports this very faceanon (not from a
-    frozen application, whose executable is not a Python)."""
+    """Run :func:`_trace_main` in a fresh interpreter. It must import this very file (not another
+    faceanon on its path, whose networks could differ from the code the cache key hashes), and it
+    cannot start from a frozen application, whose executable is not a Python."""
     if getattr(sys, "frozen", False):
         raise RuntimeError("a frozen application cannot start a Python child process")
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
-        [str(Path(__file__).resolve().parent.parent), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    cmd = [sys.executable, "-m", "faceanon.synthesis", str(directory), str(folder), str(Path(__file__).resolve())]
     try:
-        done = subprocess.run([sys.executable, "-m", "faceanon.synthesis", str(directory), str(folder)],
-                              stdin=subprocess.DEVNULL, capture_output=True, text=True, env=env, timeout=timeout)
+        done = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=timeout)
     except (OSError, subprocess.TimeoutExpired) as e:
         raise RuntimeError(f"tracing G / G^s in a child process failed: {e}") from None
     if done.returncode != 0:
@@ -604,4 +603,6 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
 
 
 if __name__ == "__main__":  # the child process of compiled_generators
+    if Path(__file__).resolve() != Path(sys.argv[3]).resolve():
+        sys.exit(f"this faceanon ({Path(__file__).resolve()}) is not the parent's ({sys.argv[3]})")
     _trace_main(*sys.argv[1:3])

@@ -475,3 +475,13 @@ def test_ir_cache_keeps_the_most_recently_used_weights_and_drops_stale_temporari
     synthesis._prune_folders(tmp_path)
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
         [f"entry{i}" for i in range(2, synthesis.IR_KEEP + 2)] + ["entry8.456.tmp"])
+
+
+def test_tracing_child_refuses_another_faceanon_than_its_parents(tmp_path):
+    """The cache key hashes the parent's network code: a child that imported another faceanon (one
+    earlier on its path) would cache other networks under it, so it stops instead."""
+    wdir = tiny_weights(tmp_path / "w")
+    done = subprocess.run([sys.executable, "-m", "faceanon.synthesis", str(wdir), str(tmp_path / "ir"),
+                           str(tmp_path / "other" / "synthesis.py")], capture_output=True, text=True, timeout=120)
+    assert done.returncode != 0 and "is not the parent's" in done.stderr
+    assert not (tmp_path / "ir").exists()
