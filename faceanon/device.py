@@ -39,7 +39,8 @@ def resolve_device(device: str = "auto") -> str:
     """"auto" -> "cuda" when available else "cpu"; "cuda" without CUDA or an unknown name -> DeviceError.
 
     On Linux with no GPU driver (:data:`GPU_NODES`) "auto" is "cpu" without importing torch: the
-    default mode runs its networks in OpenVINO, and torch alone is ~185 MB of RSS and ~1.8 s."""
+    default mode runs its networks in OpenVINO, and torch alone is ~185 MB of RSS (with it,
+    ``load_anonymizer("auto")`` took 2.04-2.25 s against 0.76-0.84 s)."""
     if device == "cpu" or (device == "auto" and sys.platform.startswith("linux")
                            and not any(map(os.path.exists, GPU_NODES))):
         return "cpu"

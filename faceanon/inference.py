@@ -118,10 +118,7 @@ class OpenVinoModel:
         uint8 images instead; the conversion runs inside the compiled network."""
         import openvino as ov
 
-        try:
-            model = ov.Core().read_model(str(path))
-        except Exception as e:  # OpenVINO raises its own RuntimeError subclasses
-            raise WeightsError(f"OpenVINO cannot read {path}: {type(e).__name__}: {e}") from None
+        model = _read(path)
         if image_input:
             from openvino.preprocess import PrePostProcessor
 
@@ -136,13 +133,7 @@ class OpenVinoModel:
     def from_ir(cls, path: Path, **kwargs) -> OpenVinoModel:
         """Read OpenVINO IR (``path`` the .xml, its weights the .bin beside it), e.g. one
         :func:`save_ir` wrote; a file OpenVINO cannot read is a WeightsError."""
-        import openvino as ov
-
-        try:
-            model = ov.Core().read_model(str(path))
-        except Exception as e:  # OpenVINO raises its own RuntimeError subclasses
-            raise WeightsError(f"OpenVINO cannot read {path}: {type(e).__name__}: {e}") from None
-        return cls(model, **kwargs)
+        return cls(_read(path), **kwargs)
 
     @classmethod
     def from_torch(cls, module, example_inputs: tuple, *, cache: Path | None = None, **kwargs) -> OpenVinoModel:
@@ -211,6 +202,16 @@ class OpenVinoModel:
         request = self._request(tuple(a.shape for a in arrays))
         request.infer(arrays)
         return [request.get_tensor(o).data.copy() for o in request.model_outputs]
+
+
+def _read(path: Path):
+    """The OpenVINO model in ``path`` (ONNX, or IR's .xml); WeightsError when OpenVINO cannot read it."""
+    import openvino as ov
+
+    try:
+        return ov.Core().read_model(str(path))
+    except Exception as e:  # OpenVINO raises its own RuntimeError subclasses
+        raise WeightsError(f"OpenVINO cannot read {path}: {type(e).__name__}: {e}") from None
 
 
 def trace(module, example_inputs: tuple):

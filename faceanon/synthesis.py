@@ -111,8 +111,7 @@ class Synthesizer:
         if compiled is not None:
             input_size, self.context, self.z_dim = compiled.input_size, compiled.context, compiled.z_dim
         else:
-            self.context = bool(getattr(G_s, "takes_context", False))
-            self.z_dim = int(getattr(G_s, "z_dim", 0) or 0)
+            self.context, self.z_dim = _inputs_of(G_s)
         self.input_size = int(input_size)
         # What runs G and G^s (numpy float32 in and out), and in which precision the CPU runs them.
         if engine == "openvino":
@@ -391,6 +390,12 @@ def _softmax(logits: np.ndarray) -> np.ndarray:
     return e / e.sum(1, keepdims=True)
 
 
+def _inputs_of(G_s) -> tuple[bool, int]:
+    """(context, z_dim) of a G^s module: whether it takes (part map, context, mask), else the size
+    of its noise z (0: the part map alone)."""
+    return bool(getattr(G_s, "takes_context", False)), int(getattr(G_s, "z_dim", 0) or 0)
+
+
 def _example_inputs(s: int, context: bool, z_dim: int) -> tuple[tuple, tuple]:
     """Torch inputs (batch 1) to trace G and G^s at S = ``s``."""
     import torch
@@ -449,9 +454,10 @@ def compiled_generators(directory: Path | None = None, *, timeout: float = 180) 
 
     directory = Path(directory) if directory is not None else weights.weights_dir()
     key = hashlib.sha256(f"{IR_FORMAT}|{ov.__version__}".encode())
+    manifest = weights.read_manifest(directory)
     for name in (G_FILE, G_S_FILE):
         weights.resolve(name, directory)  # sha256-verified
-        key.update(weights.read_manifest(directory)[name]["sha256"].encode())
+        key.update(manifest[name]["sha256"].encode())
     for src in sorted((Path(__file__).resolve().parent / "models").glob("*.py")):
         key.update(src.read_bytes())
     folder = cache_dir() / "openvino" / "generators" / key.hexdigest()[:32]
@@ -499,7 +505,7 @@ def _trace_main(directory: str, folder: str) -> None:
     from faceanon.inference import save_ir, trace
 
     G, G_s, size = load_generators(Path(directory))
-    context, z_dim = bool(getattr(G_s, "takes_context", False)), int(getattr(G_s, "z_dim", 0) or 0)
+    context, z_dim = _inputs_of(G_s)
     folder = Path(folder)
     tmp = folder.with_name(f"{folder.name}.{os.getpid()}.tmp")
     shutil.rmtree(tmp, ignore_errors=True)
@@ -572,25 +578,22 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         raise WeightsError(f"--parts donor needs {DONORS_FILE} in the weights folder "
                            "(make it with `faceanon data donors`), or use --parts own")
     donors = load_donors(directory) if parts == "donor" else None
-    if engine in ("auto", "openvino") and device == "cpu":
-        from faceanon import inference
+    from faceanon import inference
 
-        if inference.available():
+    openvino = device == "cpu" and inference.available()
+    if engine in ("auto", "openvino") and openvino:
+        try:
+            compiled = compiled_generators(directory)  # WeightsError (a failed check) goes to the caller
+        except RuntimeError:  # the child failed (say, an unwritable cache): traced here below
+            compiled = None
+        if compiled is not None:
             try:
-                compiled = compiled_generators(directory)  # WeightsError (a failed check) goes to the caller
-            except RuntimeError:  # the child failed (say, an unwritable cache): traced here below
-                compiled = None
-            if compiled is not None:
-                try:
-                    return Synthesizer(compiled=compiled, engine="openvino", seed=seed, donors=donors,
-                                       threads=threads)
-                except Exception:  # noqa: BLE001 - a damaged cache entry: dropped, traced here below
-                    shutil.rmtree(compiled.G.parent, ignore_errors=True)
+                return Synthesizer(compiled=compiled, engine="openvino", seed=seed, donors=donors, threads=threads)
+            except Exception:  # noqa: BLE001 - a damaged cache entry: dropped, traced here below
+                shutil.rmtree(compiled.G.parent, ignore_errors=True)
     G, G_s, size = load_generators(directory)
     if engine == "auto":
-        from faceanon import inference
-
-        if device == "cpu" and inference.available():
+        if openvino:
             try:
                 return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors,
                                    engine="openvino", threads=threads)
