@@ -278,7 +278,8 @@ class Synthesizer:
             masks = np.stack([face_mask(o, b, hull=h)
                               for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
             m = masks[:, None]
-            fake = self._run_G_s(onehot, x * (1 - m), m)
+            style = (self._noise(n, keys),) if self.z_dim else ()
+            fake = self._run_G_s(onehot, x * (1 - m), m, *style)
             if keys is not None:
                 fake = np.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
                 for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
@@ -402,7 +403,7 @@ def _example_inputs(s: int, context: bool, z_dim: int) -> tuple[tuple, tuple]:
 
     x, seg, mask = torch.zeros(1, 3, s, s), torch.zeros(1, N_PARTS, s, s), torch.ones(1, 1, s, s)
     if context:
-        return (x,), (seg, x, mask)
+        return (x,), ((seg, x, mask, torch.zeros(1, z_dim)) if z_dim else (seg, x, mask))
     return (x,), ((seg, torch.zeros(1, z_dim)) if z_dim else (seg,))
 
 
@@ -431,7 +432,7 @@ class CompiledGenerators(NamedTuple):
     G: Path  # the IR's .xml
     G_s: Path
     input_size: int
-    context: bool  # G^s takes (part map, context, mask)
+    context: bool  # G^s takes (part map, context, mask), + z when z_dim > 0
     z_dim: int  # else (part map, z) when z_dim > 0, else (part map)
 
 

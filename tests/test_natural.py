@@ -68,6 +68,37 @@ def test_context_generator_shapes_and_sees_no_face_pixel():
         g(seg[:, :3], x, mask)
 
 
+def test_style_z_starts_at_zero_and_then_draws_one_face_per_z():
+    """A G^s with a style z continues exactly from one without (its z layers start at zero), and
+    once they are trained each z draws its own face; E maps the face region only to (mu, logvar)."""
+    torch.manual_seed(0)
+    plain = models.build("context_spade_generator", size=S, nf=4, spade_hidden=8).eval()
+    styled = models.build("context_spade_generator", size=S, nf=4, spade_hidden=8, z_dim=6).eval()
+    missing, unexpected = styled.load_state_dict(plain.state_dict(), strict=False)
+    assert not unexpected and missing and all(k.startswith(("z_fc.", "z_up.")) for k in missing)
+    seg = torch.zeros(2, N_PARTS, S, S)
+    seg[:, 1] = 1
+    mask = torch.zeros(2, 1, S, S)
+    mask[..., 8:24, 8:24] = 1
+    ctx = (torch.rand(2, 3, S, S) * 2 - 1) * (1 - mask)
+    z1, z2 = torch.randn(2, 6), torch.randn(2, 6)
+    with torch.no_grad():
+        assert torch.allclose(styled(seg, ctx, mask, z1), plain(seg, ctx, mask), atol=1e-6)
+        for fc in (styled.z_fc, *styled.z_up):
+            torch.nn.init.normal_(fc.weight)
+        a, b, a2 = styled(seg, ctx, mask, z1), styled(seg, ctx, mask, z2), styled(seg, ctx, mask, z1)
+    assert torch.equal(a, a2) and (a - b).abs().mean() > 0.01
+    E = models.build("style_encoder", size=S, z_dim=6, nf=4).eval()
+    x = torch.rand(2, 3, S, S) * 2 - 1
+    y = x.clone()
+    y[..., :8, :] = torch.rand(2, 3, 8, S)  # outside the face: not seen
+    with torch.no_grad():
+        (mu, logvar), (mu2, _) = E(x, mask), E(y, mask)
+    assert mu.shape == logvar.shape == (2, 6) and torch.equal(mu, mu2)
+    with pytest.raises(models.ConfigError):
+        models.build("style_encoder", size=S, z_dim=0)
+
+
 class BlobG(torch.nn.Module):
     """Stand-in G: background with a small skin blob in the top-left corner."""
 
@@ -90,6 +121,45 @@ def test_context_synthesizer_redraws_only_the_mask(cdir):
         assert masks[k][partmaps.oval(S, boxes[k])].min() == 1.0
         keep = masks[k] == 0
         assert keep.any() and np.array_equal(faces[k][keep], crops[k][keep])
+
+
+def styled_weights(directory: Path, z_dim: int = 4) -> Path:
+    """context_weights with a G^s that takes a style z (its z layers drawn at random, not zero)."""
+    context_weights(directory)
+    args = dict(size=S, label_channels=N_PARTS, nf=4, spade_hidden=8, z_dim=z_dim)
+    torch.manual_seed(1)
+    net = models.build("context_spade_generator", **args)
+    for fc in (net.z_fc, *net.z_up):
+        torch.nn.init.normal_(fc.weight, std=3.0)
+    state = {k: v.half() for k, v in net.state_dict().items()}
+    path = weights.save_checkpoint(directory / synthesis.G_S_FILE, "context_spade_generator", args, state,
+                                   input_size=S, labels=list(PART_LABELS), z_dim=z_dim)
+    weights.add_to_manifest(path, role="test", licence="test", source="tests/test_natural.py random init")
+    return directory
+
+
+def test_a_styled_generator_draws_one_new_face_per_track_in_both_engines(tmp_path, monkeypatch):
+    """With a style z, each track's z follows (seed, key): the same face in every frame, another
+    for another track; an independent image draws a fresh z. OpenVINO's IR takes z as torch does."""
+    monkeypatch.setenv("FACEANON_CACHE", str(tmp_path / "cache"))
+    wdir = styled_weights(tmp_path / "w")
+    crops = np.random.default_rng(0).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    crops[1] = crops[0]
+    boxes = np.array([[8, 6, 24, 28]] * 2, np.float32)
+    drawn = {}
+    for engine in ("torch", "openvino"):
+        synth = synthesis.load_synthesizer(wdir, parts="own", engine=engine, seed=3)
+        assert synth.z_dim == 4 and synth.engine == engine
+        a, _, masks = synth(crops, keys=[1, 2], boxes=boxes)
+        b = synth(crops[:1], keys=[1], boxes=boxes[:1])[0]
+        face = masks[0] > 0
+        assert np.abs(a[0].astype(int) - b[0]).max() <= 1  # a track keeps its face
+        assert np.abs(a[0].astype(int) - a[1])[face].mean() > 2  # the same crop, another track: another face
+        drawn[engine] = a.astype(int)
+    assert np.abs(drawn["torch"] - drawn["openvino"]).mean() < 3
+    free = synthesis.load_synthesizer(wdir, parts="own", engine="torch", seed=3)
+    one, two = free(crops[:1], boxes=boxes[:1])[0], free(crops[:1], boxes=boxes[:1])[0]
+    assert np.abs(one.astype(int) - two)[0][face].mean() > 2  # no key: a new z each time
 
 
 def test_pipeline_with_context_generator_keeps_outside_pixels(cdir):
@@ -367,6 +437,53 @@ def test_natural_recipe_trains_checkpoints_resumes_and_exports(tmp_path):
     entry = weights.read_manifest(out)["G_s.pt"]
     assert entry["steps"] == 3 and "research use" in entry["licence"]
     assert entry["sha256"] == weights.sha256_file(out / "G_s.pt")
+
+
+def test_natural_recipe_adds_a_style_z_to_exported_weights_and_ships_e(tmp_path):
+    """``--init`` from a G^s without z and ``z_dim`` > 0: the run starts from what that G^s drew,
+    trains E with a KL term, exports E.pt beside D_s.pt, and a new machine continues from them;
+    the pipeline then draws one new face per track."""
+    from click.testing import CliRunner
+
+    from faceanon.cli import main
+    from faceanon.models.vgg import VGG16Features
+    from faceanon.training import natural
+
+    ds = _tiny_dataset(tmp_path / "ds")
+    vgg = VGG16Features(widths=(4, 8, 8), depths=(1, 1, 1)).eval()
+    cfg = natural.NaturalConfig(size=S, nf=4, spade_hidden=8, ndf=4, ngf_G=4, n_blocks_G=1, batch_size=2, steps=2,
+                                datasets=(str(ds),), checkpoint_every=1, image_every=100, log_every=1, bf16=False)
+    natural.train(cfg, tmp_path / "run", vgg=vgg)
+    base = tmp_path / "base"
+    shutil.copytree(context_weights(tmp_path / "b0"), base)
+    assert CliRunner().invoke(main, ["export", str(tmp_path / "run"), "--out", str(base)]).exit_code == 0
+    assert not (base / "E.pt").exists()  # no z, no E
+    same = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 2}), tmp_path / "z0", init=base, vgg=vgg,
+                         overrides={"z_dim": 6})
+    assert same.step == 2 and same.E is not None and same.G_s.z_dim == 6
+    shipped = natural.init_state(base)["nets"]["G_s"]
+    assert all(torch.equal(v, shipped[k]) for k, v in same.G_s.state_dict().items() if k in shipped)
+    # the CLI's --z-dim reaches the natural recipe (it was once dropped without a word)
+    r = CliRunner().invoke(main, ["train", "--recipe", "natural", "--data", str(ds), "--out", str(tmp_path / "z"),
+                                  "--init", str(base), "--z-dim", "6", "--steps", "4", "--set", "train_G=false",
+                                  "--set", "batch_size=2", "--set", "log_every=1", "--set", "vgg_size=16"])
+    assert r.exit_code == 0, r.output
+    assert json.loads((tmp_path / "z" / "config.json").read_text())["z_dim"] == 6
+    logs = [json.loads(line) for line in (tmp_path / "z" / "losses.jsonl").read_text().splitlines()][1:]
+    # free bits: the KL term is at least λ_kl · kl_free per dimension
+    assert all(rec["G_s/kl"] >= 0.05 * 0.25 * 6 - 1e-4 for rec in logs) and "G/ce" not in logs[0]
+    out = tmp_path / "w"
+    shutil.copytree(base, out)
+    r = CliRunner().invoke(main, ["export", str(tmp_path / "z"), "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    assert (out / "E.pt").is_file() and "E.pt" in weights.read_manifest(out)
+    assert torch.equal(natural.init_state(out)["nets"]["E"]["mu.weight"],
+                       torch.load(tmp_path / "z" / "checkpoints" / "last.pt", weights_only=True)["nets"]["E"]
+                       ["mu.weight"].half().float())
+    cont = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 5}), tmp_path / "z2", init=out, vgg=vgg)
+    assert cont.step == 5 and cont.cfg.z_dim == 6
+    synth = synthesis.load_synthesizer(out, parts="own", engine="torch")
+    assert synth.context and synth.z_dim == 6
 
 
 def test_data_real_cuts_the_pipelines_crops_and_labels_them(tmp_path, monkeypatch):

@@ -160,7 +160,8 @@ def _train_natural(data, out, sets, resume, init, flags) -> None:
 
     names = {"size": "size", "steps": "steps", "batch_size": "batch_size", "seed": "seed", "nf": "nf",
              "spade_hidden": "spade_hidden", "ndf_s": "ndf", "ngf": "ngf_G", "n_blocks": "n_blocks_G",
-             "log_every": "log_every", "image_every": "image_every", "checkpoint_every": "checkpoint_every"}
+             "z_dim": "z_dim", "log_every": "log_every", "image_every": "image_every",
+             "checkpoint_every": "checkpoint_every"}
     given = {**_parse_set(sets), **{names[k]: v for k, v in flags.items() if v is not None and k in names}}
     cfg = natural.NaturalConfig.from_dict({"datasets": list(data), **given})
     command = shlex.join(["faceanon", *sys.argv[1:]])
@@ -172,7 +173,7 @@ def _train_natural(data, out, sets, resume, init, flags) -> None:
         bar = bars[0]
         bar.n = step
         if step % cfg.log_every == 0:
-            bar.set_postfix({k: f"{v:.3f}" for k, v in logs.items() if k in ("G_s/l1", "G_s/vgg", "G/ce")})
+            bar.set_postfix({k: f"{v:.3f}" for k, v in logs.items() if k in ("G_s/l1", "G_s/vgg", "G_s/kl", "G/ce")})
         bar.refresh()
 
     try:

@@ -10,7 +10,8 @@ labels = ``faceanon.types.PART_LABELS``, L = 11):
 * D_X, D_Y ``patchgan``: (N, C, S, S) → (N, 1, h, w) raw patch scores.
 * G^s ``spade_generator``: one-hot part map (N, L, S, S) (+ z (N, z_dim)) → photo (N, 3, S, S) tanh.
 * G^s ``context_spade_generator`` (the default weights): part map + the crop with its face zeroed +
-  the face mask → photo; see :mod:`faceanon.models.context`.
+  the face mask (+ a style z) → photo; see :mod:`faceanon.models.context`.
+* E ``style_encoder``: the real face → (mu, logvar) of its style z (training the context G^s only).
 * D^s_X,k ``multiscale_discriminator``: image → M lists of per-layer features.
 * ψ ``vgg16_features``: image → 5 VGG16 feature maps.
 """
@@ -22,7 +23,7 @@ from typing import Any
 from torch import nn
 
 from faceanon.errors import ConfigError
-from faceanon.models.context import ContextSPADEGenerator
+from faceanon.models.context import ContextSPADEGenerator, StyleEncoder
 from faceanon.models.cyclegan import PatchGAN, ResnetGenerator
 from faceanon.models.spade import MultiscaleDiscriminator, SPADEGenerator, remove_spectral_norm
 from faceanon.models.vgg import VGG16Features
@@ -32,12 +33,13 @@ ARCHS: dict[str, type[nn.Module]] = {
     "patchgan": PatchGAN,
     "spade_generator": SPADEGenerator,
     "context_spade_generator": ContextSPADEGenerator,
+    "style_encoder": StyleEncoder,
     "multiscale_discriminator": MultiscaleDiscriminator,
     "vgg16_features": VGG16Features,
 }
 
 __all__ = ["ARCHS", "build", "remove_spectral_norm", "ResnetGenerator", "PatchGAN",
-           "SPADEGenerator", "ContextSPADEGenerator", "MultiscaleDiscriminator", "VGG16Features"]
+           "SPADEGenerator", "ContextSPADEGenerator", "StyleEncoder", "MultiscaleDiscriminator", "VGG16Features"]
 
 
 def build(arch: str, **arch_args: Any) -> nn.Module:

@@ -9,12 +9,20 @@ surroundings and meets them without a seam:
       seg      (N, L, S, S) one-hot part map (the face's outline, a donor's eyes/brows/nose/mouth)
       context  (N, 3, S, S) the crop in [-1, 1] with the face region zeroed (x · (1 − mask))
       mask     (N, 1, S, S) 1 where the face is replaced (the face hull ∪ the detected box's oval)
+      z        (N, z_dim) the new face's style when ``z_dim`` > 0 (None: zeros, the mean style);
+               drawn from N(0, I) at run time, from :class:`StyleEncoder` of the real face in training
       → (N, 3, S, S) in [-1, 1] (tanh); callers composite ``mask · out + (1 − mask) · x``.
 
 Shape: a U-Net. Encoder Conv3 (nf) then 4× [Conv4 s2 · IN · LReLU] (nf → 2 → 4 → 8 → 8·nf, S/16);
 decoder at each scale: SPADE residual block (modulated by cat(seg, mask)), ×2 nearest upsampling,
 1×1 fusion with the encoder's skip; full resolution ends in Conv3 · LReLU · Conv3 · tanh. No face
-pixel of the original is visible to it: the face region of ``context`` is zero.
+pixel of the original is visible to it: the face region of ``context`` is zero. With ``z_dim`` > 0 a
+linear map of z is added to the features at S/16 and after every fusion (zero-initialized, so a
+G^s trained without z continues from exactly what it drew).
+
+:class:`StyleEncoder` E is SPADE's multimodal encoder, for training only: the real face (x · mask)
+→ (mu, logvar) of z, so that reconstruction can ask for the face's own details and the KL term keeps
+z close to N(0, I), where run time draws a new person.
 """
 
 from __future__ import annotations
@@ -45,6 +53,11 @@ class ContextSPADEGenerator(nn.Module):
                           nn.LeakyReLU(0.2))
             for a, b in zip(widths[:-1], widths[1:]))
         self.z_fc = _sn(nn.Linear(z_dim, widths[-1]), sn) if z_dim > 0 else None
+        # z at each decoder scale too (after the fusion): style reaches the fine detail
+        self.z_up = nn.ModuleList(nn.Linear(z_dim, w) for w in widths[-2::-1]) if z_dim > 0 else None
+        for fc in ([self.z_fc, *self.z_up] if z_dim > 0 else []):
+            nn.init.zeros_(getattr(fc, "weight_orig", fc.weight))
+            nn.init.zeros_(fc.bias)
         # decoder: a SPADE block at S/16, S/8, S/4, S/2; fusion after each upsampling
         self.blocks = nn.ModuleList(SPADEResBlock(w, w, cond, spade_hidden, sn) for w in widths[:0:-1])
         self.fuse = nn.ModuleList(_sn(nn.Conv2d(a + b, b, 1), sn) for a, b in zip(widths[:0:-1], widths[-2::-1]))
@@ -61,10 +74,37 @@ class ContextSPADEGenerator(nn.Module):
         for down in self.down:
             skips.append(down(skips[-1]))
         x = skips.pop()
-        if self.z_fc is not None and z is not None:
+        use_z = self.z_fc is not None and z is not None
+        if use_z:
             x = x + self.z_fc(z)[:, :, None, None]
-        for block, fuse in zip(self.blocks, self.fuse):
+        for i, (block, fuse) in enumerate(zip(self.blocks, self.fuse)):
             x = block(x, cond)
             x = F.interpolate(x, scale_factor=2, mode="nearest")
             x = F.leaky_relu(fuse(torch.cat([x, skips.pop()], 1)), 0.2)
+            if use_z:
+                x = x + self.z_up[i](z)[:, :, None, None]
         return torch.tanh(self.out(x))
+
+
+class StyleEncoder(nn.Module):
+    """E: the face region of a photo → (mu, logvar) of its style z, (N, z_dim) each.
+
+    Input cat(x · mask, mask) (N, 4, S, S); [Conv3 s2 · IN · LReLU] down to 4 × 4 (at most 5 of
+    them: nf → 2 → 4 → 4 → 4·nf at S = 128), global average pooling, two linear heads. Used only to
+    train G^s (SPADE's VAE mode)."""
+
+    def __init__(self, size: int = 128, z_dim: int = 64, nf: int = 32) -> None:
+        super().__init__()
+        if z_dim < 1:
+            raise ValueError(f"StyleEncoder needs z_dim >= 1, got {z_dim}")
+        self.size, self.z_dim = size, z_dim
+        n_down = min(5, max(1, size.bit_length() - 3))  # 128 → 5, 64 → 4, 32 → 3: 4 × 4 at the end
+        widths = (4, nf, 2 * nf, 4 * nf, 4 * nf, 4 * nf)[:n_down + 1]
+        self.body = nn.Sequential(*(m for a, b in zip(widths[:-1], widths[1:]) for m in (
+            nn.Conv2d(a, b, 3, stride=2, padding=1), nn.InstanceNorm2d(b), nn.LeakyReLU(0.2))))
+        self.mu = nn.Linear(widths[-1], z_dim)
+        self.logvar = nn.Linear(widths[-1], z_dim)
+
+    def forward(self, face: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        h = self.body(torch.cat([face * mask, mask], 1)).mean((2, 3))
+        return self.mu(h), self.logvar(h)

@@ -11,6 +11,11 @@ Losses per step (named, summed by the loop, the paper's synthesis terms plus a r
 term): ``adv`` hinge over a multiscale D^s conditioned on (image, part map, mask); ``fm`` feature
 matching against x; ``vgg`` VGG16 perceptual distance (relu1_2..relu3_3, layer weights as SPADE's);
 ``l1`` on the face region. G is trained with cross-entropy against the FaceMesh map (``seg``).
+With ``z_dim`` > 0 (SPADE's multimodal mode) G^s also takes a style z: in training the encoder E
+gives it the real face's (z = mu + σ·ε), and ``kl`` (λ_kl · KL(q(z|x) ‖ N(0, I)), summed over z's
+dimensions, averaged over the batch, each dimension's first ``kl_free`` nats free) keeps it where
+run time draws z ~ N(0, I): a new person per
+face, instead of the mean face the reconstruction losses pull a deterministic G^s towards.
 bf16 autocast + channels_last on CPU (AMX; fp32 on a CPU without native bf16); fp32 master weights.
 
 A run folder holds ``config.json`` (with the precision its first start computed in),
@@ -71,6 +76,10 @@ class NaturalConfig:
     image_every: int = 200
     checkpoint_every: int = 100
     bf16: bool = True
+    z_dim: int = 0  # > 0: G^s takes a style z, and E is trained with it
+    nf_E: int = 32
+    lambda_kl: float = 0.05
+    kl_free: float = 0.25  # nats per z dimension the KL term lets through unpenalized ("free bits")
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
@@ -78,13 +87,17 @@ class NaturalConfig:
             raise ConfigError("natural recipe: size must be a multiple of 16, batch_size >= 1, steps >= 0")
 
     def arch_args(self) -> dict[str, tuple[str, dict[str, Any]]]:
+        z = {"z_dim": self.z_dim} if self.z_dim else {}
+        style = {"E": ("style_encoder", {"size": self.size, "z_dim": self.z_dim, "nf": self.nf_E})} \
+            if self.z_dim else {}
         return {
             "G_s": ("context_spade_generator", {"size": self.size, "label_channels": N_PARTS, "nf": self.nf,
-                                                "spade_hidden": self.spade_hidden}),
+                                                "spade_hidden": self.spade_hidden, **z}),
             "D_s": ("multiscale_discriminator", {"in_channels": 3 + N_PARTS + 1, "ndf": self.ndf,
                                                  "n_layers": self.n_layers_D, "num_D": self.num_D}),
             "G": ("resnet_generator", {"in_channels": 3, "out_channels": N_PARTS, "ngf": self.ngf_G,
                                        "n_blocks": self.n_blocks_G, "out_activation": "none"}),
+            **style,
         }
 
     @classmethod
@@ -165,14 +178,26 @@ def vgg_trunk() -> VGG16Features:
     return net.eval()
 
 
-def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
-    """Named G^s losses and the composited output (mask · G^s + (1 − mask) · x)."""
-    out = G_s(seg, x * (1 - mask), mask)
+def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig,
+                     E=None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+    """Named G^s losses and the composited output (mask · G^s + (1 − mask) · x). ``E``: the style
+    encoder (``cfg.z_dim`` > 0), whose z of the real face G^s draws with."""
+    terms = {}
+    if E is not None:
+        mu, logvar = (t.float() for t in E(x, mask))
+        z = mu + torch.randn_like(mu) * torch.exp(0.5 * logvar)
+        out = G_s(seg, x * (1 - mask), mask, z)
+        kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp())).mean(0)  # per dimension, over the batch
+        # free bits: with the z layers of G^s starting at zero, a plain KL term wins at once and E
+        # collapses onto the prior (z ignored; seen here: KL 0.01 nats after 100 steps)
+        terms["kl"] = cfg.lambda_kl * kl.clamp(min=cfg.kl_free).sum()
+    else:
+        out = G_s(seg, x * (1 - mask), mask)
     comp = mask * out + (1 - mask) * x
     d_fake = D_s(torch.cat([comp, seg, mask], 1))
     with torch.no_grad():
         d_real = D_s(torch.cat([x, seg, mask], 1))
-    terms = {"adv": cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake)}
+    terms["adv"] = cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake)
     fm = 0.0
     for fr, ff in zip(d_real, d_fake):
         for a, b in zip(fr[:-1], ff[:-1]):
@@ -207,8 +232,10 @@ class NaturalTrainer:
         self.G_s = _build(arch["G_s"]).to(memory_format=cl)
         self.D_s = _build(arch["D_s"]).to(memory_format=cl)
         self.G = _build(arch["G"]).to(memory_format=cl)
+        self.E = _build(arch["E"]).to(memory_format=cl) if "E" in arch else None
         self.vgg = (vgg if vgg is not None else vgg_trunk()).to(memory_format=cl)
-        self.opt_g = torch.optim.Adam(self.G_s.parameters(), cfg.lr_g, betas=(0.0, 0.999))
+        params = [*self.G_s.parameters(), *(self.E.parameters() if self.E is not None else ())]
+        self.opt_g = torch.optim.Adam(params, cfg.lr_g, betas=(0.0, 0.999))
         self.opt_d = torch.optim.Adam(self.D_s.parameters(), cfg.lr_d, betas=(0.0, 0.999))
         self.opt_seg = torch.optim.Adam(self.G.parameters(), cfg.lr_seg, betas=(0.5, 0.999))
         self.rng = np.random.default_rng(cfg.seed)
@@ -232,7 +259,7 @@ class NaturalTrainer:
         x, seg, mask = (t.contiguous(memory_format=torch.channels_last) for t in (x, seg, mask))
         logs: dict[str, float] = {}
         with self._autocast():
-            terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg)
+            terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E)
         total = sum(terms.values())
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
@@ -258,14 +285,16 @@ class NaturalTrainer:
 
     @torch.no_grad()
     def sample_grid(self, n: int = 6) -> np.ndarray:
-        """RGB grid rows: input | mask | G^s output | target (fixed samples)."""
+        """RGB grid rows: input | mask | G^s output | target (fixed samples; with a style z, a fixed
+        z ~ N(0, I) per row, as run time draws it)."""
         from faceanon.types import colorize
 
         idx = np.linspace(0, len(self.samples) - 1, n).astype(int)
         x, seg, lab, mask = make_batch(self.samples, idx, self.cfg, np.random.default_rng(0))
         self.G_s.eval()
         with self._autocast():
-            out = self.G_s(seg, x * (1 - mask), mask).float()
+            z = torch.from_numpy(np.random.default_rng(1).standard_normal((n, self.cfg.z_dim), np.float32))
+            out = self.G_s(seg, x * (1 - mask), mask, *((z,) if self.E is not None else ())).float()
         self.G_s.train()
         comp = mask * out + (1 - mask) * x
         u8 = lambda t: ((t.permute(0, 2, 3, 1).numpy() + 1) * 127.5).clip(0, 255).astype(np.uint8)  # noqa: E731
@@ -273,14 +302,18 @@ class NaturalTrainer:
                 for k, lb in enumerate(lab)]
         return np.concatenate(rows, 0)
 
+    def nets(self) -> dict[str, torch.nn.Module]:
+        """The trained networks by name (E only with a style z)."""
+        return {"G_s": self.G_s, "D_s": self.D_s, "G": self.G, **({"E": self.E} if self.E is not None else {})}
+
     def state_dict(self) -> dict[str, Any]:
         return {"format": STATE_FORMAT, "config": asdict(self.cfg), "step": self.step, "wall": self.wall,
-                "nets": {"G_s": self.G_s.state_dict(), "D_s": self.D_s.state_dict(), "G": self.G.state_dict()},
+                "nets": {k: net.state_dict() for k, net in self.nets().items()},
                 "opts": {"g": self.opt_g.state_dict(), "d": self.opt_d.state_dict(), "seg": self.opt_seg.state_dict()},
                 "rng": self.rng.bit_generator.state, "torch_rng": torch.get_rng_state()}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
-        for k, net in (("G_s", self.G_s), ("D_s", self.D_s), ("G", self.G)):
+        for k, net in self.nets().items():
             net.load_state_dict(st["nets"][k])
         self.opt_g.load_state_dict(st["opts"]["g"])
         self.opt_d.load_state_dict(st["opts"]["d"])
@@ -288,6 +321,20 @@ class NaturalTrainer:
         self.rng.bit_generator.state = st["rng"]
         torch.set_rng_state(st["torch_rng"])
         self.step, self.wall = int(st["step"]), float(st["wall"])
+
+
+def _load_init(net: torch.nn.Module, sd: dict[str, torch.Tensor] | None, name: str) -> None:
+    """Load ``sd`` into ``net`` for ``--init``. A style z added to a G^s trained without one keeps
+    its zero-initialized z layers (so it starts from what that G^s drew), and a new E starts fresh;
+    anything else must fit exactly."""
+    if sd is None:
+        if name != "E":
+            raise RuntimeError(f"the weights folder has no {name}")
+        return
+    missing, unexpected = net.load_state_dict(sd, strict=False)
+    missing = [k for k in missing if not (name == "G_s" and k.startswith(("z_fc.", "z_up.")))]
+    if missing or unexpected:
+        raise RuntimeError(f"missing {missing[:3]}, unexpected {unexpected[:3]}")
 
 
 def _build(arch_args):
@@ -298,12 +345,14 @@ def _build(arch_args):
 def init_state(weights_dir: Path) -> dict[str, Any]:
     """The exported G.pt, G_s.pt and D_s.pt of a natural run (fp16, sha256-checked) as a state to
     continue training from: networks, config and step; fresh optimizers (the Adam moments are not
-    shipped)."""
+    shipped). E.pt (the style encoder) too where the folder has one."""
     g_s = weights.load_named("G_s.pt", weights_dir)
     meta = g_s.get("meta", {})
     if meta.get("recipe") != "natural":
         raise InputError(f"{weights_dir}: G_s.pt is not from the natural recipe")
     blobs = {"G_s": g_s, "G": weights.load_named("G.pt", weights_dir), "D_s": weights.load_named("D_s.pt", weights_dir)}
+    if (Path(weights_dir) / "E.pt").is_file():
+        blobs["E"] = weights.load_named("E.pt", weights_dir)
     nets = {n: {k: (v.float() if torch.is_floating_point(v) else v) for k, v in b["state_dict"].items()}
             for n, b in blobs.items()}
     return {"config": meta["config"], "step": int(meta["steps"]), "wall": float(meta.get("wall_time_s", 0)),
@@ -334,9 +383,9 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
     if state is not None and resume:
         tr.load_state_dict(state)
     if state is not None and not resume:
-        for k, net in (("G_s", tr.G_s), ("D_s", tr.D_s), ("G", tr.G)):
+        for k, net in tr.nets().items():
             try:
-                net.load_state_dict(state["nets"][k])
+                _load_init(net, state["nets"].get(k), k)
             except RuntimeError as e:
                 raise InputError(f"{init}: {k} does not fit this config (change only size, losses or "
                                  f"rates with --init): {str(e).splitlines()[0]}") from None
@@ -416,12 +465,15 @@ def export(run_dir: str | Path, out_dir: str | Path, *, checkpoint: str | Path |
             "recipe": "natural", "config": st["config"], "wall_time_s": round(float(st["wall"]), 1),
             "train_command": info.get("command", ""), "data_source": data_source}
     paths = []
-    for name, role, file in (("G", "segmentation", "G.pt"), ("G_s", "synthesis (context)", "G_s.pt"),
-                             ("D_s", "discriminator D^s (training only: `faceanon train --init`)", "D_s.pt")):
+    files = [("G", "segmentation", "G.pt"), ("G_s", "synthesis (context)", "G_s.pt"),
+             ("D_s", "discriminator D^s (training only: `faceanon train --init`)", "D_s.pt")]
+    if cfg.z_dim:
+        files.append(("E", "style encoder E (training only: `faceanon train --init`)", "E.pt"))
+    for name, role, file in files:
         arch, args = cfg.arch_args()[name]
         sd = {k: (v.half() if torch.is_floating_point(v) else v) for k, v in st["nets"][name].items()}
         path = weights.save_checkpoint(out_dir / file, arch, args, sd, **meta, role=role,
-                                       **({"z_dim": 0} if name == "G_s" else {}))
+                                       **({"z_dim": cfg.z_dim} if name == "G_s" else {}))
         if register:
             trained = f"trained by `{info.get('command') or 'faceanon train --recipe natural'}` on {data_source}"
             weights.add_to_manifest(path, role=role, licence=f"research use (trained on {data_source})",
