@@ -112,6 +112,7 @@ class Synthesizer:
             input_size, self.context, self.z_dim = compiled.input_size, compiled.context, compiled.z_dim
         else:
             self.context, self.z_dim = _inputs_of(G_s)
+            G_s = _run_time(G_s)
         self.input_size = int(input_size)
         # What runs G and G^s (numpy float32 in and out), and in which precision the CPU runs them.
         if engine == "openvino":
@@ -397,6 +398,17 @@ def _inputs_of(G_s) -> tuple[bool, int]:
     return bool(getattr(G_s, "takes_context", False)), int(getattr(G_s, "z_dim", 0) or 0)
 
 
+def _run_time(G_s):
+    """What runs as G^s: a context G^s with a style z is fed eps ~ N(0, I) through its fitted
+    style distribution (:class:`faceanon.models.StyleSampler`); any other G^s as it is."""
+    context, z_dim = _inputs_of(G_s)
+    if not (context and z_dim and hasattr(G_s, "z_mean")):
+        return G_s
+    from faceanon.models import StyleSampler
+
+    return StyleSampler(G_s)
+
+
 def _example_inputs(s: int, context: bool, z_dim: int) -> tuple[tuple, tuple]:
     """Torch inputs (batch 1) to trace G and G^s at S = ``s``."""
     import torch
@@ -436,7 +448,7 @@ class CompiledGenerators(NamedTuple):
     z_dim: int  # else (part map, z) when z_dim > 0, else (part map)
 
 
-IR_FORMAT = 1
+IR_FORMAT = 2
 """Bump when what :func:`_trace_main` writes changes; part of the IR cache key."""
 IR_KEEP = 4
 """Weights folders whose IR the cache keeps (the most recently used)."""
@@ -507,6 +519,7 @@ def _trace_main(directory: str, folder: str) -> None:
 
     G, G_s, size = load_generators(Path(directory))
     context, z_dim = _inputs_of(G_s)
+    G_s = _run_time(G_s)
     folder = Path(folder)
     tmp = folder.with_name(f"{folder.name}.{os.getpid()}.tmp")
     shutil.rmtree(tmp, ignore_errors=True)

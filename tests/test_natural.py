@@ -75,7 +75,7 @@ def test_style_z_starts_at_zero_and_then_draws_one_face_per_z():
     plain = models.build("context_spade_generator", size=S, nf=4, spade_hidden=8).eval()
     styled = models.build("context_spade_generator", size=S, nf=4, spade_hidden=8, z_dim=6).eval()
     missing, unexpected = styled.load_state_dict(plain.state_dict(), strict=False)
-    assert not unexpected and missing and all(k.startswith(("z_fc.", "z_up.")) for k in missing)
+    assert not unexpected and missing and all(k.startswith(("z_fc.", "z_up.", "z_mean", "z_std")) for k in missing)
     seg = torch.zeros(2, N_PARTS, S, S)
     seg[:, 1] = 1
     mask = torch.zeros(2, 1, S, S)
@@ -88,6 +88,12 @@ def test_style_z_starts_at_zero_and_then_draws_one_face_per_z():
             torch.nn.init.normal_(fc.weight)
         a, b, a2 = styled(seg, ctx, mask, z1), styled(seg, ctx, mask, z2), styled(seg, ctx, mask, z1)
     assert torch.equal(a, a2) and (a - b).abs().mean() > 0.01
+    # run time feeds eps ~ N(0, I) through the fitted style distribution
+    styled.z_mean.fill_(0.5)
+    styled.z_std.fill_(2.0)
+    with torch.no_grad():
+        c = models.StyleSampler(styled)(seg, ctx, mask, z1)
+        assert torch.equal(c, styled(seg, ctx, mask, 0.5 + 2.0 * z1))
     E = models.build("style_encoder", size=S, z_dim=6, nf=4).eval()
     x = torch.rand(2, 3, S, S) * 2 - 1
     y = x.clone()
@@ -465,23 +471,30 @@ def test_natural_recipe_adds_a_style_z_to_exported_weights_and_ships_e(tmp_path)
     assert all(torch.equal(v, shipped[k]) for k, v in same.G_s.state_dict().items() if k in shipped)
     # the CLI's --z-dim reaches the natural recipe (it was once dropped without a word)
     r = CliRunner().invoke(main, ["train", "--recipe", "natural", "--data", str(ds), "--out", str(tmp_path / "z"),
-                                  "--init", str(base), "--z-dim", "6", "--steps", "4", "--set", "train_G=false",
-                                  "--set", "batch_size=2", "--set", "log_every=1", "--set", "vgg_size=16"])
+                                  "--init", str(base), "--z-dim", "6", "--steps", "5", "--set", "train_G=false",
+                                  "--set", "batch_size=2", "--set", "log_every=1", "--set", "vgg_size=16",
+                                  "--set", "kl_warmup=2"])
     assert r.exit_code == 0, r.output
     assert json.loads((tmp_path / "z" / "config.json").read_text())["z_dim"] == 6
     logs = [json.loads(line) for line in (tmp_path / "z" / "losses.jsonl").read_text().splitlines()][1:]
-    # free bits: the KL term is at least λ_kl · kl_free per dimension
-    assert all(rec["G_s/kl"] >= 0.05 * 0.25 * 6 - 1e-4 for rec in logs) and "G/ce" not in logs[0]
+    # the KL term ramps up from 0 over E's first kl_warmup steps; then free bits: at least
+    # λ_kl · kl_free per dimension
+    assert logs[0]["G_s/kl"] == 0 and 0 < logs[1]["G_s/kl"] < logs[2]["G_s/kl"]
+    assert all(rec["G_s/kl"] >= 0.01 * 0.25 * 6 - 1e-4 for rec in logs[2:]) and "G/ce" not in logs[0]
     out = tmp_path / "w"
     shutil.copytree(base, out)
     r = CliRunner().invoke(main, ["export", str(tmp_path / "z"), "--out", str(out)])
     assert r.exit_code == 0, r.output
     assert (out / "E.pt").is_file() and "E.pt" in weights.read_manifest(out)
+    # export fits z's distribution over the run's faces (E's mu and σ) into G^s
+    sd = weights.load_named("G_s.pt", out)["state_dict"]
+    assert sd["z_std"].shape == (6,) and not torch.equal(sd["z_std"].float(), torch.ones(6))
+    assert (sd["z_std"].float() > 0).all()
     assert torch.equal(natural.init_state(out)["nets"]["E"]["mu.weight"],
                        torch.load(tmp_path / "z" / "checkpoints" / "last.pt", weights_only=True)["nets"]["E"]
                        ["mu.weight"].half().float())
-    cont = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 5}), tmp_path / "z2", init=out, vgg=vgg)
-    assert cont.step == 5 and cont.cfg.z_dim == 6
+    cont = natural.train(cfg.__class__(**{**cfg.__dict__, "steps": 6}), tmp_path / "z2", init=out, vgg=vgg)
+    assert cont.step == 6 and cont.cfg.z_dim == 6 and cont.style_steps == 4  # E's warm-up carries on
     synth = synthesis.load_synthesizer(out, parts="own", engine="torch")
     assert synth.context and synth.z_dim == 6
 

@@ -23,7 +23,7 @@ from typing import Any
 from torch import nn
 
 from faceanon.errors import ConfigError
-from faceanon.models.context import ContextSPADEGenerator, StyleEncoder
+from faceanon.models.context import ContextSPADEGenerator, StyleEncoder, StyleSampler
 from faceanon.models.cyclegan import PatchGAN, ResnetGenerator
 from faceanon.models.spade import MultiscaleDiscriminator, SPADEGenerator, remove_spectral_norm
 from faceanon.models.vgg import VGG16Features
@@ -39,7 +39,8 @@ ARCHS: dict[str, type[nn.Module]] = {
 }
 
 __all__ = ["ARCHS", "build", "remove_spectral_norm", "ResnetGenerator", "PatchGAN",
-           "SPADEGenerator", "ContextSPADEGenerator", "StyleEncoder", "MultiscaleDiscriminator", "VGG16Features"]
+           "SPADEGenerator", "ContextSPADEGenerator", "StyleEncoder", "StyleSampler", "MultiscaleDiscriminator",
+           "VGG16Features"]
 
 
 def build(arch: str, **arch_args: Any) -> nn.Module:

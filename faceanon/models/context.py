@@ -58,6 +58,9 @@ class ContextSPADEGenerator(nn.Module):
         for fc in ([self.z_fc, *self.z_up] if z_dim > 0 else []):
             nn.init.zeros_(getattr(fc, "weight_orig", fc.weight))
             nn.init.zeros_(fc.bias)
+        if z_dim > 0:  # the distribution of E's z over the training faces (fitted at export)
+            self.register_buffer("z_mean", torch.zeros(z_dim))
+            self.register_buffer("z_std", torch.ones(z_dim))
         # decoder: a SPADE block at S/16, S/8, S/4, S/2; fusion after each upsampling
         self.blocks = nn.ModuleList(SPADEResBlock(w, w, cond, spade_hidden, sn) for w in widths[:0:-1])
         self.fuse = nn.ModuleList(_sn(nn.Conv2d(a + b, b, 1), sn) for a, b in zip(widths[:0:-1], widths[-2::-1]))
@@ -86,12 +89,31 @@ class ContextSPADEGenerator(nn.Module):
         return torch.tanh(self.out(x))
 
 
+class StyleSampler(nn.Module):
+    """G^s at run time: forward(seg, context, mask, eps) draws with z = z_mean + z_std · eps, where
+    eps ~ N(0, I) and (z_mean, z_std) is the distribution of E's z over the training faces (mean and
+    spread of mu, plus E's own σ): a new person whose style lies where the training styles lie. One
+    eps per track keeps one person through a video."""
+
+    def __init__(self, G_s: ContextSPADEGenerator) -> None:
+        super().__init__()
+        if not G_s.z_dim:
+            raise ValueError("StyleSampler needs a G^s with a style z")
+        self.G_s = G_s
+        self.takes_context, self.z_dim = True, G_s.z_dim
+
+    def forward(self, seg: torch.Tensor, context: torch.Tensor, mask: torch.Tensor,
+                eps: torch.Tensor) -> torch.Tensor:
+        return self.G_s(seg, context, mask, self.G_s.z_mean + self.G_s.z_std * eps)
+
+
 class StyleEncoder(nn.Module):
     """E: the face region of a photo → (mu, logvar) of its style z, (N, z_dim) each.
 
     Input cat(x · mask, mask) (N, 4, S, S); [Conv3 s2 · IN · LReLU] down to 4 × 4 (at most 5 of
-    them: nf → 2 → 4 → 4 → 4·nf at S = 128), global average pooling, two linear heads. Used only to
-    train G^s (SPADE's VAE mode)."""
+    them: nf → 2 → 4 → 4 → 4·nf at S = 128), flattened, two linear heads (as SPADE's encoder: after
+    instance norm a global average would keep almost nothing of the face, and E collapsed with it).
+    Used only to train G^s (SPADE's VAE mode)."""
 
     def __init__(self, size: int = 128, z_dim: int = 64, nf: int = 32) -> None:
         super().__init__()
@@ -102,9 +124,13 @@ class StyleEncoder(nn.Module):
         widths = (4, nf, 2 * nf, 4 * nf, 4 * nf, 4 * nf)[:n_down + 1]
         self.body = nn.Sequential(*(m for a, b in zip(widths[:-1], widths[1:]) for m in (
             nn.Conv2d(a, b, 3, stride=2, padding=1), nn.InstanceNorm2d(b), nn.LeakyReLU(0.2))))
-        self.mu = nn.Linear(widths[-1], z_dim)
-        self.logvar = nn.Linear(widths[-1], z_dim)
+        self.grid = size >> n_down
+        self.mu = nn.Linear(widths[-1] * self.grid ** 2, z_dim)
+        self.logvar = nn.Linear(widths[-1] * self.grid ** 2, z_dim)
+        # start nearly deterministic (σ ≈ 0.05): at σ = 1 the noise swamps the little E knows at
+        # first and G^s learns to ignore z
+        nn.init.constant_(self.logvar.bias, -6.0)
 
     def forward(self, face: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        h = self.body(torch.cat([face * mask, mask], 1)).mean((2, 3))
+        h = self.body(torch.cat([face * mask, mask], 1)).flatten(1)
         return self.mu(h), self.logvar(h)

@@ -78,8 +78,9 @@ class NaturalConfig:
     bf16: bool = True
     z_dim: int = 0  # > 0: G^s takes a style z, and E is trained with it
     nf_E: int = 32
-    lambda_kl: float = 0.05
+    lambda_kl: float = 0.01  # per nat; SPADE's 0.05 let E carry nothing past the free bits here
     kl_free: float = 0.25  # nats per z dimension the KL term lets through unpenalized ("free bits")
+    kl_warmup: int = 1500  # E's first steps ramp λ_kl up from 0
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
@@ -178,10 +179,11 @@ def vgg_trunk() -> VGG16Features:
     return net.eval()
 
 
-def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig,
-                     E=None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
+                     kl_weight: float | None = None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
     """Named G^s losses and the composited output (mask · G^s + (1 − mask) · x). ``E``: the style
-    encoder (``cfg.z_dim`` > 0), whose z of the real face G^s draws with."""
+    encoder (``cfg.z_dim`` > 0), whose z of the real face G^s draws with; ``kl_weight``: λ_kl now
+    (None: ``cfg.lambda_kl``)."""
     terms = {}
     if E is not None:
         mu, logvar = (t.float() for t in E(x, mask))
@@ -190,7 +192,8 @@ def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig,
         kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp())).mean(0)  # per dimension, over the batch
         # free bits: with the z layers of G^s starting at zero, a plain KL term wins at once and E
         # collapses onto the prior (z ignored; seen here: KL 0.01 nats after 100 steps)
-        terms["kl"] = cfg.lambda_kl * kl.clamp(min=cfg.kl_free).sum()
+        weight = cfg.lambda_kl if kl_weight is None else kl_weight
+        terms["kl"] = weight * kl.clamp(min=cfg.kl_free).sum()
     else:
         out = G_s(seg, x * (1 - mask), mask)
     comp = mask * out + (1 - mask) * x
@@ -240,6 +243,7 @@ class NaturalTrainer:
         self.opt_seg = torch.optim.Adam(self.G.parameters(), cfg.lr_seg, betas=(0.5, 0.999))
         self.rng = np.random.default_rng(cfg.seed)
         self.step = 0
+        self.style_steps = 0  # steps E has trained (the KL warm-up)
         self.wall = 0.0
 
     @property
@@ -259,7 +263,7 @@ class NaturalTrainer:
         x, seg, mask = (t.contiguous(memory_format=torch.channels_last) for t in (x, seg, mask))
         logs: dict[str, float] = {}
         with self._autocast():
-            terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E)
+            terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E, self.kl_weight)
         total = sum(terms.values())
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
@@ -281,6 +285,7 @@ class NaturalTrainer:
             self.opt_seg.step()
             logs["G/ce"] = float(ce.detach())
         self.step += 1
+        self.style_steps += self.E is not None
         return logs
 
     @torch.no_grad()
@@ -302,12 +307,21 @@ class NaturalTrainer:
                 for k, lb in enumerate(lab)]
         return np.concatenate(rows, 0)
 
+    @property
+    def kl_weight(self) -> float:
+        """λ_kl for this step: ramped from 0 over E's first ``kl_warmup`` steps. Without it the KL
+        term wins before G^s has learnt to use z, and E collapses onto the prior (seen twice: z
+        moved the drawing by 0.06 and 0.25 grey levels after 800 and 400 steps)."""
+        ramp = min(1.0, self.style_steps / self.cfg.kl_warmup) if self.cfg.kl_warmup > 0 else 1.0
+        return self.cfg.lambda_kl * ramp
+
     def nets(self) -> dict[str, torch.nn.Module]:
         """The trained networks by name (E only with a style z)."""
         return {"G_s": self.G_s, "D_s": self.D_s, "G": self.G, **({"E": self.E} if self.E is not None else {})}
 
     def state_dict(self) -> dict[str, Any]:
         return {"format": STATE_FORMAT, "config": asdict(self.cfg), "step": self.step, "wall": self.wall,
+                "style_steps": self.style_steps,
                 "nets": {k: net.state_dict() for k, net in self.nets().items()},
                 "opts": {"g": self.opt_g.state_dict(), "d": self.opt_d.state_dict(), "seg": self.opt_seg.state_dict()},
                 "rng": self.rng.bit_generator.state, "torch_rng": torch.get_rng_state()}
@@ -321,6 +335,7 @@ class NaturalTrainer:
         self.rng.bit_generator.state = st["rng"]
         torch.set_rng_state(st["torch_rng"])
         self.step, self.wall = int(st["step"]), float(st["wall"])
+        self.style_steps = int(st.get("style_steps", 0))
 
 
 def _load_init(net: torch.nn.Module, sd: dict[str, torch.Tensor] | None, name: str) -> None:
@@ -332,7 +347,7 @@ def _load_init(net: torch.nn.Module, sd: dict[str, torch.Tensor] | None, name: s
             raise RuntimeError(f"the weights folder has no {name}")
         return
     missing, unexpected = net.load_state_dict(sd, strict=False)
-    missing = [k for k in missing if not (name == "G_s" and k.startswith(("z_fc.", "z_up.")))]
+    missing = [k for k in missing if not (name == "G_s" and k.startswith(("z_fc.", "z_up.", "z_mean", "z_std")))]
     if missing or unexpected:
         raise RuntimeError(f"missing {missing[:3]}, unexpected {unexpected[:3]}")
 
@@ -356,7 +371,7 @@ def init_state(weights_dir: Path) -> dict[str, Any]:
     nets = {n: {k: (v.float() if torch.is_floating_point(v) else v) for k, v in b["state_dict"].items()}
             for n, b in blobs.items()}
     return {"config": meta["config"], "step": int(meta["steps"]), "wall": float(meta.get("wall_time_s", 0)),
-            "nets": nets}
+            "style_steps": int(meta.get("style_steps", 0)), "nets": nets}
 
 
 def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init: Path | None = None,
@@ -389,7 +404,7 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
             except RuntimeError as e:
                 raise InputError(f"{init}: {k} does not fit this config (change only size, losses or "
                                  f"rates with --init): {str(e).splitlines()[0]}") from None
-        tr.step, tr.wall = state["step"], state["wall"]
+        tr.step, tr.wall, tr.style_steps = state["step"], state["wall"], state.get("style_steps", 0)
     if not resume:
         sources = [_source_of(d) for d in cfg.datasets]
         (out / "config.json").write_text(json.dumps({"recipe": "natural", **asdict(cfg), "command": command,
@@ -421,6 +436,31 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
     finally:
         log.close()
     return tr
+
+
+@torch.no_grad()
+def style_distribution(cfg: NaturalConfig, encoder_state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """{"z_mean", "z_std"}: the distribution of E's z over the run's training faces (each face once,
+    unflipped masks drawn with seed 0), per dimension: mean of mu; spread of mu with E's own σ added
+    (the aggregate posterior, fitted as a Gaussian). Run time draws z from it (StyleSampler), so a
+    weak KL term cannot leave N(0, I) where no training face lies."""
+    try:
+        samples = Samples(list(cfg.datasets), cfg.size)
+    except (ConfigError, InputError, OSError) as e:
+        raise InputError(f"exporting a G^s with a style z needs the run's datasets to fit z's distribution: {e}") \
+            from None
+    E = _build(cfg.arch_args()["E"]).eval()
+    E.load_state_dict(encoder_state)
+    rng = np.random.default_rng(0)
+    mus, variances = [], []
+    for start in range(0, len(samples), 32):
+        idx = np.arange(start, min(start + 32, len(samples)))
+        x, _, _, mask = make_batch(samples, idx, cfg, rng)
+        mu, logvar = E(x, mask)
+        mus.append(mu)
+        variances.append(logvar.exp())
+    mu, var = torch.cat(mus), torch.cat(variances)
+    return {"z_mean": mu.mean(0), "z_std": (mu.var(0, unbiased=False) + var.mean(0)).sqrt()}
 
 
 STATE_FORMAT = "faceanon.natural-train/1"
@@ -463,15 +503,19 @@ def export(run_dir: str | Path, out_dir: str | Path, *, checkpoint: str | Path |
     data_source = "; ".join(info.get("data_sources", [])) or ", ".join(cfg.datasets)
     meta = {"input_size": cfg.size, "labels": list(PART_LABELS), "steps": int(st["step"]),
             "recipe": "natural", "config": st["config"], "wall_time_s": round(float(st["wall"]), 1),
-            "train_command": info.get("command", ""), "data_source": data_source}
+            "train_command": info.get("command", ""), "data_source": data_source,
+            **({"style_steps": int(st.get("style_steps", 0))} if cfg.z_dim else {})}
     paths = []
     files = [("G", "segmentation", "G.pt"), ("G_s", "synthesis (context)", "G_s.pt"),
              ("D_s", "discriminator D^s (training only: `faceanon train --init`)", "D_s.pt")]
     if cfg.z_dim:
         files.append(("E", "style encoder E (training only: `faceanon train --init`)", "E.pt"))
+    nets = dict(st["nets"])
+    if cfg.z_dim:
+        nets["G_s"] = {**nets["G_s"], **style_distribution(cfg, st["nets"]["E"])}
     for name, role, file in files:
         arch, args = cfg.arch_args()[name]
-        sd = {k: (v.half() if torch.is_floating_point(v) else v) for k, v in st["nets"][name].items()}
+        sd = {k: (v.half() if torch.is_floating_point(v) else v) for k, v in nets[name].items()}
         path = weights.save_checkpoint(out_dir / file, arch, args, sd, **meta, role=role,
                                        **({"z_dim": cfg.z_dim} if name == "G_s" else {}))
         if register:
