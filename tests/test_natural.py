@@ -480,7 +480,7 @@ def test_natural_recipe_adds_a_style_z_to_exported_weights_and_ships_e(tmp_path)
     # the KL term ramps up from 0 over E's first kl_warmup steps; then free bits: at least
     # λ_kl · kl_free per dimension
     assert logs[0]["G_s/kl"] == 0 and 0 < logs[1]["G_s/kl"] < logs[2]["G_s/kl"]
-    assert all(rec["G_s/kl"] >= 0.01 * 0.25 * 6 - 1e-4 for rec in logs[2:]) and "G/ce" not in logs[0]
+    assert all(rec["G_s/kl"] >= 0.01 * 1.0 * 6 - 1e-4 for rec in logs[2:]) and "G/ce" not in logs[0]
     out = tmp_path / "w"
     shutil.copytree(base, out)
     r = CliRunner().invoke(main, ["export", str(tmp_path / "z"), "--out", str(out)])

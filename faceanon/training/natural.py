@@ -78,8 +78,8 @@ class NaturalConfig:
     bf16: bool = True
     z_dim: int = 0  # > 0: G^s takes a style z, and E is trained with it
     nf_E: int = 32
-    lambda_kl: float = 0.01  # per nat; SPADE's 0.05 let E carry nothing past the free bits here
-    kl_free: float = 0.25  # nats per z dimension the KL term lets through unpenalized ("free bits")
+    lambda_kl: float = 0.01  # per nat beyond the free bits (SPADE: 0.05); set once, not swept
+    kl_free: float = 1.0  # nats per z dimension the KL term lets through unpenalized ("free bits")
     kl_warmup: int = 1500  # E's first steps ramp λ_kl up from 0
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
