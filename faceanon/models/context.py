@@ -9,8 +9,8 @@ surroundings and meets them without a seam:
       seg      (N, L, S, S) one-hot part map (the face's outline, a donor's eyes/brows/nose/mouth)
       context  (N, 3, S, S) the crop in [-1, 1] with the face region zeroed (x · (1 − mask))
       mask     (N, 1, S, S) 1 where the face is replaced (the face hull ∪ the detected box's oval)
-      z        (N, z_dim) the new face's style when ``z_dim`` > 0 (None: zeros, the mean style);
-               drawn from N(0, I) at run time, from :class:`StyleEncoder` of the real face in training
+      z        (N, z_dim) the new face's style when ``z_dim`` > 0 (None: zeros); in training from
+               :class:`StyleEncoder` of the real face, at run time drawn by :class:`StyleSampler`
       → (N, 3, S, S) in [-1, 1] (tanh); callers composite ``mask · out + (1 − mask) · x``.
 
 Shape: a U-Net. Encoder Conv3 (nf) then 4× [Conv4 s2 · IN · LReLU] (nf → 2 → 4 → 8 → 8·nf, S/16);
@@ -21,8 +21,9 @@ linear map of z is added to the features at S/16 and after every fusion (zero-in
 G^s trained without z continues from exactly what it drew).
 
 :class:`StyleEncoder` E is SPADE's multimodal encoder, for training only: the real face (x · mask)
-→ (mu, logvar) of z, so that reconstruction can ask for the face's own details and the KL term keeps
-z close to N(0, I), where run time draws a new person.
+→ (mu, logvar) of z, so that reconstruction can ask for the face's own details while a KL term keeps
+z near N(0, I). Run time draws z from the distribution E's z had over the training faces
+(``z_mean``, ``z_std``, fitted at export) through :class:`StyleSampler`: a new person per track.
 """
 
 from __future__ import annotations

@@ -13,9 +13,10 @@ matching against x; ``vgg`` VGG16 perceptual distance (relu1_2..relu3_3, layer w
 ``l1`` on the face region. G is trained with cross-entropy against the FaceMesh map (``seg``).
 With ``z_dim`` > 0 (SPADE's multimodal mode) G^s also takes a style z: in training the encoder E
 gives it the real face's (z = mu + σ·ε), and ``kl`` (λ_kl · KL(q(z|x) ‖ N(0, I)), summed over z's
-dimensions, averaged over the batch, each dimension's first ``kl_free`` nats free) keeps it where
-run time draws z ~ N(0, I): a new person per
-face, instead of the mean face the reconstruction losses pull a deterministic G^s towards.
+dimensions, averaged over the batch, each dimension's first ``kl_free`` nats free, ramped up over
+``kl_warmup`` steps) keeps it near N(0, I). Export fits the distribution of E's z over the training
+faces into G^s (:func:`style_distribution`), and run time draws a new person per face from it,
+instead of the mean face the reconstruction losses pull a deterministic G^s towards.
 bf16 autocast + channels_last on CPU (AMX; fp32 on a CPU without native bf16); fp32 master weights.
 
 A run folder holds ``config.json`` (with the precision its first start computed in),
@@ -291,15 +292,16 @@ class NaturalTrainer:
     @torch.no_grad()
     def sample_grid(self, n: int = 6) -> np.ndarray:
         """RGB grid rows: input | mask | G^s output | target (fixed samples; with a style z, a fixed
-        z ~ N(0, I) per row, as run time draws it)."""
+        z ~ N(0, I) per row: the prior, as the z distribution is only fitted at export)."""
         from faceanon.types import colorize
 
         idx = np.linspace(0, len(self.samples) - 1, n).astype(int)
         x, seg, lab, mask = make_batch(self.samples, idx, self.cfg, np.random.default_rng(0))
         self.G_s.eval()
         with self._autocast():
-            z = torch.from_numpy(np.random.default_rng(1).standard_normal((n, self.cfg.z_dim), np.float32))
-            out = self.G_s(seg, x * (1 - mask), mask, *((z,) if self.E is not None else ())).float()
+            style = (torch.from_numpy(np.random.default_rng(1).standard_normal((n, self.cfg.z_dim), np.float32)),) \
+                if self.E is not None else ()
+            out = self.G_s(seg, x * (1 - mask), mask, *style).float()
         self.G_s.train()
         comp = mask * out + (1 - mask) * x
         u8 = lambda t: ((t.permute(0, 2, 3, 1).numpy() + 1) * 127.5).clip(0, 255).astype(np.uint8)  # noqa: E731
@@ -309,9 +311,10 @@ class NaturalTrainer:
 
     @property
     def kl_weight(self) -> float:
-        """λ_kl for this step: ramped from 0 over E's first ``kl_warmup`` steps. Without it the KL
-        term wins before G^s has learnt to use z, and E collapses onto the prior (seen twice: z
-        moved the drawing by 0.06 and 0.25 grey levels after 800 and 400 steps)."""
+        """λ_kl for this step: ramped from 0 over E's first ``kl_warmup`` steps, so that the KL term
+        does not win before G^s has learnt to use z. With free bits of 0.25 nat that alone did not
+        do it (E's σ after 400 steps: 0.76 at full weight from the start, 0.73 ramped); free bits of
+        1 nat did (0.40 at step 10000; ``benchmarks/bench_style.py``)."""
         ramp = min(1.0, self.style_steps / self.cfg.kl_warmup) if self.cfg.kl_warmup > 0 else 1.0
         return self.cfg.lambda_kl * ramp
 
