@@ -357,7 +357,9 @@ def _tiny_dataset(root: Path, n: int = 6, s: int = S) -> Path:
             cv2.ellipse(pm, (s // 2, s // 2), (s // 4, s // 3), 0, 0, 360, L["skin"], -1)
             pm[s // 2 - 2: s // 2, s // 3: s // 3 + 3] = L["eyes"]
             img = rng.integers(0, 256, (s, s, 3), dtype=np.uint8)
-            w.write(f"t{i}", img, pm, box=[s * 0.25, s * 0.17, s * 0.75, s * 0.83])
+            kp = {"right_eye": [s * 0.38, s * 0.45], "left_eye": [s * 0.62, s * 0.45], "nose": [s * 0.5, s * 0.58],
+                  "mouth_right": [s * 0.41, s * 0.7], "mouth_left": [s * 0.59, s * 0.7]}
+            w.write(f"t{i}", img, pm, box=[s * 0.25, s * 0.17, s * 0.75, s * 0.83], keypoints=kp)
         w.close()
     return root
 

@@ -82,6 +82,8 @@ class NaturalConfig:
     lambda_kl: float = 0.01  # per nat beyond the free bits (SPADE: 0.05); set once, not swept
     kl_free: float = 1.0  # nats per z dimension the KL term lets through unpenalized ("free bits")
     kl_warmup: int = 1500  # E's first steps ramp λ_kl up from 0
+    lambda_id: float = 0.0  # > 0: the identity term (training/identity.py): MobileFaceNet's cosine to x
+    id_margin: float = 0.3  # cosines (drawing, original) up to this cost nothing
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
@@ -110,10 +112,13 @@ class NaturalConfig:
 
 class Samples:
     """All samples of one or more part datasets in memory: images (N, S, S, 3) uint8, part maps
-    (N, S, S) uint8 and the detected face box in crop pixels (N, 4) (from ``meta.jsonl``)."""
+    (N, S, S) uint8, the detected face box in crop pixels (N, 4) and its five keypoints (N, 5, 2)
+    in :data:`faceanon.training.identity.KEYPOINTS` order (NaN where ``meta.jsonl`` has none)."""
 
     def __init__(self, roots: list[str | Path], size: int) -> None:
-        imgs, maps, boxes, ids = [], [], [], []
+        from faceanon.training.identity import KEYPOINTS
+
+        imgs, maps, boxes, ids, kps = [], [], [], [], []
         for root in roots:
             ds = PartsDataset(root, size)
             meta = {}
@@ -126,6 +131,8 @@ class Samples:
                 b = meta.get(sid, {}).get("box")
                 f = size / ds.size
                 box = [v * f for v in b] if b else _box_from_hull(pm)
+                k = meta.get(sid, {}).get("keypoints") or {}
+                kps.append([[c * f for c in k[n]] if n in k else [np.nan, np.nan] for n in KEYPOINTS])
                 imgs.append(img)
                 maps.append(pm)
                 boxes.append(box)
@@ -135,6 +142,7 @@ class Samples:
         self.images = np.stack(imgs)
         self.parts = np.stack(maps)
         self.boxes = np.asarray(boxes, np.float32)
+        self.keypoints = np.asarray(kps, np.float32).reshape(-1, 5, 2)
         self.ids = ids
 
     def __len__(self) -> int:
@@ -150,15 +158,21 @@ def _box_from_hull(pm: np.ndarray) -> list[float]:
     return [float(x0), float(y0), float(x1 + 1), float(y1 + 1)]
 
 
-def make_batch(samples: Samples, idx: np.ndarray, cfg: NaturalConfig, rng: np.random.Generator):
-    """Tensors x (B, 3, S, S) in [-1, 1], seg one-hot (B, L, S, S), labels (B, S, S), mask (B, 1, S, S)."""
+def make_batch(samples: Samples, idx: np.ndarray, cfg: NaturalConfig, rng: np.random.Generator,
+               keypoints: bool = False):
+    """Tensors x (B, 3, S, S) in [-1, 1], seg one-hot (B, L, S, S), labels (B, S, S), mask (B, 1, S, S);
+    with ``keypoints`` also the five keypoints (B, 5, 2) of the (possibly flipped) crops."""
     s = cfg.size
-    xs, labs, masks = [], [], []
+    xs, labs, masks, kps = [], [], [], []
     for i in idx:
         img, pm, box = samples.images[i], samples.parts[i], samples.boxes[i].copy()
+        kp = samples.keypoints[i].copy()
         if rng.random() < 0.5:  # horizontal flip (labels have no left/right classes)
             img, pm = img[:, ::-1], pm[:, ::-1]
             box[[0, 2]] = s - box[[2, 0]]
+            kp[:, 0] = s - kp[:, 0]
+            kp = kp[[1, 0, 2, 4, 3]]  # the image-left eye / mouth corner is now the other one
+        kps.append(kp)
         m = partmaps.face_mask(pm, box, grow=rng.uniform(*cfg.grow), oval_scale=rng.uniform(*cfg.oval_scale))
         xs.append(np.ascontiguousarray(img))
         labs.append(np.ascontiguousarray(pm))
@@ -167,6 +181,8 @@ def make_batch(samples: Samples, idx: np.ndarray, cfg: NaturalConfig, rng: np.ra
     lab = torch.from_numpy(np.stack(labs)).long()
     seg = F.one_hot(lab, N_PARTS).permute(0, 3, 1, 2).float()
     mask = torch.from_numpy(np.stack(masks)).float()[:, None]
+    if keypoints:
+        return x, seg, lab, mask, np.stack(kps)
     return x, seg, lab, mask
 
 
@@ -181,10 +197,11 @@ def vgg_trunk() -> VGG16Features:
 
 
 def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
-                     kl_weight: float | None = None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+                     kl_weight: float | None = None, identity=None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
     """Named G^s losses and the composited output (mask · G^s + (1 − mask) · x). ``E``: the style
     encoder (``cfg.z_dim`` > 0), whose z of the real face G^s draws with; ``kl_weight``: λ_kl now
-    (None: ``cfg.lambda_kl``)."""
+    (None: ``cfg.lambda_kl``); ``identity``: (embedder, keypoints (B, 5, 2), rng) for the identity
+    term (``cfg.lambda_id`` > 0)."""
     terms = {}
     if E is not None:
         mu, logvar = (t.float() for t in E(x, mask))
@@ -216,6 +233,14 @@ def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
             fb = vgg(b)
         terms["vgg"] = cfg.lambda_vgg * sum(w * F.l1_loss(p.float(), q.float()) for w, p, q in zip(VGG_WEIGHTS, fa, fb))
     terms["l1"] = cfg.lambda_l1 * (mask * (out.float() - x).abs()).sum() / (3 * mask.sum() + 1)
+    if identity is not None and cfg.lambda_id > 0:
+        from faceanon.training.identity import align_theta, identity_term
+
+        embedder, kps, rng = identity
+        valid = torch.from_numpy(np.isfinite(kps).all(axis=(1, 2)))
+        theta = align_theta(np.nan_to_num(kps, nan=cfg.size / 2), cfg.size)
+        hinge, _ = identity_term(embedder, comp, x, theta, valid, cfg.id_margin, rng)
+        terms["id"] = cfg.lambda_id * hinge
     return terms, comp
 
 
@@ -228,7 +253,10 @@ def discriminator_losses(D_s, x, comp, seg, mask) -> dict[str, torch.Tensor]:
 
 
 class NaturalTrainer:
-    def __init__(self, cfg: NaturalConfig, samples: Samples, vgg: VGG16Features | None = None) -> None:
+    def __init__(self, cfg: NaturalConfig, samples: Samples, vgg: VGG16Features | None = None,
+                 embedder: torch.nn.Module | None = None) -> None:
+        """``embedder``: the identity term's face recogniser (default: MobileFaceNet, fetched when
+        ``cfg.lambda_id`` > 0; tests pass a tiny one)."""
         torch.manual_seed(cfg.seed)
         self.cfg, self.samples = cfg, samples
         arch = cfg.arch_args()
@@ -238,6 +266,11 @@ class NaturalTrainer:
         self.G = _build(arch["G"]).to(memory_format=cl)
         self.E = _build(arch["E"]).to(memory_format=cl) if "E" in arch else None
         self.vgg = (vgg if vgg is not None else vgg_trunk()).to(memory_format=cl)
+        self.embedder = None
+        if cfg.lambda_id > 0:
+            from faceanon.training.identity import load_mobileface
+
+            self.embedder = (embedder if embedder is not None else load_mobileface()).to(memory_format=cl)
         params = [*self.G_s.parameters(), *(self.E.parameters() if self.E is not None else ())]
         self.opt_g = torch.optim.Adam(params, cfg.lr_g, betas=(0.0, 0.999))
         self.opt_d = torch.optim.Adam(self.D_s.parameters(), cfg.lr_d, betas=(0.0, 0.999))
@@ -260,11 +293,13 @@ class NaturalTrainer:
     def train_step(self) -> dict[str, float]:
         cfg = self.cfg
         idx = self.rng.integers(0, len(self.samples), cfg.batch_size)
-        x, seg, lab, mask = make_batch(self.samples, idx, cfg, self.rng)
+        x, seg, lab, mask, kps = make_batch(self.samples, idx, cfg, self.rng, keypoints=True)
         x, seg, mask = (t.contiguous(memory_format=torch.channels_last) for t in (x, seg, mask))
         logs: dict[str, float] = {}
+        identity = (self.embedder, kps, self.rng) if self.embedder is not None else None
         with self._autocast():
-            terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E, self.kl_weight)
+            terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E, self.kl_weight,
+                                           identity)
         total = sum(terms.values())
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
@@ -378,7 +413,7 @@ def init_state(weights_dir: Path) -> dict[str, Any]:
 
 
 def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init: Path | None = None,
-          command: str = "", on_step=None, vgg: VGG16Features | None = None,
+          command: str = "", on_step=None, vgg: VGG16Features | None = None, embedder=None,
           overrides: dict[str, Any] | None = None) -> NaturalTrainer:
     """Run (or continue) the natural recipe into ``out_dir``; checkpoints every ``checkpoint_every``.
     ``resume`` continues ``out_dir``'s own checkpoint exactly; ``init`` starts from the networks
@@ -397,7 +432,7 @@ def train(cfg: NaturalConfig, out_dir: str | Path, *, resume: bool = False, init
                                                      "datasets": list(cfg.datasets)}
         cfg = NaturalConfig.from_dict({**state["config"], **keep})
     samples = Samples(list(cfg.datasets), cfg.size)
-    tr = NaturalTrainer(cfg, samples, vgg)
+    tr = NaturalTrainer(cfg, samples, vgg, embedder)
     if state is not None and resume:
         tr.load_state_dict(state)
     if state is not None and not resume:
