@@ -16,7 +16,8 @@ L2-normalized, is the embedding e. The term is λ_id · mean(relu(cos(e(comp), e
 only a drawing still closer to the original than the margin costs anything. The chip of the
 drawing is jittered by a few pixels so G^s cannot win with a pattern tied to one exact warp.
 On the 229 openpeople training crops (10 invented people), ranking same- against
-different-person pairs by cosine gave an AUC of 0.867 (dlib on the same crops: 0.952).
+different-person pairs by cosine gave an AUC of 0.874 (dlib on the same crops: 0.952;
+``benchmarks/bench_face_id.py``).
 """
 
 from __future__ import annotations
