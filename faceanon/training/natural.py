@@ -83,7 +83,7 @@ class NaturalConfig:
     kl_free: float = 1.0  # nats per z dimension the KL term lets through unpenalized ("free bits")
     kl_warmup: int = 1500  # E's first steps ramp λ_kl up from 0
     lambda_id: float = 0.0  # > 0: the identity term (training/identity.py): MobileFaceNet's cosine to x
-    id_margin: float = 0.3  # cosines (drawing, original) up to this cost nothing
+    id_margin: float = 0.2  # cosines (drawing, original) up to this cost nothing
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
@@ -170,7 +170,7 @@ def make_batch(samples: Samples, idx: np.ndarray, cfg: NaturalConfig, rng: np.ra
         if rng.random() < 0.5:  # horizontal flip (labels have no left/right classes)
             img, pm = img[:, ::-1], pm[:, ::-1]
             box[[0, 2]] = s - box[[2, 0]]
-            kp[:, 0] = s - kp[:, 0]
+            kp[:, 0] = s - 1 - kp[:, 0]  # points in pixel-index coordinates (as align_theta reads them)
             kp = kp[[1, 0, 2, 4, 3]]  # the image-left eye / mouth corner is now the other one
         kps.append(kp)
         m = partmaps.face_mask(pm, box, grow=rng.uniform(*cfg.grow), oval_scale=rng.uniform(*cfg.oval_scale))
