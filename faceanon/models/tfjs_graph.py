@@ -28,9 +28,9 @@ _DTYPES = {"float32": np.float32, "int32": np.int32}
 _NHWC_TO_NCHW = {0: 0, 1: 2, 2: 3, 3: 1, -1: 1}
 _ELEMENTWISE = {"Add", "AddV2", "Sub", "Mul", "Maximum", "Minimum"}
 _UNARY = {"Relu", "Abs", "Square", "Rsqrt", "Identity"}
-_SUPPORTED = _ELEMENTWISE | _UNARY | {"Placeholder", "Const", "_FusedConv2D", "Conv2D",
-                                      "FusedDepthwiseConv2dNative", "DepthwiseConv2dNative",
-                                      "Squeeze", "Sum", "Relu6", "Pad", "Reshape", "MatMul", "Mean"}
+_CONVS = {"_FusedConv2D", "Conv2D", "FusedDepthwiseConv2dNative", "DepthwiseConv2dNative"}
+_SUPPORTED = _ELEMENTWISE | _UNARY | _CONVS | {"Placeholder", "Const", "Squeeze", "Sum", "Relu6", "Pad",
+                                               "Reshape", "MatMul", "Mean"}
 
 
 def read_weights(manifest: list[dict], blob: bytes) -> dict[str, np.ndarray]:
@@ -74,6 +74,15 @@ def _attr(node: dict, key: str) -> Any:
     return None
 
 
+def _to_torch(a: np.ndarray, kernel: str | None) -> np.ndarray:
+    """Kernels to torch layout: Conv2D HWIO → OIHW; depthwise HW C 1 → C 1 H W; others as they are."""
+    if kernel == "conv":
+        return np.ascontiguousarray(a.transpose(3, 2, 0, 1))
+    if kernel == "depthwise":
+        return np.ascontiguousarray(a.transpose(2, 3, 0, 1).reshape(-1, 1, a.shape[0], a.shape[1]))
+    return a
+
+
 def _same_pad(x: torch.Tensor, k: tuple[int, int], s: int) -> torch.Tensor:
     """TensorFlow's SAME padding (the extra pixel goes bottom / right)."""
     pads = []
@@ -96,6 +105,9 @@ class TFJSGraph(nn.Module):
         self.nodes = [n for n in nodes if n["op"] != "Const"]
         self.output = output or self.nodes[-1]["name"]
         self.repair_prelu = repair_prelu
+        # which constants are conv kernels, and of which kind (they need torch's layout)
+        kernels = {n["input"][1]: "depthwise" if "Depthwise" in n["op"] else "conv" for n in self.nodes
+                   if n["op"] in _CONVS}
         self._const: dict[str, str] = {}
         for n in nodes:
             if n["op"] != "Const":
@@ -104,17 +116,7 @@ class TFJSGraph(nn.Module):
                 raise WeightsError(f"TF.js constant {n['name']!r} is not in the weights file")
             key = f"c{len(self._const)}"
             self._const[n["name"]] = key
-            self.register_buffer(key, torch.from_numpy(self._to_torch(n["name"], weights[n["name"]], nodes)))
-
-    @staticmethod
-    def _to_torch(name: str, a: np.ndarray, nodes: list[dict]) -> np.ndarray:
-        """Kernels to torch layout: Conv2D HWIO → OIHW; depthwise HW C 1 → C 1 H W."""
-        for n in nodes:
-            if n["op"] in ("_FusedConv2D", "Conv2D") and n["input"][1] == name:
-                return np.ascontiguousarray(a.transpose(3, 2, 0, 1))
-            if "Depthwise" in n["op"] and n["input"][1] == name:
-                return np.ascontiguousarray(a.transpose(2, 3, 0, 1).reshape(-1, 1, a.shape[0], a.shape[1]))
-        return a
+            self.register_buffer(key, torch.from_numpy(_to_torch(weights[n["name"]], kernels.get(n["name"]))))
 
     def _value(self, name: str, env: dict[str, torch.Tensor]) -> torch.Tensor:
         name = name.split(":")[0].lstrip("^")
@@ -168,7 +170,7 @@ class TFJSGraph(nn.Module):
             ins = [self._value(i, env) for i in names]
             if op == "Placeholder":
                 y = x
-            elif op in ("_FusedConv2D", "Conv2D", "FusedDepthwiseConv2dNative", "DepthwiseConv2dNative"):
+            elif op in _CONVS:
                 y, pre = self._conv(n, ins[0], ins[1], ins[2:])
                 if pre is not None:
                     env[name + "/pre"] = pre

@@ -44,6 +44,7 @@ from faceanon.errors import ConfigError, InputError, OutputError
 from faceanon.models import build
 from faceanon.models.vgg import VGG16Features
 from faceanon.training.data import PartsDataset
+from faceanon.training.identity import KEYPOINTS, align_theta, identity_term, load_mobileface
 from faceanon.types import N_PARTS, PART_LABELS
 
 VGG_WEIGHTS = (1 / 32, 1 / 16, 1 / 8)  # relu1_2, relu2_2, relu3_3 (SPADE's first three)
@@ -116,8 +117,6 @@ class Samples:
     in :data:`faceanon.training.identity.KEYPOINTS` order (NaN where ``meta.jsonl`` has none)."""
 
     def __init__(self, roots: list[str | Path], size: int) -> None:
-        from faceanon.training.identity import KEYPOINTS
-
         imgs, maps, boxes, ids, kps = [], [], [], [], []
         for root in roots:
             ds = PartsDataset(root, size)
@@ -234,8 +233,6 @@ def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
         terms["vgg"] = cfg.lambda_vgg * sum(w * F.l1_loss(p.float(), q.float()) for w, p, q in zip(VGG_WEIGHTS, fa, fb))
     terms["l1"] = cfg.lambda_l1 * (mask * (out.float() - x).abs()).sum() / (3 * mask.sum() + 1)
     if identity is not None and cfg.lambda_id > 0:
-        from faceanon.training.identity import align_theta, identity_term
-
         embedder, kps, rng = identity
         valid = torch.from_numpy(np.isfinite(kps).all(axis=(1, 2)))
         theta = align_theta(np.nan_to_num(kps, nan=cfg.size / 2), cfg.size)
@@ -268,8 +265,6 @@ class NaturalTrainer:
         self.vgg = (vgg if vgg is not None else vgg_trunk()).to(memory_format=cl)
         self.embedder = None
         if cfg.lambda_id > 0:
-            from faceanon.training.identity import load_mobileface
-
             self.embedder = (embedder if embedder is not None else load_mobileface()).to(memory_format=cl)
         params = [*self.G_s.parameters(), *(self.E.parameters() if self.E is not None else ())]
         self.opt_g = torch.optim.Adam(params, cfg.lr_g, betas=(0.0, 0.999))
