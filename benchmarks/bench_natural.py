@@ -30,6 +30,7 @@ import cv2
 import numpy as np
 
 from faceanon import compositing, geometry, registry
+from faceanon.config import PICK
 from faceanon.datagen.real import HELDOUT_FROM
 from faceanon.evaluation import realism
 from faceanon.pipeline import load_anonymizer
@@ -68,6 +69,9 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--weights", action="append", default=[], help="weights folder (repeatable)")
     ap.add_argument("--parts", default="auto")
+    ap.add_argument("--pick", type=int, action="append", default=[],
+                    help=f"donors drawn per face, the least like the original kept (repeatable: each weights "
+                         f"folder once per value; default {PICK}; 1: no recogniser)")
     ap.add_argument("--n", type=int, default=100)
     ap.add_argument("--photos", choices=["heldout", "tune"], default="heldout",
                     help="tune: CelebA 000800-000899 (training photos) to choose settings on; "
@@ -136,8 +140,10 @@ def main() -> int:
     hog_orig = [_hog(rec, f, b) for f, b in zip(frames, boxes)] if rec else None
 
     rows = []
-    configs = [("blur", None)] + [("stranger (crude)", "stranger")] + [(str(w), w) for w in args.weights]
-    for name, w in configs:
+    picks = args.pick or [PICK]
+    configs = [("blur", None, 1), ("stranger (crude)", "stranger", 1)] + [
+        (str(w) if len(picks) == 1 else f"{w} pick {p}", w, p) for w in args.weights for p in picks]
+    for name, w, pick in configs:
         outs, t_face, n_face = [], 0.0, 0
         if w == "stranger":
             outs = [stranger_paste(f, b, frames[(i + 7) % len(frames)], boxes[(i + 7) % len(frames)])
@@ -145,7 +151,7 @@ def main() -> int:
         else:
             anon = load_anonymizer("blur" if w is None else "synth", tracking=False, device="cpu",
                                    weights_dir=None if w is None else Path(w),
-                                   parts=args.parts, min_synth_px=24 if w else None)
+                                   parts=args.parts, min_synth_px=24 if w else None, pick=pick)
             for f in frames:
                 r = anon.process(f)
                 outs.append(r.frame)

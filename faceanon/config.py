@@ -207,3 +207,10 @@ class TrackingConfig:
             raise ConfigError("hold_frames, hold_grow, hold_grow_max, hold_speed and bridge_grow must be >= 0")
         if self.detect_every < 1:
             raise ConfigError(f"--detect-every must be at least 1, got {self.detect_every}")
+
+
+PICK = 16
+"""Donors drawn for each new face (``--pick``); it keeps the one a face recogniser finds least like
+the original (:mod:`faceanon.picker`). 1: donor ``track id % K``, no recogniser. On 60 tuning photos
+(CelebA 000800-000899), dlib's mean distance to the original by candidates (a scratch run): 1 0.756,
+4 0.770, 8 0.774, 16 0.786, 32 0.793. The extra drawings are made once per track."""

@@ -28,6 +28,7 @@ import numpy as np
 from faceanon import compositing, geometry
 from faceanon.config import (
     DETECT_EVERY_MOVING,
+    PICK,
     SYNTH_EVERY,
     CompositeConfig,
     DetectionConfig,
@@ -402,6 +403,7 @@ def load_anonymizer(
     threads: int | None = None,
     detect_workers: int | None = 1,
     synth_every: int = SYNTH_EVERY,
+    pick: int = PICK,
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
@@ -420,7 +422,9 @@ def load_anonymizer(
     and bridges the frames between; None takes :data:`faceanon.config.DETECT_EVERY_CLASSIC` for the classic modes
     and 1 for synth (which takes no other value). ``synth_every``: a
     tracked face is redrawn every this many frames (1: every frame; see
-    :data:`faceanon.config.SYNTH_EVERY`).
+    :data:`faceanon.config.SYNTH_EVERY`). ``pick`` (synth, donor parts): donors drawn per new face,
+    of which it gets the one a face recogniser finds least like the original (1: no recogniser;
+    :mod:`faceanon.picker`).
     """
     if synth_every < 1:
         raise ConfigError(f"synth_every must be at least 1, got {synth_every}")
@@ -445,7 +449,7 @@ def load_anonymizer(
     input_size = CompositeConfig.input_size
     if mode == "synth":
         synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts,
-                                                 threads=threads if workers > 1 else None)
+                                                 threads=threads if workers > 1 else None, pick=pick)
         input_size = synthesizer.input_size
     if mode != "synth":
         # Repeated tight detection (Algorithm 2 step 2) exists to give G a crop full of one face;

@@ -21,9 +21,9 @@ from typing import NamedTuple
 import cv2
 import numpy as np
 
-from faceanon import weights
+from faceanon import picker, weights
 from faceanon.device import cpu_bf16
-from faceanon.errors import DeviceError, OutputError, WeightsError
+from faceanon.errors import ConfigError, DeviceError, OutputError, WeightsError
 from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, oval, resize_labels, transplant_parts
 from faceanon.types import N_PARTS
 
@@ -95,12 +95,16 @@ class Synthesizer:
     depends only on (seed, key), so a tracked face keeps one new identity from frame to frame.
     ``donors``: (K, s, s) part maps (any s); when given, each face's eyes, brows, nose and mouth
     come from donor ``key % K`` (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
+    ``picker`` (:class:`faceanon.picker.DonorPicker`, context G^s with donors only): a new face (a
+    track's first drawing, or every face without keys) is drawn with several donors from ``key % K``
+    on and gets the one whose drawing the recogniser finds least like the original; a track keeps
+    that donor. A picker that fails leaves the face with donor ``key % K`` (still redrawn).
     """
 
     def __init__(self, G=None, G_s=None, *, input_size: int | None = None,
                  compiled: CompiledGenerators | None = None, device: str = "cpu", seed: int = 0,
                  donors: np.ndarray | None = None, bf16: bool = True, engine: str = "torch",
-                 threads: int | None = None):
+                 threads: int | None = None, picker=None):
         if engine not in ENGINES:
             raise DeviceError(f"unknown synthesis engine {engine!r} (choose from {', '.join(ENGINES)})")
         if engine == "openvino" and device != "cpu":
@@ -141,6 +145,8 @@ class Synthesizer:
             self._run_G, self._run_G_s = self._torch_call(self.G), self._torch_call(self.G_s)
         self.engine, self.device = engine, device
         self.donors = donors
+        self.picker = picker
+        self._donor_of: dict[int, int] = {}  # track key -> the donor its picker chose
         self._count = 0
         # per track (key): running mean of G's class probabilities and of the drawn face, so a
         # still face does not flicker with the sensor noise of each frame (context G^s only). 0.8:
@@ -265,19 +271,20 @@ class Synthesizer:
             none = np.zeros((s, s), bool)
             hulls = [h if (h := face_hull(o)) is not None else none for o in own]
         labels = own
+        if self.context:
+            masks = np.stack([face_mask(o, b, hull=h)
+                              for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
         if self.donors is not None:
             donor_keys = keys
             if donor_keys is None:
                 donor_keys = range(self._count, self._count + n)
                 self._count += n
             picks = [int(k) % len(self.donors) for k in donor_keys]
-            labels = np.stack([transplant_parts(o, self.donors[d], self._donor_boxes[d], hull=h,
-                                                donor_anchors=self._donor_anchors[d])
-                               for o, d, h in zip(own, picks, hulls, strict=True)])
-        onehot = (labels[:, None] == np.arange(N_PARTS, dtype=np.uint8)[:, None, None]).astype(np.float32)
+            if self.picker is not None and self.context:
+                picks = self._picked(crops, x, own, hulls, masks, picks, keys)
+            labels = np.stack([self._transplant(o, d, h) for o, d, h in zip(own, picks, hulls, strict=True)])
+        onehot = _onehot(labels)
         if self.context:
-            masks = np.stack([face_mask(o, b, hull=h)
-                              for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
             m = masks[:, None]
             style = (self._noise(n, keys),) if self.z_dim else ()
             fake = self._run_G_s(onehot, x * (1 - m), m, *style)
@@ -292,6 +299,47 @@ class Synthesizer:
             masks = np.ones((n, s, s), np.float32)
             fake = self._run_G_s(onehot, self._noise(n, keys)) if self.z_dim else self._run_G_s(onehot)
         return _to_uint8(fake), labels, masks
+
+    def _transplant(self, own: np.ndarray, d: int, hull: np.ndarray | None) -> np.ndarray:
+        """G's map ``own`` with donor ``d``'s inner parts (:func:`transplant_parts`)."""
+        return transplant_parts(own, self.donors[d], self._donor_boxes[d], hull=hull,
+                                donor_anchors=self._donor_anchors[d])
+
+    def _picked(self, crops, x, own, hulls, masks, picks: list[int], keys) -> list[int]:
+        """Each face's donor with the picker: a track that has one keeps it; a new face (every face
+        without keys) is drawn with donors ``picks[i]``, ``picks[i] + 1``, ... (as many as
+        :meth:`~faceanon.picker.DonorPicker.per_face` allows this frame) and gets the one whose
+        drawing is least like the original. Whatever goes wrong leaves ``picks[i]``."""
+        out = list(picks)
+        known = [keys is not None and int(keys[i]) in self._donor_of for i in range(len(picks))]
+        new = [i for i, k in enumerate(known) if not k]
+        per_face = min(len(self.donors), self.picker.per_face(len(new)))
+        for i in range(len(picks)):
+            if known[i]:
+                out[i] = self._donor_of[int(keys[i])]
+                continue
+            if per_face >= 2:
+                cands = [(picks[i] + j) % len(self.donors) for j in range(per_face)]
+                try:
+                    out[i] = cands[self._choose(crops[i], x[i], own[i], hulls[i], masks[i], cands,
+                                                None if keys is None else keys[i])]
+                except Exception as e:  # noqa: BLE001 - fail closed: the face is still redrawn, with picks[i]
+                    warnings.warn(f"picking a donor failed ({type(e).__name__}: {e}); using donor {picks[i]}",
+                                  RuntimeWarning, stacklevel=2)
+            if keys is not None:
+                self._donor_of[int(keys[i])] = out[i]
+        return out
+
+    def _choose(self, crop, x, own, hull, mask, cands: list[int], key) -> int:
+        """Index into ``cands`` of the donor whose drawing of this face the picker chooses."""
+        k = len(cands)
+        onehot = _onehot(np.stack([self._transplant(own, d, hull) for d in cands]))
+        m = np.broadcast_to(mask[None, None], (k, 1) + mask.shape)
+        context = np.broadcast_to(x[None] * (1 - mask[None]), (k,) + x.shape)
+        style = (np.repeat(self._noise(1, None if key is None else [key]), k, 0),) if self.z_dim else ()
+        fake = self._run_G_s(onehot, np.ascontiguousarray(context), np.ascontiguousarray(m), *style)
+        drawings = _to_uint8(m * fake + (1 - m) * x[None])
+        return self.picker.choose(crop, drawings, anchors(own, hull))
 
     def unchanged(self, key: int, crop: np.ndarray) -> bool:
         """Whether track ``key`` has a drawing, made from a crop that ``crop`` ((S, S, 3) uint8)
@@ -319,8 +367,10 @@ class Synthesizer:
         """Drop the running means of ``keys`` (all when None): a new video, or tracks that ended."""
         if keys is None:
             self._memory.clear()
+            self._donor_of.clear()
         for k in keys or ():
             self._memory.pop(int(k), None)
+            self._donor_of.pop(int(k), None)
 
     def _noise(self, n: int, keys) -> np.ndarray:
         """(n, z_dim) float32 noise: from the running generator, or one fixed z per key."""
@@ -384,6 +434,11 @@ def _to_uint8(images: np.ndarray) -> np.ndarray:
     """(N, 3, S, S) float32 images in [-1, 1] -> (N, S, S, 3) uint8 RGB."""
     out = ((np.clip(images, -1, 1) + 1) * 127.5).round().astype(np.uint8)
     return np.ascontiguousarray(out.transpose(0, 2, 3, 1))
+
+
+def _onehot(labels: np.ndarray) -> np.ndarray:
+    """(N, S, S) uint8 part maps -> (N, N_PARTS, S, S) float32 one-hot, what G^s takes."""
+    return (labels[:, None] == np.arange(N_PARTS, dtype=np.uint8)[:, None, None]).astype(np.float32)
 
 
 def _softmax(logits: np.ndarray) -> np.ndarray:
@@ -569,7 +624,8 @@ def load_generators(directory: Path | None):
 
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
-                     parts: str = "auto", engine: str = "auto", threads: int | None = None) -> Synthesizer:
+                     parts: str = "auto", engine: str = "auto", threads: int | None = None,
+                     pick: int = picker.CANDIDATES) -> Synthesizer:
     """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified).
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
@@ -578,7 +634,10 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
     CPU has the kernels, :func:`faceanon.inference.bf16_supported`, else fp32: 110 against torch fp32's
     181 ms per face on an AVX2-only CPU, one thread), else "torch". OpenVINO runs the IR cached by
     :func:`compiled_generators`, without torch in this process; when that fails, G and G^s are
-    traced here. ``threads``: OpenVINO's threads (None: all cores; torch's own count is the caller's)."""
+    traced here. ``threads``: OpenVINO's threads (None: all cores; torch's own count is the caller's).
+    ``pick``: with donor parts and ``weights/mobileface.onnx`` listed in the manifest, each new face
+    is drawn with this many donors and gets the one least like the original
+    (:class:`faceanon.picker.DonorPicker`); 1: donor ``key % K``, no recogniser."""
     if not generators_installed(directory):
         raise WeightsError(
             "no generator weights are installed (weights/G.pt and weights/G_s.pt); "
@@ -592,6 +651,11 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         raise WeightsError(f"--parts donor needs {DONORS_FILE} in the weights folder "
                            "(make it with `faceanon data donors`), or use --parts own")
     donors = load_donors(directory) if parts == "donor" else None
+    if pick < 1:
+        raise ConfigError(f"--pick must be at least 1, got {pick}")
+    chooser = None
+    if donors is not None and pick > 1 and picker.listed(directory):
+        chooser = picker.load_picker(directory, candidates=pick, threads=threads)
     from faceanon import inference
 
     openvino = device == "cpu" and inference.available()
@@ -602,7 +666,8 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
             compiled = None
         if compiled is not None:
             try:
-                return Synthesizer(compiled=compiled, engine="openvino", seed=seed, donors=donors, threads=threads)
+                return Synthesizer(compiled=compiled, engine="openvino", seed=seed, donors=donors, threads=threads,
+                                   picker=chooser)
             except Exception:  # noqa: BLE001 - a damaged cache entry: dropped, traced here below
                 shutil.rmtree(compiled.G.parent, ignore_errors=True)
     G, G_s, size = load_generators(directory)
@@ -610,13 +675,13 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         if openvino:
             try:
                 return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors,
-                                   engine="openvino", threads=threads)
+                                   engine="openvino", threads=threads, picker=chooser)
             except Exception as e:  # OpenVINO is a speed-up only: torch runs the same networks
                 warnings.warn(f"OpenVINO could not compile G / G^s ({type(e).__name__}: {e}); running them in torch",
                               RuntimeWarning, stacklevel=2)
         engine = "torch"
     return Synthesizer(G, G_s, input_size=size, device=device, seed=seed, donors=donors, engine=engine,
-                       threads=threads)
+                       threads=threads, picker=chooser)
 
 
 if __name__ == "__main__":  # the child process of compiled_generators

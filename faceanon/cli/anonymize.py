@@ -15,7 +15,7 @@ from pathlib import Path
 import click
 
 from faceanon.cli.common import fail, user_errors
-from faceanon.config import MODES, SYNTH_EVERY, resolve_detect_every
+from faceanon.config import MODES, PICK, SYNTH_EVERY, resolve_detect_every
 from faceanon.errors import ConfigError, FaceanonError, InputError, OutputError
 
 STREAM_KINDS = ("camera", "url", "stdin")
@@ -243,6 +243,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
               help="synth mode: eyes, brows, nose and mouth of the new face from a synthetic donor fitted into "
                    "the face's outline (donor; auto when installed) or from G's map of the face itself (own, "
                    "the paper; keeps more of the identity).")
+@click.option("--pick", type=int, default=PICK, show_default=True, metavar="N",
+              help="synth mode, donor parts: draw each new face with N donors and keep the drawing a face "
+                   "recogniser finds least like the original (once per tracked face; 1: no recogniser).")
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
               help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
@@ -287,7 +290,7 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                    "node joined with `ray start`; local: start Ray here; or ray://HEAD:10001). Needs faceanon[ray].")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
-def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, min_synth, synth_every,
+def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, pick, min_synth, synth_every,
               detect_every, r_thr, device, draw, seed, no_audio, crf, codec, size, fps, input_format, output_format,
               strict, keep_metadata, topics, overwrite, n_jobs, threads, ray_address, quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
@@ -300,6 +303,8 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
             "keep_metadata": keep_metadata, "topics": parse_topics(topics), "overwrite": overwrite}
     if synth_every < 1:
         raise ConfigError(f"--synth-every must be at least 1, got {synth_every}")
+    if pick < 1:
+        raise ConfigError(f"--pick must be at least 1, got {pick}")
     if detect_every is not None:
         resolve_detect_every(mode, detect_every)  # checks the value before anything loads
     jobs = plan_jobs(inputs, output, overwrite)
@@ -312,7 +317,7 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         batch.split_cores(n_jobs, len(jobs), threads)  # checks the values before anything loads
         if threads is not None and ray_address is None:
             batch.set_threads(threads)
-    kw = {"parts": parts, "synth_every": synth_every,
+    kw = {"parts": parts, "pick": pick, "synth_every": synth_every,
           **({} if detect_every is None else {"detect_every": detect_every}),
           **({} if r_thr is None else {"r_thr": r_thr}),
           **({} if min_synth is None else {"min_synth_px": min_synth})}
