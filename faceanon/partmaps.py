@@ -92,7 +92,7 @@ def anchors(labels: np.ndarray, hull: np.ndarray | None = None) -> np.ndarray | 
     return np.asarray(pts, np.float32)
 
 
-def _similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+def similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     """2x3 least-squares similarity (scale, rotation, shift) taking points ``src`` onto ``dst``."""
     a = np.zeros((2 * len(src), 4), np.float64)
     a[0::2] = np.c_[src[:, 0], -src[:, 1], np.ones(len(src)), np.zeros(len(src))]
@@ -123,7 +123,7 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
     a_own = anchors(own, h_own)
     a_donor = anchors(donor) if donor_anchors is None else donor_anchors
     if a_own is not None and a_donor is not None:
-        m = _similarity(a_donor, a_own)
+        m = similarity(a_donor, a_own)
     else:
         xd0, yd0, xd1, yd1 = donor_box(donor) if box is None else box
         xs0, ys0, xs1, ys1 = hull_box(h_own)

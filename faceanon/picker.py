@@ -29,6 +29,7 @@ import numpy as np
 from faceanon import weights
 from faceanon.config import PICK
 from faceanon.errors import WeightsError
+from faceanon.partmaps import similarity
 
 FILE = "mobileface.onnx"
 CHIP = 112
@@ -53,12 +54,7 @@ def chip_warp(anchors: np.ndarray | None, size: int) -> np.ndarray:
         s = 1.3 * CHIP / size
         off = CHIP / 2 - s * size / 2
         return np.array([[s, 0, off], [0, s, off]], np.float32)
-    src = np.asarray(anchors, np.float64)
-    a = np.zeros((6, 4))
-    a[0::2] = np.c_[src[:, 0], -src[:, 1], np.ones(3), np.zeros(3)]
-    a[1::2] = np.c_[src[:, 1], src[:, 0], np.zeros(3), np.ones(3)]
-    (p, q, tx, ty), *_ = np.linalg.lstsq(a, TEMPLATE.reshape(-1).astype(np.float64), rcond=None)
-    return np.array([[p, -q, tx], [q, p, ty]], np.float32)
+    return similarity(np.asarray(anchors, np.float32), TEMPLATE)
 
 
 def cut_chips(images: np.ndarray, warp: np.ndarray) -> np.ndarray:
