@@ -85,11 +85,17 @@ class NaturalConfig:
     kl_warmup: int = 1500  # E's first steps ramp λ_kl up from 0
     lambda_id: float = 0.0  # > 0: the identity term (training/identity.py): MobileFaceNet's cosine to x
     id_margin: float = 0.2  # cosines (drawing, original) up to this cost nothing
+    # True: the identity term is paid on a second drawing, from a donor's part map (the shipped
+    # weights/donor_parts.npz transplanted into x's map, as at run time), with its own adversarial
+    # term (D^s also sees it as fake); the reconstruction losses stay on the drawing from x's own map
+    id_donors: bool = False
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
         if self.size % 16 or self.batch_size < 1 or self.steps < 0:
             raise ConfigError("natural recipe: size must be a multiple of 16, batch_size >= 1, steps >= 0")
+        if self.id_donors and (self.lambda_id <= 0 or self.z_dim):
+            raise ConfigError("natural recipe: id_donors needs lambda_id > 0 and no style z")
 
     def arch_args(self) -> dict[str, tuple[str, dict[str, Any]]]:
         z = {"z_dim": self.z_dim} if self.z_dim else {}
@@ -241,11 +247,36 @@ def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
     return terms, comp
 
 
-def discriminator_losses(D_s, x, comp, seg, mask) -> dict[str, torch.Tensor]:
-    real = D_s(torch.cat([x, seg, mask], 1))
+def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig,
+                 identity) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+    """The terms of the drawing from a donor's part map ``seg_d`` (``cfg.id_donors``): adversarial
+    (D^s conditioned on that map) and identity (``identity`` as in :func:`generator_losses`); no
+    reconstruction term, since no photo of this face exists. Returns them and the composite."""
+    out = G_s(seg_d, x * (1 - mask), mask)
+    comp = mask * out + (1 - mask) * x
+    d_fake = D_s(torch.cat([comp, seg_d, mask], 1))
+    terms = {"adv_donor": cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake)}
+    embedder, kps, rng = identity
+    valid = torch.from_numpy(np.isfinite(kps).all(axis=(1, 2)))
+    theta = align_theta(np.nan_to_num(kps, nan=cfg.size / 2), cfg.size)
+    hinge, _ = identity_term(embedder, comp, x, theta, valid, cfg.id_margin, rng)
+    terms["id"] = cfg.lambda_id * hinge
+    return terms, comp
+
+
+def _fake_term(D_s, comp, seg, mask) -> torch.Tensor:
     fake = D_s(torch.cat([comp.detach(), seg, mask], 1))
+    return sum(F.relu(1 + o[-1].float()).mean() for o in fake) / len(fake)
+
+
+def discriminator_losses(D_s, x, comp, seg, mask, donor: tuple | None = None) -> dict[str, torch.Tensor]:
+    """D^s's hinge terms; ``donor``: (composite, its map) of the donor drawing (``cfg.id_donors``),
+    a second fake that shares the fake term's weight with the first."""
+    real = D_s(torch.cat([x, seg, mask], 1))
     r = sum(F.relu(1 - o[-1].float()).mean() for o in real) / len(real)
-    f = sum(F.relu(1 + o[-1].float()).mean() for o in fake) / len(fake)
+    f = _fake_term(D_s, comp, seg, mask)
+    if donor is not None:
+        f = 0.5 * (f + _fake_term(D_s, donor[0], donor[1], mask))
     return {"real": r, "fake": f}
 
 
@@ -266,6 +297,12 @@ class NaturalTrainer:
         self.embedder = None
         if cfg.lambda_id > 0:
             self.embedder = (embedder if embedder is not None else load_mobileface()).to(memory_format=cl)
+        self.donors = None
+        if cfg.id_donors:
+            from faceanon.synthesis import load_donors
+
+            maps = [partmaps.resize_labels(d, cfg.size) for d in load_donors()]
+            self.donors = [(m, partmaps.donor_box(m), partmaps.anchors(m)) for m in maps]
         params = [*self.G_s.parameters(), *(self.E.parameters() if self.E is not None else ())]
         self.opt_g = torch.optim.Adam(params, cfg.lr_g, betas=(0.0, 0.999))
         self.opt_d = torch.optim.Adam(self.D_s.parameters(), cfg.lr_d, betas=(0.0, 0.999))
@@ -292,16 +329,22 @@ class NaturalTrainer:
         x, seg, mask = (t.contiguous(memory_format=torch.channels_last) for t in (x, seg, mask))
         logs: dict[str, float] = {}
         identity = (self.embedder, kps, self.rng) if self.embedder is not None else None
+        donor = None
         with self._autocast():
             terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E, self.kl_weight,
-                                           identity)
+                                           None if self.donors is not None else identity)
+            if self.donors is not None:
+                seg_d = self._donor_maps(lab).contiguous(memory_format=torch.channels_last)
+                d_terms, comp_d = donor_losses(self.G_s, self.D_s, x, seg_d, mask, cfg, identity)
+                terms.update(d_terms)
+                donor = (comp_d, seg_d)
         total = sum(terms.values())
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
         self.opt_g.step()
         logs.update({f"G_s/{k}": float(v.detach()) for k, v in terms.items()})
         with self._autocast():
-            d_terms = discriminator_losses(self.D_s, x, comp, seg, mask)
+            d_terms = discriminator_losses(self.D_s, x, comp, seg, mask, donor)
         d_total = sum(d_terms.values())
         self.opt_d.zero_grad(set_to_none=True)
         d_total.backward()
@@ -318,6 +361,15 @@ class NaturalTrainer:
         self.step += 1
         self.style_steps += self.E is not None
         return logs
+
+    def _donor_maps(self, lab: torch.Tensor) -> torch.Tensor:
+        """One-hot (B, L, S, S) maps: each sample's own map ``lab`` (B, S, S) with a random donor's
+        inner parts (:func:`faceanon.partmaps.transplant_parts`, as the run time draws them)."""
+        out = []
+        for own in lab.numpy().astype(np.uint8):
+            m, box, anchors = self.donors[int(self.rng.integers(len(self.donors)))]
+            out.append(partmaps.transplant_parts(own, m, box, donor_anchors=anchors))
+        return F.one_hot(torch.from_numpy(np.stack(out)).long(), N_PARTS).permute(0, 3, 1, 2).float()
 
     @torch.no_grad()
     def sample_grid(self, n: int = 6) -> np.ndarray:
