@@ -103,7 +103,7 @@ def main() -> int:
         return segmentation(args.miou, args.weights)
     frames = heldout_frames(args.n, args.scale, args.photos)
     if args.speed:
-        return speed(frames[:6], args.weights, args.parts)
+        return speed(frames[:6], args.weights, args.parts, (args.pick or [PICK])[0])
     finder = load_anonymizer("blur", tracking=False, device="cpu")
     boxes = []
     for f in frames:
@@ -220,10 +220,12 @@ def segmentation(dataset: Path, weights_dirs) -> int:
     return 0
 
 
-def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
+def speed(frames, weights_dirs, parts, pick: int, rounds: int = 6) -> int:
     """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
     grain, matte) for each weights folder, synthesis engine (torch, bf16 autocast where the CPU has
-    it; OpenVINO when installed) and 1 and 2 threads. The configurations take turns over
+    it; OpenVINO when installed) and 1 and 2 threads. Every photo is a new face, so with ``pick``
+    > 1 each face is drawn ``pick`` times more (``--pick 1``: the cost of one drawing, as a tracked
+    face's redraw). The configurations take turns over
     ``rounds`` rounds of every frame (the first round is warm-up), so a slow spell of a shared
     machine hits them all alike."""
     import torch
@@ -237,7 +239,8 @@ def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
             for threads in (1, 2):
                 anon = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
                                        min_synth_px=24)
-                anon.synthesizer = synthesis.load_synthesizer(Path(w), parts=parts, engine=engine, threads=threads)
+                anon.synthesizer = synthesis.load_synthesizer(Path(w), parts=parts, engine=engine, threads=threads,
+                                                              pick=pick)
                 anons[w, engine, threads] = anon
     per: dict = {}
     for rnd in range(rounds):
@@ -247,7 +250,7 @@ def speed(frames, weights_dirs, parts, rounds: int = 6) -> int:
                 r = anon.process(f)
                 if rnd and len(r.regions):
                     per.setdefault(key, []).append(1000 * r.timings["replace"] / len(r.regions))
-    print("| weights | engine | threads | ms / face (median) |\n|---|---|---|---|")
+    print(f"pick {pick}\n| weights | engine | threads | ms / face (median) |\n|---|---|---|---|")
     for (w, engine, threads), v in per.items():
         print(f"| {w} | {engine} | {threads} | {np.median(v):.1f} |")
     return 0

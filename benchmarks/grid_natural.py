@@ -21,6 +21,7 @@ import numpy as np
 from skimage import data as skdata
 
 from faceanon import compositing, geometry
+from faceanon.config import PICK
 from faceanon.pipeline import load_anonymizer
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,10 +43,14 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--weights", action="append", default=[])
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--pick", type=int, action="append", default=[],
+                    help=f"donors drawn per face (repeatable: a column per weights folder and value; default {PICK})")
     args = ap.parse_args()
     finder = load_anonymizer("blur", tracking=False, device="cpu")
-    anons = [load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), min_synth_px=24)
-             for w in args.weights] + [finder]
+    picks = args.pick or [PICK]
+    columns = [(w, p) for w in args.weights for p in picks]
+    anons = [load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), min_synth_px=24, pick=p)
+             for w, p in columns] + [finder]
     rows = []
     for img in photos():
         faces = finder.process(img).faces
@@ -59,7 +64,8 @@ def main() -> int:
             for r in rows]
     args.out.parent.mkdir(parents=True, exist_ok=True)
     cv2.imwrite(str(args.out), cv2.cvtColor(np.concatenate(rows, 0), cv2.COLOR_RGB2BGR))
-    print(f"wrote {args.out}: columns original, {', '.join(args.weights)}, blur")
+    names = [w if len(picks) == 1 else f"{w} pick {p}" for w, p in columns]
+    print(f"wrote {args.out}: columns original, {', '.join(names)}, blur")
     return 0
 
 
