@@ -170,3 +170,16 @@ def test_the_cli_refuses_pick_0(tmp_path):
                            "--pick", "0"], capture_output=True, text=True)
     assert done.returncode != 0 and "pick" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "o.jpg").exists()
+
+
+def test_every_shipped_weight_file_says_where_it_came_from():
+    """Each file in weights/ (besides the docs, the manifest, the training defaults and the sample
+    grids) is in the manifest with its sha256, size, licence and source."""
+    folder = ROOT / "weights"
+    entries = weights.read_manifest(folder)
+    files = {p.name for p in folder.iterdir() if p.is_file()} - {"README.md", "manifest.json", "train_default.json"}
+    assert files == set(entries)
+    for name, entry in entries.items():
+        assert weights.sha256_file(folder / name) == entry["sha256"], name
+        assert (folder / name).stat().st_size == entry["bytes"], name
+        assert entry["licence"] and entry["source"], name
