@@ -239,12 +239,18 @@ def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
         terms["vgg"] = cfg.lambda_vgg * sum(w * F.l1_loss(p.float(), q.float()) for w, p, q in zip(VGG_WEIGHTS, fa, fb))
     terms["l1"] = cfg.lambda_l1 * (mask * (out.float() - x).abs()).sum() / (3 * mask.sum() + 1)
     if identity is not None and cfg.lambda_id > 0:
-        embedder, kps, rng = identity
-        valid = torch.from_numpy(np.isfinite(kps).all(axis=(1, 2)))
-        theta = align_theta(np.nan_to_num(kps, nan=cfg.size / 2), cfg.size)
-        hinge, _ = identity_term(embedder, comp, x, theta, valid, cfg.id_margin, rng)
-        terms["id"] = cfg.lambda_id * hinge
+        terms["id"] = _identity_loss(comp, x, cfg, identity)
     return terms, comp
+
+
+def _identity_loss(comp, x, cfg: NaturalConfig, identity) -> torch.Tensor:
+    """λ_id · the identity hinge of the composite ``comp`` against ``x`` (``identity``: embedder,
+    keypoints (B, 5, 2), rng); samples without keypoints are left out."""
+    embedder, kps, rng = identity
+    valid = torch.from_numpy(np.isfinite(kps).all(axis=(1, 2)))
+    theta = align_theta(np.nan_to_num(kps, nan=cfg.size / 2), cfg.size)
+    hinge, _ = identity_term(embedder, comp, x, theta, valid, cfg.id_margin, rng)
+    return cfg.lambda_id * hinge
 
 
 def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig,
@@ -255,12 +261,8 @@ def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig,
     out = G_s(seg_d, x * (1 - mask), mask)
     comp = mask * out + (1 - mask) * x
     d_fake = D_s(torch.cat([comp, seg_d, mask], 1))
-    terms = {"adv_donor": cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake)}
-    embedder, kps, rng = identity
-    valid = torch.from_numpy(np.isfinite(kps).all(axis=(1, 2)))
-    theta = align_theta(np.nan_to_num(kps, nan=cfg.size / 2), cfg.size)
-    hinge, _ = identity_term(embedder, comp, x, theta, valid, cfg.id_margin, rng)
-    terms["id"] = cfg.lambda_id * hinge
+    terms = {"adv_donor": cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake),
+             "id": _identity_loss(comp, x, cfg, identity)}
     return terms, comp
 
 
