@@ -33,10 +33,12 @@ from faceanon.partmaps import similarity
 
 FILE = "mobileface.onnx"
 CHIP = 112
-# ArcFace's template in the 112² chip: the image-left eye, the image-right eye and the centre of the
-# mouth (the mean of its two corners), in the order of faceanon.partmaps.anchors.
-TEMPLATE = np.array([[38.2946, 51.6963], [73.5318, 51.5014], [56.1396, 92.2848]], np.float32)
-CANDIDATES = PICK
+ARCFACE_TEMPLATE = np.array([[38.2946, 51.6963], [73.5318, 51.5014], [56.0252, 71.7366],
+                             [41.5493, 92.3655], [70.7299, 92.2041]], np.float32)
+"""ArcFace's five points in the 112² chip: image-left eye, image-right eye, nose, image-left and
+image-right mouth corner (the subject's right eye is on the image's left)."""
+# ... as the three points of faceanon.partmaps.anchors: the two eyes and the mouth's centre
+TEMPLATE = np.concatenate([ARCFACE_TEMPLATE[:2], ARCFACE_TEMPLATE[3:].mean(0, keepdims=True)])
 SHARPEST = 0.5
 """Share of the candidates, the sharpest by detail inside the chip's face (variance of the
 Laplacian), that the pick is made among: the recogniser alone favours soft drawings, which are
@@ -76,7 +78,7 @@ class DonorPicker:
     """``embed``: (N, 3, 112, 112) float32 chips -> (N, D) embeddings (any scale).
     ``candidates``: donors drawn per new face (at most :data:`FRAME_BUDGET` drawings per frame in all)."""
 
-    def __init__(self, embed: Callable[[np.ndarray], np.ndarray], candidates: int = CANDIDATES) -> None:
+    def __init__(self, embed: Callable[[np.ndarray], np.ndarray], candidates: int = PICK) -> None:
         if candidates < 2:
             raise ValueError(f"a picker needs at least 2 candidates, got {candidates}")
         self._embed = embed
@@ -105,7 +107,7 @@ def listed(directory: Path | None = None) -> bool:
     return FILE in weights.read_manifest(directory)
 
 
-def load_picker(directory: Path | None = None, *, candidates: int = CANDIDATES,
+def load_picker(directory: Path | None = None, *, candidates: int = PICK,
                 threads: int | None = None) -> DonorPicker:
     """The picker over ``weights/mobileface.onnx`` (sha256-verified), run by OpenVINO in fp32 when
     installed, else by onnxruntime. WeightsError for a bad file or when neither runtime is installed."""
@@ -124,6 +126,8 @@ def load_picker(directory: Path | None = None, *, candidates: int = CANDIDATES,
         raise WeightsError("picking donors needs OpenVINO or onnxruntime (pip install faceanon[fast]); "
                            "or use --pick 1") from None
     options = ort.SessionOptions()
+    # idle threads sleep rather than spin, so G / G^s get the cores next (as the detector's session)
+    options.add_session_config_entry("session.intra_op.allow_spinning", "0")
     if threads:
         options.intra_op_num_threads = int(threads)
     try:

@@ -22,6 +22,7 @@ import cv2
 import numpy as np
 
 from faceanon import picker, weights
+from faceanon.config import PICK
 from faceanon.device import cpu_bf16
 from faceanon.errors import ConfigError, DeviceError, OutputError, WeightsError
 from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, oval, resize_labels, transplant_parts
@@ -625,7 +626,7 @@ def load_generators(directory: Path | None):
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
                      parts: str = "auto", engine: str = "auto", threads: int | None = None,
-                     pick: int = picker.CANDIDATES) -> Synthesizer:
+                     pick: int = PICK) -> Synthesizer:
     """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified).
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the

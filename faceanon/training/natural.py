@@ -223,7 +223,7 @@ def generator_losses(G_s, D_s, vgg, x, seg, mask, cfg: NaturalConfig, E=None,
     d_fake = D_s(torch.cat([comp, seg, mask], 1))
     with torch.no_grad():
         d_real = D_s(torch.cat([x, seg, mask], 1))
-    terms["adv"] = cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake)
+    terms["adv"] = cfg.lambda_adv * _adversarial(d_fake)
     fm = 0.0
     for fr, ff in zip(d_real, d_fake):
         for a, b in zip(fr[:-1], ff[:-1]):
@@ -260,10 +260,14 @@ def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig,
     reconstruction term, since no photo of this face exists. Returns them and the composite."""
     out = G_s(seg_d, x * (1 - mask), mask)
     comp = mask * out + (1 - mask) * x
-    d_fake = D_s(torch.cat([comp, seg_d, mask], 1))
-    terms = {"adv_donor": cfg.lambda_adv * sum(-f[-1].float().mean() for f in d_fake) / len(d_fake),
+    terms = {"adv_donor": cfg.lambda_adv * _adversarial(D_s(torch.cat([comp, seg_d, mask], 1))),
              "id": _identity_loss(comp, x, cfg, identity)}
     return terms, comp
+
+
+def _adversarial(d_fake) -> torch.Tensor:
+    """The generator's hinge term: minus D^s's mean score of the fakes, averaged over its scales."""
+    return sum(-f[-1].float().mean() for f in d_fake) / len(d_fake)
 
 
 def _fake_term(D_s, comp, seg, mask) -> torch.Tensor:
