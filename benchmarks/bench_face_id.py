@@ -1,4 +1,4 @@
-"""How well the identity term's recogniser tells people apart, beside dlib's (the judge).
+"""How well the identity term's and the donor picker's recognisers tell people apart, beside dlib's (the judge).
 
     python benchmarks/bench_face_id.py --data data/real128
 
@@ -6,8 +6,9 @@ On a dataset's openpeople crops (10 invented people, ~23 crops each: studio shot
 expression sheets; ``faceanon data real`` names them ``openpeople_P00k_...``) every pair is ranked
 by each recogniser; AUC = the chance that a same-person pair ranks as closer than a
 different-person pair. Prints a table: recogniser, pairs, AUC, mean similarity of same / different
-pairs (MobileFaceNet: cosine on the ArcFace 112² chip warped from the keypoints; dlib: L2 distance
-of its descriptor on the detected box).
+pairs (MobileFaceNet: cosine on the ArcFace 112² chip warped from the keypoints; faceres, the
+picker's: cosine on its 224² chip, from the eyes and the mouth's centre; dlib: L2 distance of its
+descriptor on the detected box).
 """
 
 from __future__ import annotations
@@ -49,6 +50,12 @@ def main() -> None:
     with torch.no_grad():
         e = torch.nn.functional.normalize(net(chips(x, align_theta(kps, size))).float(), dim=1).numpy()
     table = [("MobileFaceNet (identity term)", (e @ e.T)[iu], "cosine")]
+    from faceanon import picker
+
+    # the donor picker's recogniser, on its chip: eyes and mouth centre onto the template
+    where = [np.stack([k[0], k[1], (k[3] + k[4]) / 2]) for k in kps]
+    f = picker.embeddings(picker.load_embedder(), np.ascontiguousarray(imgs), where)
+    table.append((f"{picker.RECOGNISER} (donor picker)", (f @ f.T)[iu], "cosine"))
     try:
         from faceanon.evaluation.identity import load_recognizer
 

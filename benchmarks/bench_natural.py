@@ -70,8 +70,8 @@ def main() -> int:
     ap.add_argument("--weights", action="append", default=[], help="weights folder (repeatable)")
     ap.add_argument("--parts", default="auto")
     ap.add_argument("--pick", type=int, action="append", default=[],
-                    help=f"donors drawn per face, the least like the original kept (repeatable: each weights "
-                         f"folder once per value; default {PICK}; 1: no recogniser)")
+                    help=f"donor picker: 1 the predicted donor, N the least like the original of N drawn, 0 off "
+                         f"(repeatable: each weights folder once per value; default {PICK})")
     ap.add_argument("--n", type=int, default=100)
     ap.add_argument("--photos", choices=["heldout", "tune"], default="heldout",
                     help="tune: CelebA 000800-000899 (training photos) to choose settings on; "
@@ -223,9 +223,9 @@ def segmentation(dataset: Path, weights_dirs) -> int:
 def speed(frames, weights_dirs, parts, pick: int, rounds: int = 6) -> int:
     """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
     grain, matte) for each weights folder, synthesis engine (torch, bf16 autocast where the CPU has
-    it; OpenVINO when installed) and 1 and 2 threads. Every photo is a new face, so with ``pick``
-    > 1 each face is drawn ``pick`` times more (``--pick 1``: the cost of one drawing, as a tracked
-    face's redraw). The configurations take turns over
+    it; OpenVINO when installed) and 1 and 2 threads. Every photo is a new face, so it pays the
+    picker: one recogniser embedding with ``--pick 1``, and ``pick`` more drawings with ``pick`` > 1
+    (``--pick 0``: the cost of one drawing, as a tracked face's redraw). The configurations take turns over
     ``rounds`` rounds of every frame (the first round is warm-up), so a slow spell of a shared
     machine hits them all alike."""
     import torch

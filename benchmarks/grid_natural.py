@@ -44,7 +44,8 @@ def main() -> int:
     ap.add_argument("--weights", action="append", default=[])
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--pick", type=int, action="append", default=[],
-                    help=f"donors drawn per face (repeatable: a column per weights folder and value; default {PICK})")
+                    help=f"donor picker, as faceanon --pick (repeatable: a column per weights folder and value; "
+                         f"default {PICK})")
     args = ap.parse_args()
     finder = load_anonymizer("blur", tracking=False, device="cpu")
     picks = args.pick or [PICK]

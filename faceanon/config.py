@@ -209,8 +209,10 @@ class TrackingConfig:
             raise ConfigError(f"--detect-every must be at least 1, got {self.detect_every}")
 
 
-PICK = 16
-"""Donors drawn for each new face (``--pick``); it keeps the one a face recogniser finds least like
-the original (:mod:`faceanon.picker`). 1: donor ``track id % K``, no recogniser. On 60 tuning photos
-(CelebA 000800-000899), dlib's mean distance to the original by candidates (a scratch run): 1 0.756,
-4 0.770, 8 0.774, 16 0.786, 32 0.793. The extra drawings are made once per track."""
+PICK = 4
+"""Donors drawn for each new face (``--pick``; :mod:`faceanon.picker`): the N a face recogniser
+predicts least like the original, from one embedding of it, are drawn and the drawing it finds
+least like the original is kept (once per tracked face). 1: the predicted donor, no extra drawing;
+0: donor ``track id % K``, no recogniser. On the 100 tuning photos (CelebA 000800-000899, 128
+donors) dlib's mean distance to the original was 0.814 / 0.819 / 0.825 for 1 / 2 / 4, and 0.823
+for a real stranger's face pasted crudely (weights/README.md, "The donor picker, second version")."""

@@ -422,9 +422,9 @@ def load_anonymizer(
     and bridges the frames between; None takes :data:`faceanon.config.DETECT_EVERY_CLASSIC` for the classic modes
     and 1 for synth (which takes no other value). ``synth_every``: a
     tracked face is redrawn every this many frames (1: every frame; see
-    :data:`faceanon.config.SYNTH_EVERY`). ``pick`` (synth, donor parts): donors drawn per new face,
-    of which it gets the one a face recogniser finds least like the original (1: no recogniser;
-    :mod:`faceanon.picker`).
+    :data:`faceanon.config.SYNTH_EVERY`). ``pick`` (synth, donor parts): donors drawn per new face
+    (1: the one a face recogniser predicts least like the original, no extra drawing; N: the
+    drawing it finds least like it of the N predicted; 0: no recogniser; :mod:`faceanon.picker`).
     """
     if synth_every < 1:
         raise ConfigError(f"synth_every must be at least 1, got {synth_every}")

@@ -83,6 +83,11 @@ def save_donors(path: Path, parts: np.ndarray, **provenance) -> Path:
     return path
 
 
+def _centre_box(s: int) -> np.ndarray:
+    """The face box of an S² crop cut as the pipeline cuts faces: its centre 1/1.3."""
+    return np.array([s * 0.115, s * 0.115, s * 0.885, s * 0.885])
+
+
 class Synthesizer:
     """G^s ∘ G on (N, S, S, 3) uint8 crops, in numpy around two networks.
 
@@ -97,9 +102,10 @@ class Synthesizer:
     ``donors``: (K, s, s) part maps (any s); when given, each face's eyes, brows, nose and mouth
     come from donor ``key % K`` (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
     ``picker`` (:class:`faceanon.picker.DonorPicker`, context G^s with donors only): a new face (a
-    track's first drawing, or every face without keys) is drawn with several donors from ``key % K``
-    on and gets the one whose drawing the recogniser finds least like the original; a track keeps
-    that donor. A picker that fails leaves the face with donor ``key % K`` (still redrawn).
+    track's first drawing, or every face without keys) gets the donor the recogniser predicts least
+    like the original (or, with more candidates, the predicted one whose drawing it finds least
+    like it), donors worn by the frame's other faces last; a track keeps that donor. A picker that
+    fails leaves the face with donor ``key % K`` (still redrawn).
     """
 
     def __init__(self, G=None, G_s=None, *, input_size: int | None = None,
@@ -220,7 +226,7 @@ class Synthesizer:
         if n == 0:
             return np.zeros((0, s, s, 3), np.uint8), np.zeros((0, s, s), np.uint8), np.zeros((0, s, s), np.float32)
         if self.context and boxes is None:  # the crop's centre 1/1.3, as the pipeline cuts faces
-            boxes = np.tile([s * 0.115, s * 0.115, s * 0.885, s * 0.885], (n, 1))
+            boxes = np.tile(_centre_box(s), (n, 1))
         if self.context and keys is not None and self.every > 1:
             return self._every_nth(crops, [int(k) for k in keys], np.asarray(boxes))
         return self._draw(crops, keys, boxes)
@@ -307,40 +313,75 @@ class Synthesizer:
                                 donor_anchors=self._donor_anchors[d])
 
     def _picked(self, crops, x, own, hulls, masks, picks: list[int], keys) -> list[int]:
-        """Each face's donor with the picker: a track that has one keeps it; a new face (every face
-        without keys) is drawn with donors ``picks[i]``, ``picks[i] + 1``, ... (as many as
-        :meth:`~faceanon.picker.DonorPicker.per_face` allows this frame) and gets the one whose
-        drawing is least like the original. Whatever goes wrong leaves ``picks[i]``."""
+        """Each face's donor with the picker: a track that has one keeps it; each new face (every
+        face without keys) is embedded once and gets the first of the picker's ranking
+        (:meth:`~faceanon.picker.DonorPicker.order`, donors worn by the frame's other faces last),
+        or, with more candidates (as many as :meth:`~faceanon.picker.DonorPicker.per_face` allows
+        this frame), the one of the ranking's first few whose drawing is least like the original.
+        Whatever goes wrong leaves ``picks[i]``."""
         out = list(picks)
         known = [keys is not None and int(keys[i]) in self._donor_of for i in range(len(picks))]
         new = [i for i, k in enumerate(known) if not k]
-        per_face = min(len(self.donors), self.picker.per_face(len(new)))
         for i in range(len(picks)):
             if known[i]:
                 out[i] = self._donor_of[int(keys[i])]
-                continue
-            if per_face >= 2:
-                cands = [(picks[i] + j) % len(self.donors) for j in range(per_face)]
+        if not new:
+            return out
+        taken = set(self._donor_of.values())
+        per_face = min(len(self.donors), self.picker.per_face(len(new)))
+        try:
+            originals = self.picker.embed(crops[new], [anchors(own[i], hulls[i]) for i in new])
+        except Exception as e:  # noqa: BLE001 - fail closed: the faces are still redrawn, with picks[i]
+            originals = None
+            self._warn_pick(e, [picks[i] for i in new])
+        for j, i in enumerate(new):
+            if originals is not None:
                 try:
-                    out[i] = cands[self._choose(crops[i], x[i], own[i], hulls[i], masks[i], cands,
-                                                None if keys is None else keys[i])]
-                except Exception as e:  # noqa: BLE001 - fail closed: the face is still redrawn, with picks[i]
-                    warnings.warn(f"picking a donor failed ({type(e).__name__}: {e}); using donor {picks[i]}",
-                                  RuntimeWarning, stacklevel=2)
+                    cands = self.picker.order(originals[j], taken)[:per_face]
+                    out[i] = cands[0] if len(cands) == 1 else cands[self.picker.choose(
+                        originals[j], self._drawings(x[i], own[i], hulls[i], masks[i], cands,
+                                                     None if keys is None else keys[i]),
+                        anchors(own[i], hulls[i]))]
+                except Exception as e:  # noqa: BLE001 - fail closed, as above
+                    out[i] = picks[i]
+                    self._warn_pick(e, [picks[i]])
+            taken.add(out[i])
             if keys is not None:
                 self._donor_of[int(keys[i])] = out[i]
         return out
 
-    def _choose(self, crop, x, own, hull, mask, cands: list[int], key) -> int:
-        """Index into ``cands`` of the donor whose drawing of this face the picker chooses."""
+    @staticmethod
+    def _warn_pick(error: Exception, donors: list[int]) -> None:
+        warnings.warn(f"picking a donor failed ({type(error).__name__}: {error}); using donor "
+                      f"{', '.join(map(str, donors))}", RuntimeWarning, stacklevel=3)
+
+    def _drawings(self, x, own, hull, mask, cands: list[int], key) -> np.ndarray:
+        """(K, S, S, 3) uint8: the face (``x``, unit crop; ``own``, G's map) drawn with each donor of
+        ``cands``, in one G^s call, the kept context around ``mask`` unchanged."""
         k = len(cands)
         onehot = _onehot(np.stack([self._transplant(own, d, hull) for d in cands]))
         m = np.broadcast_to(mask[None, None], (k, 1) + mask.shape)
         context = np.broadcast_to(x[None] * (1 - mask[None]), (k,) + x.shape)
         style = (np.repeat(self._noise(1, None if key is None else [key]), k, 0),) if self.z_dim else ()
         fake = self._run_G_s(onehot, np.ascontiguousarray(context), np.ascontiguousarray(m), *style)
-        drawings = _to_uint8(m * fake + (1 - m) * x[None])
-        return self.picker.choose(crop, drawings, anchors(own, hull))
+        return _to_uint8(m * fake + (1 - m) * x[None])
+
+    def donor_drawings(self, crop: np.ndarray, box=None) -> tuple[np.ndarray | None, np.ndarray]:
+        """(anchors of G's map, (K, S, S, 3) uint8 drawings of ``crop`` with every donor), as the
+        pipeline would draw it (``box``: the face box in crop pixels, default the centre 1/1.3):
+        what ``tools/fit_donor_bias.py`` measures the donors' pulls on."""
+        s = self.input_size
+        if self.donors is None or not self.context:
+            raise ValueError("donor drawings need donor parts and a context G^s")
+        box = _centre_box(s) if box is None else np.asarray(box)
+        x = _to_unit(np.asarray(crop)[None])
+        own = _softmax(self._run_G(x)).argmax(1).astype(np.uint8)[0]
+        hull = face_hull(own)
+        hull = np.zeros((s, s), bool) if hull is None else hull
+        mask = face_mask(own, box, hull=hull).astype(np.float32)
+        k = len(self.donors)  # in batches: one G^s call over hundreds of drawings is slower per drawing
+        drawn = [self._drawings(x[0], own, hull, mask, list(range(i, min(k, i + 32))), None) for i in range(0, k, 32)]
+        return anchors(own, hull), np.concatenate(drawn)
 
     def unchanged(self, key: int, crop: np.ndarray) -> bool:
         """Whether track ``key`` has a drawing, made from a crop that ``crop`` ((S, S, 3) uint8)
@@ -636,9 +677,10 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
     181 ms per face on an AVX2-only CPU, one thread), else "torch". OpenVINO runs the IR cached by
     :func:`compiled_generators`, without torch in this process; when that fails, G and G^s are
     traced here. ``threads``: OpenVINO's threads (None: all cores; torch's own count is the caller's).
-    ``pick``: with donor parts and ``weights/mobileface.onnx`` listed in the manifest, each new face
-    is drawn with this many donors and gets the one least like the original
-    (:class:`faceanon.picker.DonorPicker`); 1: donor ``key % K``, no recogniser."""
+    ``pick``: with donor parts and the picker's files (``weights/faceres.onnx``, ``donor_bias.npz``)
+    listed in the manifest, each new face gets the donor a face recogniser predicts least like the
+    original; with ``pick`` > 1, the one of that many predicted donors whose drawing is least like it
+    (:class:`faceanon.picker.DonorPicker`); 0: donor ``key % K``, no recogniser."""
     if not generators_installed(directory):
         raise WeightsError(
             "no generator weights are installed (weights/G.pt and weights/G_s.pt); "
@@ -652,11 +694,14 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
         raise WeightsError(f"--parts donor needs {DONORS_FILE} in the weights folder "
                            "(make it with `faceanon data donors`), or use --parts own")
     donors = load_donors(directory) if parts == "donor" else None
-    if pick < 1:
-        raise ConfigError(f"--pick must be at least 1, got {pick}")
+    if pick < 0:
+        raise ConfigError(f"--pick must be 0 (off) or more, got {pick}")
     chooser = None
-    if donors is not None and pick > 1 and picker.listed(directory):
+    if donors is not None and pick > 0 and picker.listed(directory):
         chooser = picker.load_picker(directory, candidates=pick, threads=threads)
+        if len(chooser.bias) != len(donors):
+            raise WeightsError(f"{picker.BIAS_FILE} has {len(chooser.bias)} donors, {DONORS_FILE} "
+                               f"{len(donors)}: refit it with tools/fit_donor_bias.py")
     from faceanon import inference
 
     openvino = device == "cpu" and inference.available()

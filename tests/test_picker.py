@@ -1,5 +1,5 @@
-"""The donor picker: a new face is drawn with several donors and keeps the drawing a face
-recogniser finds least like the original (faceanon.picker, Synthesizer._picked)."""
+"""The donor picker: a new face gets the donor a face recogniser predicts least like the original,
+or the least like of a few drawn (faceanon.picker, Synthesizer._picked)."""
 
 import json
 import shutil
@@ -21,9 +21,9 @@ DATA = ROOT / "tests" / "data"
 
 
 def test_the_chip_puts_the_eyes_and_mouth_on_the_template():
-    # a face's anchors (crop px) under a similarity: rotated 10 degrees, scaled 0.7, shifted
+    # a face's anchors (crop px) under a similarity: rotated 10 degrees, scaled to 0.7 of a 112 chip, shifted
     a = np.deg2rad(10)
-    rot = 0.7 * np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    rot = 0.7 * 112 / CHIP * np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
     anchors = (TEMPLATE @ rot.T + [9, 14]).astype(np.float32)
     warp = chip_warp(anchors, 128)
     np.testing.assert_allclose(anchors @ warp[:, :2].T + warp[:, 2], TEMPLATE, atol=1e-3)
@@ -37,57 +37,66 @@ def test_the_chip_puts_the_eyes_and_mouth_on_the_template():
         assert chip[round(y), round(x)] > 100
     # no anchors: the crop's centre 1/1.3 (the face box) fills the chip
     warp = chip_warp(None, 128)
-    corner = np.array([128 * 0.115, 128 * 0.115])
+    corner = np.full(2, 128 * (1 - 1 / 1.3) / 2)
     np.testing.assert_allclose(warp[:, :2] @ corner + warp[:, 2], [0, 0], atol=0.1)
 
 
-def mean_colour_picker(candidates=4):
-    """A recogniser that knows a face by its mean colour (chip centre): enough to tell drawings apart."""
+def mean_colour_picker(candidates=1, bias=None):
+    """A recogniser that knows a face by its mean colour (chip centre): enough to tell drawings
+    apart. Its donor bias (5 donors) predicts donor 3 least like a reddish face, then 1, 4, 0, 2."""
     calls = []
 
     def embed(chips):
         calls.append(len(chips))
-        return chips[:, :, 40:80, 40:80].mean((2, 3)) - 100.0
+        return chips[:, :, 80:150, 80:150].mean((2, 3)) - 100.0
 
-    return DonorPicker(embed, candidates), calls
+    if bias is None:
+        bias = np.array([[0.0, 0, 0], [-0.2, 0, 0], [0.2, 0, 0], [-0.3, 0, 0], [-0.1, 0, 0]])
+    return DonorPicker(embed, bias, candidates), calls
 
 
-def test_choose_keeps_the_drawing_least_like_the_original(monkeypatch):
-    monkeypatch.setattr(picker, "SHARPEST", 1.0)  # every candidate counts
+def test_the_ranking_puts_the_donor_predicted_least_like_first_and_worn_donors_last():
+    p, _ = mean_colour_picker()
+    reddish = np.array([1.0, 0, 0])
+    assert p.order(reddish) == [3, 1, 4, 0, 2]
+    assert p.order(reddish, taken={3, 4}) == [1, 0, 2, 3, 4]
+    assert p.order(-reddish) == [2, 0, 4, 1, 3]
+    assert p.per_face(1) == 1
+    assert DonorPicker(p._embed, p.bias, 4).per_face(40) == 1
+    assert DonorPicker(p._embed, p.bias, 8).per_face(picker.FRAME_BUDGET // 3) == 3
+    with pytest.raises(ValueError):
+        DonorPicker(p._embed, p.bias, 0)
+
+
+def test_fit_bias_recovers_each_donors_pull():
+    """Drawings = the face's own embedding + its donor's pull + noise: the fit finds the pulls (up
+    to their common mean), so the ranking of a face is the one the true pulls give."""
+    rng = np.random.default_rng(0)
+    faces = rng.normal(size=(300, 1, 16))
+    pulls = 0.3 * rng.normal(size=(1, 6, 16))
+    drawings = faces + pulls + 0.05 * rng.normal(size=(300, 6, 16))
+    bias = picker.fit_bias(drawings)
+    assert bias.shape == (6, 16) and bias.dtype == np.float32
+    np.testing.assert_allclose(bias.mean(0), 0, atol=1e-6)
+    # each face's drawings are unit-normalized before the mean: compare directions
+    want = pulls[0] - pulls[0].mean(0)
+    cos = (bias * want).sum(1) / np.linalg.norm(bias, axis=1) / np.linalg.norm(want, axis=1)
+    assert cos.min() > 0.95
+
+
+def test_choose_keeps_the_drawing_least_like_the_original():
     rng = np.random.default_rng(0)
     original = np.full((S, S, 3), (200, 90, 60), np.uint8)
     drawings = np.stack([original, np.full_like(original, (190, 100, 70)), np.full_like(original, (60, 90, 200)),
                          original])
     drawings = np.clip(drawings + rng.integers(-3, 4, drawings.shape), 0, 255).astype(np.uint8)
-    p, calls = mean_colour_picker()
-    assert p.choose(original, drawings, None) == 2
-    assert calls == [5]  # the original and the 4 drawings in one call
-    assert p.per_face(1) == 4 and p.per_face(40) == 2 and p.per_face(picker.FRAME_BUDGET // 3) == 3
-    with pytest.raises(ValueError):
-        DonorPicker(lambda c: c, 1)
+    p, calls = mean_colour_picker(4)
+    e0 = p.embed(original[None], [None])[0]
+    assert p.choose(e0, drawings, None) == 2
+    assert calls == [1, 4]  # the original once, then the 4 drawings in one call
 
 
-def test_the_pick_is_made_among_the_sharper_drawings(monkeypatch):
-    """A soft drawing is harder to recognise but looks less real: only the sharpest SHARPEST share
-    of the candidates is chosen from."""
-    original = np.full((S, S, 3), 120, np.uint8)
-    checker = (np.indices((S, S)).sum(0) % 2 * 80 - 40)[..., None]
-
-    def textured(colour):
-        return np.clip(np.full((S, S, 3), colour) + checker, 0, 255).astype(np.uint8)
-
-    far_soft = np.full((S, S, 3), (30, 200, 60), np.uint8)
-    nearer_sharp = textured((120, 160, 100))
-    same_sharp, same_soft = textured(120), original.copy()
-    drawings = np.stack([far_soft, nearer_sharp, same_sharp, same_soft])
-    p, _ = mean_colour_picker()
-    assert picker.SHARPEST == 0.5
-    assert p.choose(original, drawings, None) == 1
-    monkeypatch.setattr(picker, "SHARPEST", 1.0)
-    assert p.choose(original, drawings, None) == 0
-
-
-def picked_synth(tmp_path, candidates=4):
+def picked_synth(tmp_path, candidates=1):
     maps = [face_map(eye_dx=d, mouth_y=22 + d % 3) for d in (3, 4, 5, 6, 7)]
     wdir = donors_in(context_weights_dir(tmp_path / "w"), maps)
     synth = synthesis.load_synthesizer(wdir, engine="torch")
@@ -96,37 +105,55 @@ def picked_synth(tmp_path, candidates=4):
     return synth, calls
 
 
-def test_a_track_keeps_the_donor_its_first_drawing_picked(tmp_path):
+def reddish_crops(n, seed):
+    crops = np.random.default_rng(seed).integers(0, 60, (n, S, S, 3), dtype=np.uint8)
+    crops[..., 0] += 180
+    return crops
+
+
+def test_new_faces_get_the_predicted_donor_each_its_own_and_a_track_keeps_it(tmp_path):
     synth, calls = picked_synth(tmp_path)
-    crops = np.random.default_rng(1).integers(0, 256, (2, S, S, 3), dtype=np.uint8)
+    crops = reddish_crops(2, 1)
     _, first, _ = synth(crops, keys=[7, 8])
-    assert calls == [5, 5]  # each new face: original + 4 candidates
-    chosen = dict(synth._donor_of)
-    assert set(chosen) == {7, 8}
-    for k, d in chosen.items():  # a candidate from key % K on
-        assert (d - k % 5) % 5 < 4
+    assert calls == [2]  # both originals in one call, no drawing compared
+    assert synth._donor_of == {7: 3, 8: 1}  # the ranking's first, then the next for the second face
     _, again, _ = synth(crops[::-1], keys=[8, 7])  # later frames: no new pick, the same donors
-    assert calls == [5, 5] and synth._donor_of == chosen
+    assert calls == [2] and synth._donor_of == {7: 3, 8: 1}
     assert np.array_equal(again[::-1], first)
-    synth.forget({7})
-    assert set(synth._donor_of) == {8}
+    _, _, _ = synth(reddish_crops(2, 3), keys=[8, 9])  # track 7 ended: its donor is free again
+    assert synth._donor_of == {8: 1, 9: 3}
     # the picked donor is what was drawn: each part map is that donor's transplant into G's own map
     own = synthesis.load_synthesizer(tmp_path / "w", engine="torch", parts="own")
     _, own_parts, _ = own(crops, keys=[7, 8])
-    for part, o, k in zip(first, own_parts, (7, 8), strict=True):
-        assert np.array_equal(part, partmaps.transplant_parts(o, synth.donors[chosen[k]]))
+    for part, o, d in zip(first, own_parts, (3, 1), strict=True):
+        assert np.array_equal(part, partmaps.transplant_parts(o, synth.donors[d]))
 
 
-def test_without_keys_every_face_is_picked_and_a_failing_picker_fails_closed(tmp_path):
+def test_with_candidates_the_drawing_least_like_the_original_is_kept(tmp_path):
     synth, calls = picked_synth(tmp_path, candidates=3)
-    crops = np.random.default_rng(2).integers(0, 256, (3, S, S, 3), dtype=np.uint8)
-    faces, _, masks = synth(crops)
-    assert calls == [4, 4, 4] and not synth._donor_of
+    crops = reddish_crops(2, 2)
+    synth(crops)  # no keys: every face is new, each compared over the first 3 of its ranking
+    assert calls == [2, 3, 3] and not synth._donor_of
+    # the drawings' mean colour is what this recogniser sees: the kept one is the least like
+    x = synthesis._to_unit(crops[:1])
+    own = synthesis._softmax(synth._run_G(x)).argmax(1).astype(np.uint8)[0]
+    hull = partmaps.face_hull(own)
+    mask = partmaps.face_mask(own, np.array([S * 0.115, S * 0.115, S * 0.885, S * 0.885]), hull=hull)
+    drawn = synth._drawings(x[0], own, hull, mask.astype(np.float32), [3, 1, 4], None)
+    e0 = synth.picker.embed(crops[:1], [partmaps.anchors(own, hull)])[0]
+    want = [3, 1, 4][synth.picker.choose(e0, drawn, partmaps.anchors(own, hull))]
+    synth(crops, keys=[5, 6])
+    assert synth._donor_of[5] == want and synth._donor_of[6] != want
+
+
+def test_a_failing_picker_fails_closed(tmp_path):
+    synth, _ = picked_synth(tmp_path)
+    crops = reddish_crops(3, 4)
 
     def broken(chips):
         raise RuntimeError("recogniser down")
 
-    synth.picker = DonorPicker(broken, 3)
+    synth.picker = DonorPicker(broken, synth.picker.bias, 1)
     with pytest.warns(RuntimeWarning, match="picking a donor failed"):
         faces, parts, masks = synth(crops, keys=[1, 2, 3])
     # still redrawn, with donor key % K, inside a mask that covers each face's oval
@@ -135,10 +162,13 @@ def test_without_keys_every_face_is_picked_and_a_failing_picker_fails_closed(tmp
     assert not np.array_equal(faces, crops)
 
 
-def test_the_shipped_recogniser_tells_two_people_apart(monkeypatch):
-    monkeypatch.setattr(picker, "SHARPEST", 1.0)  # by identity alone
+def shipped_or_skip():
     if not picker.listed(ROOT / "weights"):
-        pytest.skip("weights/mobileface.onnx is not shipped")
+        pytest.skip(f"weights/{picker.FILE} is not shipped")
+
+
+def test_the_shipped_recogniser_tells_two_people_apart():
+    shipped_or_skip()
     p = picker.load_picker(ROOT / "weights")
     chips = []
     for name in ("obama", "biden"):
@@ -147,27 +177,46 @@ def test_the_shipped_recogniser_tells_two_people_apart(monkeypatch):
         chips.append(cv2.resize(img[:s, (img.shape[1] - s) // 2:][:, :s], (128, 128), interpolation=cv2.INTER_AREA))
     obama, biden = chips
     shifted = np.roll(obama, 3, axis=1)  # the same face, cut 3 px to the side
+    e0 = p.embed(obama[None], [None])[0]
     # of (the same face, another person) the picker keeps the other person
-    assert p.choose(obama, np.stack([shifted, biden]), None) == 1
-    assert p.choose(obama, np.stack([biden, shifted]), None) == 0
+    assert p.choose(e0, np.stack([shifted, biden]), None) == 1
+    assert p.choose(e0, np.stack([biden, shifted]), None) == 0
 
 
-def test_a_recogniser_file_that_fails_its_check_is_refused(tmp_path):
+def test_the_shipped_bias_fits_the_shipped_donors_and_recogniser():
+    shipped_or_skip()
+    synth = synthesis.load_synthesizer(ROOT / "weights")
+    p = synth.picker
+    assert p is not None and p.bias.shape == (len(synth.donors), 1024)
+    entry = weights.read_manifest(ROOT / "weights")[picker.BIAS_FILE]
+    manifest = weights.read_manifest(ROOT / "weights")
+    assert entry["fit_for"] == {name: manifest[name]["sha256"] for name in entry["fit_for"]}
+    # distinct donors pull apart: the ranking of a real face is not the same for every face
+    faces = [cv2.resize(cv2.cvtColor(cv2.imread(str(DATA / f"{n}.jpg")), cv2.COLOR_BGR2RGB), (S, S))
+             for n in ("obama", "biden")]
+    e = p.embed(np.stack(faces), [None, None])
+    assert p.order(e[0]) != p.order(e[1])
+
+
+@pytest.mark.parametrize("name", [picker.FILE, picker.BIAS_FILE])
+def test_a_picker_file_that_fails_its_check_is_refused(tmp_path, name):
+    shipped_or_skip()
     wdir = tmp_path / "w"
     wdir.mkdir()
-    shutil.copy(ROOT / "weights" / picker.FILE, wdir)
-    (wdir / "manifest.json").write_text(json.dumps({"files": {
-        picker.FILE: weights.read_manifest(ROOT / "weights")[picker.FILE]}}))
+    entries = weights.read_manifest(ROOT / "weights")
+    for f in (picker.FILE, picker.BIAS_FILE):
+        shutil.copy(ROOT / "weights" / f, wdir)
+    (wdir / "manifest.json").write_text(json.dumps({"files": {f: entries[f] for f in (picker.FILE, picker.BIAS_FILE)}}))
     picker.load_picker(wdir)
-    with open(wdir / picker.FILE, "ab") as f:
+    with open(wdir / name, "ab") as f:
         f.write(b"x")
     with pytest.raises(WeightsError, match="sha256"):
         picker.load_picker(wdir)
 
 
-def test_the_cli_refuses_pick_0(tmp_path):
+def test_the_cli_refuses_a_negative_pick(tmp_path):
     done = subprocess.run([sys.executable, "-m", "faceanon", str(DATA / "obama.jpg"), "-o", str(tmp_path / "o.jpg"),
-                           "--pick", "0"], capture_output=True, text=True)
+                           "--pick", "-1"], capture_output=True, text=True)
     assert done.returncode != 0 and "pick" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "o.jpg").exists()
 

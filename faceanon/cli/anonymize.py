@@ -244,8 +244,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                    "the face's outline (donor; auto when installed) or from G's map of the face itself (own, "
                    "the paper; keeps more of the identity).")
 @click.option("--pick", type=int, default=PICK, show_default=True, metavar="N",
-              help="synth mode, donor parts: draw each new face with N donors and keep the drawing a face "
-                   "recogniser finds least like the original (once per tracked face; 1: no recogniser).")
+              help="synth mode, donor parts: give each new face the donor a face recogniser predicts least like "
+                   "the original; N > 1 draws the N predicted least like it and keeps the drawing least like "
+                   "the original (once per tracked face); 0: no recogniser.")
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
               help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
@@ -303,8 +304,8 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
             "keep_metadata": keep_metadata, "topics": parse_topics(topics), "overwrite": overwrite}
     if synth_every < 1:
         raise ConfigError(f"--synth-every must be at least 1, got {synth_every}")
-    if pick < 1:
-        raise ConfigError(f"--pick must be at least 1, got {pick}")
+    if pick < 0:
+        raise ConfigError(f"--pick must be 0 (off) or more, got {pick}")
     if detect_every is not None:
         resolve_detect_every(mode, detect_every)  # checks the value before anything loads
     jobs = plan_jobs(inputs, output, overwrite)
