@@ -277,7 +277,7 @@ class Synthesizer:
         if self.donors is not None or self.context:  # each face's hull once, for parts and mask
             none = np.zeros((s, s), bool)
             hulls = [h if (h := face_hull(o)) is not None else none for o in own]
-        labels = own
+        labels, drawn = own, {}
         if self.context:
             masks = np.stack([face_mask(o, b, hull=h)
                               for o, b, h in zip(own, boxes, hulls, strict=True)]).astype(np.float32)
@@ -288,13 +288,18 @@ class Synthesizer:
                 self._count += n
             picks = [int(k) % len(self.donors) for k in donor_keys]
             if self.picker is not None and self.context:
-                picks = self._picked(crops, x, own, hulls, masks, picks, keys)
+                picks, drawn = self._picked(crops, x, own, hulls, masks, picks, keys)
             labels = np.stack([self._transplant(o, d, h) for o, d, h in zip(own, picks, hulls, strict=True)])
         onehot = _onehot(labels)
         if self.context:
             m = masks[:, None]
             style = (self._noise(n, keys),) if self.z_dim else ()
-            fake = self._run_G_s(onehot, x * (1 - m), m, *style)
+            todo = [i for i in range(n) if i not in drawn]  # the picker drew the others already
+            fake = np.empty((n, 3, s, s), np.float32)
+            if todo:
+                fake[todo] = self._run_G_s(onehot[todo], (x * (1 - m))[todo], m[todo], *(z[todo] for z in style))
+            for i, f in drawn.items():
+                fake[i] = f
             if keys is not None:
                 fake = np.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
                 for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
@@ -312,21 +317,22 @@ class Synthesizer:
         return transplant_parts(own, self.donors[d], self._donor_boxes[d], hull=hull,
                                 donor_anchors=self._donor_anchors[d])
 
-    def _picked(self, crops, x, own, hulls, masks, picks: list[int], keys) -> list[int]:
+    def _picked(self, crops, x, own, hulls, masks, picks: list[int], keys) -> tuple[list[int], dict]:
         """Each face's donor with the picker: a track that has one keeps it; each new face (every
         face without keys) is embedded once and gets the first of the picker's ranking
         (:meth:`~faceanon.picker.DonorPicker.order`, donors worn by the frame's other faces last),
         or, with more candidates (as many as :meth:`~faceanon.picker.DonorPicker.per_face` allows
         this frame), the one of the ranking's first few whose drawing is least like the original.
-        Whatever goes wrong leaves ``picks[i]``."""
-        out = list(picks)
+        Whatever goes wrong leaves ``picks[i]``. Returns the donors and {face: G^s's drawing} of the
+        faces whose kept candidate is already drawn."""
+        out, drawn = list(picks), {}
         known = [keys is not None and int(keys[i]) in self._donor_of for i in range(len(picks))]
         new = [i for i, k in enumerate(known) if not k]
         for i in range(len(picks)):
             if known[i]:
                 out[i] = self._donor_of[int(keys[i])]
         if not new:
-            return out
+            return out, drawn
         taken = set(self._donor_of.values())
         per_face = min(len(self.donors), self.picker.per_face(len(new)))
         try:
@@ -338,17 +344,22 @@ class Synthesizer:
             if originals is not None:
                 try:
                     cands = self.picker.order(originals[j], taken)[:per_face]
-                    out[i] = cands[0] if len(cands) == 1 else cands[self.picker.choose(
-                        originals[j], self._drawings(x[i], own[i], hulls[i], masks[i], cands,
-                                                     None if keys is None else keys[i]),
-                        anchors(own[i], hulls[i]))]
+                    if len(cands) == 1:
+                        out[i] = cands[0]
+                    else:
+                        key = None if keys is None else keys[i]
+                        fakes = self._drawings(x[i], own[i], hulls[i], masks[i], cands, key)
+                        k = self.picker.choose(originals[j], _to_uint8(self._composite(fakes, x[i], masks[i])),
+                                               anchors(own[i], hulls[i]))
+                        out[i], drawn[i] = cands[k], fakes[k]
                 except Exception as e:  # noqa: BLE001 - fail closed, as above
                     out[i] = picks[i]
+                    drawn.pop(i, None)
                     self._warn_pick(e, [picks[i]])
             taken.add(out[i])
             if keys is not None:
                 self._donor_of[int(keys[i])] = out[i]
-        return out
+        return out, drawn
 
     @staticmethod
     def _warn_pick(error: Exception, donors: list[int]) -> None:
@@ -356,15 +367,19 @@ class Synthesizer:
                       f"{', '.join(map(str, donors))}", RuntimeWarning, stacklevel=3)
 
     def _drawings(self, x, own, hull, mask, cands: list[int], key) -> np.ndarray:
-        """(K, S, S, 3) uint8: the face (``x``, unit crop; ``own``, G's map) drawn with each donor of
-        ``cands``, in one G^s call, the kept context around ``mask`` unchanged."""
+        """(K, 3, S, S) G^s's output for the face (``x``, unit crop; ``own``, G's map) drawn with each
+        donor of ``cands``, in one G^s call, with the context around ``mask`` kept as in :meth:`_draw`."""
         k = len(cands)
         onehot = _onehot(np.stack([self._transplant(own, d, hull) for d in cands]))
         m = np.broadcast_to(mask[None, None], (k, 1) + mask.shape)
         context = np.broadcast_to(x[None] * (1 - mask[None]), (k,) + x.shape)
         style = (np.repeat(self._noise(1, None if key is None else [key]), k, 0),) if self.z_dim else ()
-        fake = self._run_G_s(onehot, np.ascontiguousarray(context), np.ascontiguousarray(m), *style)
-        return _to_uint8(m * fake + (1 - m) * x[None])
+        return self._run_G_s(onehot, np.ascontiguousarray(context), np.ascontiguousarray(m), *style)
+
+    @staticmethod
+    def _composite(fakes: np.ndarray, x: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """G^s's drawings of one face inside its ``mask``, the crop ``x`` around it (unit range)."""
+        return mask[None, None] * fakes + (1 - mask[None, None]) * x[None]
 
     def donor_drawings(self, crop: np.ndarray, box=None) -> tuple[np.ndarray | None, np.ndarray]:
         """(anchors of G's map, (K, S, S, 3) uint8 drawings of ``crop`` with every donor), as the
@@ -381,7 +396,7 @@ class Synthesizer:
         mask = face_mask(own, box, hull=hull).astype(np.float32)
         k = len(self.donors)  # in batches: one G^s call over hundreds of drawings is slower per drawing
         drawn = [self._drawings(x[0], own, hull, mask, list(range(i, min(k, i + 32))), None) for i in range(0, k, 32)]
-        return anchors(own, hull), np.concatenate(drawn)
+        return anchors(own, hull), _to_uint8(self._composite(np.concatenate(drawn), x[0], mask))
 
     def unchanged(self, key: int, crop: np.ndarray) -> bool:
         """Whether track ``key`` has a drawing, made from a crop that ``crop`` ((S, S, 3) uint8)

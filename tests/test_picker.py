@@ -139,11 +139,18 @@ def test_with_candidates_the_drawing_least_like_the_original_is_kept(tmp_path):
     own = synthesis._softmax(synth._run_G(x)).argmax(1).astype(np.uint8)[0]
     hull = partmaps.face_hull(own)
     mask = partmaps.face_mask(own, np.array([S * 0.115, S * 0.115, S * 0.885, S * 0.885]), hull=hull)
-    drawn = synth._drawings(x[0], own, hull, mask.astype(np.float32), [3, 1, 4], None)
+    mask = mask.astype(np.float32)
+    fakes = synth._drawings(x[0], own, hull, mask, [3, 1, 4], None)
+    drawn = synthesis._to_uint8(synth._composite(fakes, x[0], mask))
     e0 = synth.picker.embed(crops[:1], [partmaps.anchors(own, hull)])[0]
-    want = [3, 1, 4][synth.picker.choose(e0, drawn, partmaps.anchors(own, hull))]
-    synth(crops, keys=[5, 6])
-    assert synth._donor_of[5] == want and synth._donor_of[6] != want
+    k = synth.picker.choose(e0, drawn, partmaps.anchors(own, hull))
+    # the kept candidate is the face's drawing: G^s runs once per new face (its candidates), not again
+    runs, run_G_s = [], synth._run_G_s
+    synth._run_G_s = lambda *a: runs.append(len(a[0])) or run_G_s(*a)
+    faces, _, _ = synth(crops, keys=[5, 6])
+    assert synth._donor_of[5] == [3, 1, 4][k] and synth._donor_of[6] != [3, 1, 4][k]
+    assert runs == [3, 3]
+    assert np.array_equal(faces[0], drawn[k])
 
 
 def test_a_failing_picker_fails_closed(tmp_path):
