@@ -291,8 +291,7 @@ class Anonymizer:
         regions, crops, small = self._cut(frame, boxes, keys)
         small = np.stack(small)
         # the detected boxes in crop pixels at S: the redrawn region always covers their oval
-        boxes_s = np.stack([(np.asarray(b, np.float32) - [r[0], r[1], r[0], r[1]]) * (s / (r[2] - r[0]))
-                            for b, r in zip(boxes, regions)])
+        boxes_s = boxes_in_crops(boxes, regions, s)
         faces, parts, masks = synth(small, keys, boxes_s)
         jobs = []
         grain_keys = keys if keys is not None else range(len(boxes))
@@ -376,6 +375,12 @@ def _draw(out: Frame, tracked: list[Tracked]) -> None:
         cv2.rectangle(out, (x1, y1), (x2 - 1, y2 - 1), color, 2)
         label = "between" if tr.track_id < 0 else f"#{tr.track_id} {tr.score:.2f}" + (" held" if tr.held else "")
         cv2.putText(out, label, (x1, max(12, y1 - 4)), cv2.FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv2.LINE_AA)
+
+
+def boxes_in_crops(boxes, regions, s: int) -> np.ndarray:
+    """(N, 4) face boxes (frame px) in the pixels of their crop regions resized to S²."""
+    return np.stack([(np.asarray(b, np.float32) - [r[0], r[1], r[0], r[1]]) * (s / (r[2] - r[0]))
+                     for b, r in zip(boxes, regions, strict=True)])
 
 
 def load_anonymizer(

@@ -335,8 +335,9 @@ class Synthesizer:
             return out, drawn
         taken = set(self._donor_of.values())
         per_face = min(len(self.donors), self.picker.per_face(len(new)))
+        where = {i: anchors(own[i], hulls[i]) for i in new}  # eyes and mouth of G's map: the chips' warp
         try:
-            originals = self.picker.embed(crops[new], [anchors(own[i], hulls[i]) for i in new])
+            originals = self.picker.embed(crops[new], [where[i] for i in new])
         except Exception as e:  # noqa: BLE001 - fail closed: the faces are still redrawn, with picks[i]
             originals = None
             self._warn_pick(e, [picks[i] for i in new])
@@ -350,7 +351,7 @@ class Synthesizer:
                         key = None if keys is None else keys[i]
                         fakes = self._drawings(x[i], own[i], hulls[i], masks[i], cands, key)
                         k = self.picker.choose(originals[j], _to_uint8(self._composite(fakes, x[i], masks[i])),
-                                               anchors(own[i], hulls[i]))
+                                               where[i])
                         out[i], drawn[i] = cands[k], fakes[k]
                 except Exception as e:  # noqa: BLE001 - fail closed, as above
                     out[i] = picks[i]

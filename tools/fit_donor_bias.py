@@ -30,7 +30,7 @@ sys.path.insert(0, str(ROOT))
 
 from faceanon import geometry, picker, registry, weights  # noqa: E402
 from faceanon.datagen.real import HELDOUT_FROM  # noqa: E402
-from faceanon.pipeline import load_anonymizer  # noqa: E402
+from faceanon.pipeline import boxes_in_crops, load_anonymizer  # noqa: E402
 from faceanon.synthesis import DONORS_FILE  # noqa: E402
 
 TUNE_FROM = HELDOUT_FROM - 100  # 000800-000899 choose the picker's settings: not fit on
@@ -56,10 +56,8 @@ def main() -> int:
         if not len(faces):
             continue
         box = faces.boxes[int(np.argmax(geometry.area(faces.boxes)))]
-        regions, _, small = anon._cut(frame, [box], None)
-        r = regions[0]
-        box_s = (np.asarray(box, np.float32) - [r[0], r[1], r[0], r[1]]) * (s / (r[2] - r[0]))
-        where, drawings = synth.donor_drawings(small[0], box_s)
+        regions, _, small = anon._cut(frame, [box], None)  # the crop the pipeline would draw
+        where, drawings = synth.donor_drawings(small[0], boxes_in_crops([box], regions, s)[0])
         pulls.append(picker.embeddings(embed, drawings, [where] * len(drawings)))
     bias = picker.fit_bias(np.stack(pulls))
     manifest = weights.read_manifest(args.out)
