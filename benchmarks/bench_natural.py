@@ -13,7 +13,8 @@ original:
   median of its score ratio anonymized / original;
 * detail: median of Laplacian variance in the face box, anonymized / original;
 * identity (with dlib): distance to the original (mean, min, share >= 0.6) and to the nearest
-  training photo (CelebA 000001-000899; min, share >= 0.6);
+  training photo (CelebA 000001-000899; min, share >= 0.6; bench_nobody.py sets it against real
+  people never trained on);
 * ms/face of G + G^s + blending (the pipeline's "replace" stage per synthesized face).
 
 References: "stranger (crude)" pastes another held-out person's face (box x1.3, Lab colour match,
@@ -28,6 +29,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from tqdm import tqdm
 
 from faceanon import compositing, geometry, registry
 from faceanon.config import PICK
@@ -49,6 +51,20 @@ def heldout_frames(n: int, scale: float, photos: str = "heldout") -> list[np.nda
             f = cv2.resize(f, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_CUBIC)
         out.append(f)
     return out
+
+
+def training_descriptors(rec, finder) -> np.ndarray:
+    """dlib descriptors (``rec``) of the most confident face ``finder`` finds in each training photo
+    (CelebA 000001-000899) that has one."""
+    root = registry.fetch_collection("celeba_999")
+    out = []
+    for p in tqdm(sorted(p for p in root.glob("*.jpg") if int(p.stem) < HELDOUT_FROM),
+                  desc="training photos", unit="photo"):
+        img = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
+        faces = finder.process(img).faces
+        if len(faces):
+            out.append(rec.embed(img, [faces.boxes[int(np.argmax(faces.scores))]])[0])
+    return np.stack(out)
 
 
 def stranger_paste(frame, box, donor_frame, donor_box):
@@ -127,16 +143,7 @@ def main() -> int:
         except Exception as e:  # noqa: BLE001 - report and go on without identity
             print(f"identity skipped: {e}", file=sys.stderr)
     e_orig = np.stack([rec.embed(f, [b])[0] for f, b in zip(frames, boxes)]) if rec else None
-    e_train = None
-    if rec:
-        root = registry.fetch_collection("celeba_999")
-        train = []
-        for p in sorted(p for p in root.glob("*.jpg") if int(p.stem) < HELDOUT_FROM):
-            img = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
-            faces = finder.process(img).faces
-            if len(faces):
-                train.append(rec.embed(img, [faces.boxes[int(np.argmax(faces.scores))]])[0])
-        e_train = np.stack(train)
+    e_train = training_descriptors(rec, finder) if rec else None
     hog_orig = [_hog(rec, f, b) for f, b in zip(frames, boxes)] if rec else None
 
     rows = []
