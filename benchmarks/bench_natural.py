@@ -38,9 +38,11 @@ from faceanon.evaluation import realism
 from faceanon.pipeline import load_anonymizer
 
 
-def heldout_frames(n: int, scale: float, photos: str = "heldout") -> list[np.ndarray]:
+def heldout_frames(n: int, scale: float, photos: str = "heldout", tilt: float = 0.0) -> list[np.ndarray]:
     """The first ``n`` photos of CelebA's held-out split (000900-000999), or with ``photos="tune"``
-    of 000800-000899: training photos, for choosing settings without looking at the held-out ones."""
+    of 000800-000899: training photos, for choosing settings without looking at the held-out ones.
+    ``tilt``: each photo turned by that many degrees about its centre (CelebA's faces are upright
+    and centred), alternately clockwise and counter-clockwise, edges mirrored."""
     root = registry.fetch_collection("celeba_999")
     lo, hi = (HELDOUT_FROM, 10**9) if photos == "heldout" else (HELDOUT_FROM - 100, HELDOUT_FROM)
     paths = sorted(p for p in root.glob("*.jpg") if lo <= int(p.stem) < hi)[:n]
@@ -49,6 +51,9 @@ def heldout_frames(n: int, scale: float, photos: str = "heldout") -> list[np.nda
         f = cv2.cvtColor(cv2.imread(str(p)), cv2.COLOR_BGR2RGB)
         if scale != 1.0:  # INTER_AREA would zoom in as nearest-neighbour: blocks the grain reads as noise
             f = cv2.resize(f, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_CUBIC)
+        if tilt:
+            m = cv2.getRotationMatrix2D((f.shape[1] / 2, f.shape[0] / 2), tilt * (-1) ** len(out), 1.0)
+            f = cv2.warpAffine(f, m, f.shape[1::-1], flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
         out.append(f)
     return out
 
@@ -94,6 +99,8 @@ def main() -> int:
                          "report figures on heldout")
     ap.add_argument("--scale", type=float, default=1.0,
                     help="rescale the photos: < 1 smaller faces, > 1 larger (and softer) ones")
+    ap.add_argument("--tilt", type=float, default=0.0,
+                    help="turn the photos by this many degrees (alternately either way): tilted faces")
     ap.add_argument("--no-identity", action="store_true")
     ap.add_argument("--save", type=Path, help="folder for crop grids")
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's choice)")
@@ -117,7 +124,7 @@ def main() -> int:
 
     if args.miou:
         return segmentation(args.miou, args.weights)
-    frames = heldout_frames(args.n, args.scale, args.photos)
+    frames = heldout_frames(args.n, args.scale, args.photos, args.tilt)
     if args.speed:
         return speed(frames[:6], args.weights, args.parts, (args.pick or [PICK])[0])
     finder = load_anonymizer("blur", tracking=False, device="cpu")

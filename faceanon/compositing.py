@@ -40,6 +40,37 @@ def cut(frame: np.ndarray, box: IntBox, border: int = cv2.BORDER_REPLICATE) -> n
     return inner.copy()
 
 
+UPRIGHT_MARGIN = 1.45  # > sqrt(2): a square turned by any angle about its centre stays inside
+
+
+def upright_cut(frame: np.ndarray, region: IntBox, turn: float, size: int) -> np.ndarray:
+    """The square ``region`` of ``frame`` at ``size``², turned by ``turn`` degrees about its centre
+    (cv2's sense: positive turns the picture counter-clockwise), so a face tilted by ``turn`` comes
+    out upright. The inverse of :func:`from_upright`. Pixels beyond the frame repeat its edge."""
+    x1, y1, x2, y2 = region
+    side = x2 - x1
+    grow = int(np.ceil(side * (UPRIGHT_MARGIN - 1) / 2))
+    big = cut(frame, (x1 - grow, y1 - grow, x2 + grow, y2 + grow))
+    n = max(size, int(round(big.shape[1] * size / side)))  # downscale once, without aliasing
+    interp = cv2.INTER_AREA if n < big.shape[1] else cv2.INTER_LINEAR
+    small = cv2.resize(big, (n, n), interpolation=interp)
+    m = cv2.getRotationMatrix2D((n / 2, n / 2), turn, size / side * big.shape[1] / n)
+    m[:, 2] += size / 2 - n / 2
+    return cv2.warpAffine(small, m, (size, size), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+
+
+def from_upright(image: np.ndarray, size: tuple[int, int], turn: float, *, border=cv2.BORDER_REPLICATE) -> np.ndarray:
+    """An :func:`upright_cut` image (S², any channels) back in its region's own pixels (``size`` =
+    (w, h)): turned back by ``turn`` degrees and scaled. ``border``: what lies outside the turned
+    square (cv2.BORDER_CONSTANT gives 0, for a matte)."""
+    s = image.shape[0]
+    w, h = size
+    m = cv2.getRotationMatrix2D((s / 2, s / 2), turn, 1.0) @ np.array(
+        [[s / w, 0, 0], [0, s / h, 0], [0, 0, 1]], np.float64)
+    return cv2.warpAffine(image, m, (w, h), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                          borderMode=border, borderValue=0)
+
+
 def visible_fraction(box: IntBox, width: int, height: int) -> float:
     """Share of ``box``'s area that lies inside a ``width`` x ``height`` frame."""
     x1, y1, x2, y2 = box

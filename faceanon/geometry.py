@@ -119,6 +119,13 @@ def frame_to_crop(boxes, crop_box, crop_size: tuple[int, int]) -> np.ndarray:
     return b * np.array([sx, sy, sx, sy], np.float32)
 
 
+def eye_roll(landmarks) -> float:
+    """Degrees the eye line of five-point ``landmarks`` ((5, 2): image-left eye, image-right eye,
+    ...) is turned clockwise on the screen (the image-right eye lower); 0 for a level face."""
+    (lx, ly), (rx, ry) = np.asarray(landmarks, np.float64)[:2]
+    return float(np.degrees(np.arctan2(ry - ly, rx - lx)))
+
+
 def tiles(width: int, height: int, tile: int, overlap: float) -> list[tuple[int, int, int, int]]:
     """Overlapping square tiles (x1, y1, x2, y2) that cover a ``width`` x ``height`` image.
 

@@ -49,6 +49,13 @@ MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
 REFINE_FLOOR = 0.75  # synth: faces shorter than this x min_synth_px get no refine round
+TILT_MIN = 12.0
+"""synth: a face whose eye line is tilted by at least this many degrees is drawn upright (its crop
+turned, and the drawing turned back): G and G^s trained on upright faces, and draw tilted ones
+smeared (weights/README.md, "Tilted faces"). Less tilted faces are drawn as they are."""
+TILT_STEP = 6.0
+"""The upright turn is a multiple of this many degrees, and a track keeps its turn while its eye
+line stays within this many degrees of it (:func:`upright_turn`)."""
 REGION_SLACK = 0.10
 """synth, tracked faces: a still face's crop for G and G^s stays where it is while its box moves or
 grows by less than this share of its size from the box the crop was cut for (and the face has not
@@ -112,7 +119,7 @@ class Anonymizer:
         self.synthesizer = synthesizer
         self.draw = draw
         self.detect_workers = int(detect_workers)
-        self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray]] = {}
+        self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray, float]] = {}
         self._frames = 0  # frames finished since reset(): each tracked frame gets fresh grain
         self._tracked_at = 0  # self._frames at the tracker's last update (frames between: detect_every)
         # the picture's move from frame to frame (a tracked video), and its sum since the tracker's
@@ -212,7 +219,7 @@ class Anonymizer:
         tracked.sort(key=lambda tr: float(geometry.area(tr.box)[0]))
 
         t = time.perf_counter()
-        jobs, fallbacks = self._replace(frame, tracked)
+        jobs, fallbacks = self._replace(frame, tracked, _rolls(faces, tracked))
         timings["replace"] = time.perf_counter() - t
 
         t = time.perf_counter()
@@ -237,8 +244,9 @@ class Anonymizer:
 
     # -- replacement --------------------------------------------------------------------------
 
-    def _replace(self, frame: Frame, tracked: list[Tracked]):
-        """Content and matte for every region, in paste order; returns (jobs, n_fallbacks)."""
+    def _replace(self, frame: Frame, tracked: list[Tracked], rolls: list[float | None]):
+        """Content and matte for every region, in paste order; returns (jobs, n_fallbacks).
+        ``rolls``: each region's eye-line roll (:func:`_rolls`; None: not seen this frame)."""
         cfg = self.composite
         h, w = frame.shape[:2]
         jobs: list = [None] * len(tracked)
@@ -258,7 +266,8 @@ class Anonymizer:
                 # Without a tracker the faces are of independent images: no track ids, so nothing
                 # (running means, reused drawings, donor, z) carries over from one image to the next.
                 keys = None if self.tracker is None else [tracked[i].track_id for i in to_synth]
-                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth], keys)
+                synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth], keys,
+                                               [rolls[i] for i in to_synth])
                 for i, job in zip(to_synth, synthesized):
                     jobs[i] = job
             except Exception:
@@ -281,14 +290,16 @@ class Anonymizer:
         feather = self.composite.feather * (region[2] - region[0])
         return region, content, compositing.box_alpha(region, box, feather)
 
-    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int] | None):
+    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int] | None, rolls=None):
         """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background. ``keys``
         (track ids; None for independent images) fix each face's noise z, donor and grain, so a
-        tracked face keeps its new identity."""
+        tracked face keeps its new identity. ``rolls``: each face's eye-line roll in degrees (None:
+        unknown), by which a context G^s draws it upright."""
         cfg = self.composite
         synth = self.synthesizer
         s = synth.input_size
-        regions, crops, small = self._cut(frame, boxes, keys)
+        rolls = [r if synth.context else 0.0 for r in (rolls or [None] * len(boxes))]
+        regions, crops, small, turns = self._cut(frame, boxes, keys, rolls)
         small = np.stack(small)
         # the detected boxes in crop pixels at S: the redrawn region always covers their oval
         boxes_s = boxes_in_crops(boxes, regions, s)
@@ -299,15 +310,20 @@ class Anonymizer:
         # fixed pattern froze on a still face: flicker 0.07 x the original's against 1.2 fresh,
         # bench_natural.py --photos tune); independent images get the same grain for the same face.
         when = () if keys is None else (self._frames,)
-        for box, region, crop, face, part, mask, key in zip(boxes, regions, crops, faces, parts, masks, grain_keys):
+        for box, region, crop, face, part, mask, key, turn in zip(boxes, regions, crops, faces, parts, masks,
+                                                               grain_keys, turns):
             size = (region[2] - region[0], region[3] - region[1])
-            f_a = _resize(compositing.calm_eye_colour(face, part), size)
+            face = compositing.calm_eye_colour(face, part)
+            f_a = compositing.from_upright(face, size, turn) if turn else _resize(face, size)
             feather = cfg.feather * size[0]
             oval = compositing.ellipse_alpha(region, box)
             if synth.context:
                 # G^s drew only the face region, lit and coloured by the kept background: paste its
                 # mask (feathered outward), with the frame's own grain and sharpness.
-                m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
+                if turn:  # the detected oval lies inside the turned square: covered (oval below)
+                    m = compositing.from_upright(mask, size, turn, border=cv2.BORDER_CONSTANT)
+                else:
+                    m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
                 if cfg.color_match:
                     f_a = compositing.tone_match(f_a, crop, m)
                 f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
@@ -324,34 +340,66 @@ class Anonymizer:
             jobs.append((region, f_a, np.maximum(soft, oval)))
         return jobs
 
-    def _cut(self, frame: Frame, boxes, keys) -> tuple[list, list, list]:
-        """Each face's crop region, the crop, and the crop at S. A tracked face that has not moved
-        keeps the region it was last cut for: while its box stays within :data:`REGION_SLACK` of
-        that cut's box and the synthesizer finds the crop unchanged, or changed only locally (an
-        eye, the mouth), since its last drawing (:meth:`~faceanon.synthesis.Synthesizer.unchanged`).
-        Any other face gets the region of its current box. Only the crop's placement is kept: the
-        matte still covers this frame's detected oval."""
+    def _cut(self, frame: Frame, boxes, keys, rolls) -> tuple[list, list, list, list]:
+        """Each face's crop region, the crop, the crop at S (turned upright by the face's turn) and
+        that turn. A tracked face that has not moved keeps the region and turn it was last cut
+        for: while its box stays within :data:`REGION_SLACK` of that cut's box and the synthesizer
+        finds the crop unchanged, or changed only locally (an eye, the mouth), since its last
+        drawing (:meth:`~faceanon.synthesis.Synthesizer.unchanged`). Any other face gets the
+        region of its current box, and the :func:`upright_turn` of its roll in ``rolls`` (None:
+        the track's last turn, else 0). Only the crop's placement is kept: the matte still covers
+        this frame's detected oval."""
         s = self.synthesizer.input_size
-        out = []  # (region, crop, crop at S) per face
+
+        def at_size(region, crop, turn):
+            return compositing.upright_cut(frame, region, turn, s) if turn else _resize(crop, (s, s))
+
+        out = []  # (region, crop, crop at S, turn) per face
         for i, box in enumerate(boxes):
             key = None if keys is None else int(keys[i])
             held = None if key is None else self._regions.get(key)
             if held is not None and _near(held[1], box, REGION_SLACK):
                 crop = compositing.cut(frame, held[0])
-                at_s = _resize(crop, (s, s))
+                at_s = at_size(held[0], crop, held[2])
                 if self.synthesizer.unchanged(key, at_s):
-                    out.append((held[0], crop, at_s))
+                    out.append((held[0], crop, at_s, held[2]))
                     continue
+            last = None if held is None else held[2]
+            turn = (last or 0.0) if rolls[i] is None else upright_turn(rolls[i], last)
             region = compositing.face_region(box, self.composite.mask_scale)
             crop = compositing.cut(frame, region)
-            out.append((region, crop, _resize(crop, (s, s))))
+            out.append((region, crop, at_size(region, crop, turn), turn))
             if key is not None:
-                self._regions[key] = (region, np.asarray(box, np.float32))
+                self._regions[key] = (region, np.asarray(box, np.float32), turn)
         if keys is not None:
             for gone in set(self._regions) - {int(k) for k in keys}:
                 del self._regions[gone]
-        regions, crops, small = (list(column) for column in zip(*out, strict=True))
-        return regions, crops, small
+        regions, crops, small, turns = (list(column) for column in zip(*out, strict=True))
+        return regions, crops, small, turns
+
+
+def _rolls(faces: Detections, tracked: list[Tracked]) -> list[float | None]:
+    """Each tracked region's eye-line roll in degrees (:func:`faceanon.geometry.eye_roll` of the
+    detection it overlaps most, IoU > 0.3), or None where no detection with landmarks overlaps
+    it (a held face: its track keeps its last turn)."""
+    if faces.landmarks is None or not len(faces) or not tracked:
+        return [None] * len(tracked)
+    iou = geometry.iou(np.stack([tr.box for tr in tracked]), faces.boxes)
+    out: list[float | None] = []
+    for row in iou:
+        j = int(np.argmax(row))
+        out.append(geometry.eye_roll(faces.landmarks[j]) if row[j] > 0.3 else None)
+    return out
+
+
+def upright_turn(roll: float, last: float | None = None) -> float:
+    """The turn that draws a face of eye-line ``roll`` degrees upright: a track's ``last`` turn
+    while the roll stays within :data:`TILT_STEP` of it (a jittering eye line does not turn the
+    crop back and forth); else 0 below :data:`TILT_MIN`, and ``roll`` rounded to a multiple of
+    :data:`TILT_STEP` above."""
+    if last is not None and abs(roll - last) < TILT_STEP:
+        return float(last)
+    return 0.0 if abs(roll) < TILT_MIN else float(TILT_STEP * round(roll / TILT_STEP))
 
 
 def _near(a: np.ndarray, b: np.ndarray, slack: float) -> bool:

@@ -120,3 +120,31 @@ def test_paste_blends_and_rounds_float_content():
     alpha[:, 8:] = 1.0
     c.paste(frame, (0, 0, 10, 10), np.full((10, 10, 3), 200.4, np.float32), alpha)
     assert (frame[:, :5] == 100).all() and (frame[:, 5:8] == 125).all() and (frame[:, 8:] == 200).all()
+
+
+def test_upright_cut_levels_a_tilted_eye_line_and_from_upright_undoes_it():
+    import cv2
+
+    frame = cv2.GaussianBlur(_frame(240, 320, seed=4), (0, 0), 4)
+    region = (100, 40, 221, 161)  # 121 x 121
+    cx, cy = 160.5, 100.5
+    turn = 30.0  # the eye line runs 30 degrees clockwise on screen: the image-right eye lower
+    t = np.radians(turn)
+    eyes = [(cx + d * np.cos(t), cy + d * np.sin(t)) for d in (-30, 30)]
+    for x, y in eyes:
+        cv2.circle(frame, (int(round(x)), int(round(y))), 4, (255, 255, 255), -1)
+    up = c.upright_cut(frame, region, turn, 64)
+    assert up.shape == (64, 64, 3)
+    bright = up[..., 0].astype(int) + up[..., 1] + up[..., 2] > 700
+    left, right = (np.argwhere(bright[:, half]) for half in (slice(0, 32), slice(32, 64)))
+    assert abs(left[:, 0].mean() - right[:, 0].mean()) < 1.5  # level now
+    assert abs(left[:, 0].mean() - 32) < 2  # and through the centre, 2 x 30 px apart at 64 / 121
+    assert 28 < (right[:, 1].mean() + 32) - left[:, 1].mean() < 36
+    back = c.from_upright(up, (121, 121), turn)
+    crop = c.cut(frame, region)
+    yy, xx = np.mgrid[:121, :121]
+    inner = (xx - 60) ** 2 + (yy - 60) ** 2 < 55 ** 2
+    assert np.abs(back.astype(int) - crop)[inner].mean() < 6  # the same picture, resampled twice
+    matte = c.from_upright(np.ones((64, 64), np.float32), (121, 121), turn, border=cv2.BORDER_CONSTANT)
+    assert matte[60, 60] == 1.0 and matte[0, 0] == 0.0  # the turned square's corners lie outside it
+    assert matte[inner].min() > 0.99

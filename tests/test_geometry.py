@@ -48,3 +48,10 @@ def test_tiles_cover_image_with_overlap(w, h):
         assert 0 <= x1 < x2 <= w and 0 <= y1 < y2 <= h
         covered[y1:y2, x1:x2] = True
     assert covered.all()
+
+
+def test_eye_roll_is_the_eye_lines_clockwise_turn_on_screen():
+    level = [[10, 20], [30, 20], [20, 30], [14, 40], [26, 40]]
+    assert g.eye_roll(level) == pytest.approx(0.0)
+    assert g.eye_roll([[10, 20], [30, 40]]) == pytest.approx(45.0)  # the image-right eye lower
+    assert g.eye_roll([[10, 20], [30, 0]]) == pytest.approx(-45.0)

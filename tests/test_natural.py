@@ -650,3 +650,59 @@ def test_independent_images_share_nothing(cdir):
     after_a = anon.process(b).frame
     fresh = load_anonymizer("synth", **kw).process(b).frame
     assert np.array_equal(after_a, fresh)
+
+
+def test_a_tilted_face_is_drawn_upright_and_its_track_keeps_the_turn(cdir, monkeypatch):
+    from faceanon import pipeline
+    from faceanon.types import Detections
+
+    img = skdata.astronaut()
+    anon = load_anonymizer("synth", device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    found = anon.find(img)[0]
+    assert found.landmarks is not None and len(found) == 1
+    cx, cy = (found.boxes[0, :2] + found.boxes[0, 2:]) / 2
+    m = cv2.getRotationMatrix2D((float(cx), float(cy)), -25, 1.0)  # the eye line 25 degrees clockwise
+    tilted = cv2.warpAffine(img, m, img.shape[1::-1], flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
+    faces = anon.find(tilted)[0]
+    assert geometry_roll(faces) == pytest.approx(25, abs=6)
+    cuts = []
+    real_cut = compositing.upright_cut
+    monkeypatch.setattr(compositing, "upright_cut", lambda *a: cuts.append(a[2]) or real_cut(*a))
+    res = anon.finish(tilted, faces, {})
+    assert res.fallbacks == 0 and cuts and cuts[-1] == pipeline.upright_turn(geometry_roll(faces))
+    (x1, y1, x2, y2), alpha = res.masks[0]
+    changed = np.any(res.frame != tilted, axis=2)
+    outside = np.ones_like(changed)
+    outside[max(0, y1):y2, max(0, x1):x2] = False
+    assert not changed[outside].any()  # byte-identical outside the region
+    box = faces.boxes[0]
+    oval = compositing.ellipse_alpha((x1, y1, x2, y2), box) > 0.5
+    assert alpha[oval].min() == 1.0  # the detected oval is replaced whole (fail closed), turned or not
+    # the next frame the detector misses the face: the held track keeps its turn
+    cuts.clear()
+    held = anon.finish(tilted, Detections.empty(), {})
+    turn = pipeline.upright_turn(geometry_roll(faces))
+    assert held.fallbacks == 0 and len(held.masks) == 1
+    assert cuts and set(cuts) == {turn}
+    # a level face is cut as before, without a turn
+    cuts.clear()
+    load_anonymizer("synth", tracking=False, device="cpu", weights_dir=cdir, parts="own",
+                    min_synth_px=24).process(img)
+    assert cuts == []
+
+
+def geometry_roll(faces) -> float:
+    from faceanon import geometry
+
+    return geometry.eye_roll(faces.landmarks[0])
+
+
+def test_upright_turn_needs_a_clear_tilt_and_holds_a_tracks_turn():
+    from faceanon.pipeline import TILT_MIN, TILT_STEP, upright_turn
+
+    assert upright_turn(TILT_MIN - 1) == 0.0 and upright_turn(-(TILT_MIN - 1)) == 0.0
+    assert upright_turn(25.0) == pytest.approx(TILT_STEP * round(25 / TILT_STEP))
+    assert upright_turn(-40.0) == pytest.approx(TILT_STEP * round(-40 / TILT_STEP))
+    assert upright_turn(27.0, last=24.0) == 24.0  # within a step of the track's turn: kept
+    assert upright_turn(31.0, last=24.0) == pytest.approx(30.0)  # a step or more away: turned anew
+    assert upright_turn(5.0, last=0.0) == 0.0
