@@ -388,7 +388,8 @@ def _rolls(faces: Detections, tracked: list[Tracked]) -> list[float | None]:
     out: list[float | None] = []
     for row in iou:
         j = int(np.argmax(row))
-        out.append(geometry.eye_roll(faces.landmarks[j]) if row[j] > 0.3 else None)
+        roll = geometry.eye_roll(faces.landmarks[j]) if row[j] > 0.3 else None
+        out.append(roll if roll is not None and np.isfinite(roll) else None)
     return out
 
 

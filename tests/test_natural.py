@@ -706,3 +706,19 @@ def test_upright_turn_needs_a_clear_tilt_and_holds_a_tracks_turn():
     assert upright_turn(27.0, last=24.0) == 24.0  # within a step of the track's turn: kept
     assert upright_turn(31.0, last=24.0) == pytest.approx(30.0)  # a step or more away: turned anew
     assert upright_turn(5.0, last=0.0) == 0.0
+
+
+def test_rolls_come_from_the_overlapping_detection_and_bad_landmarks_give_none():
+    from faceanon.pipeline import _rolls
+    from faceanon.tracking import Tracked
+    from faceanon.types import Detections
+
+    boxes = np.array([[0, 0, 50, 50], [100, 100, 150, 150]], np.float32)
+    lms = np.zeros((2, 5, 2), np.float32)
+    lms[0, :2] = [[10, 20], [30, 40]]  # 45 degrees
+    lms[1, :2] = [[110, 120], [np.nan, 120]]
+    faces = Detections(boxes, np.array([0.9, 0.9], np.float32), lms)
+    tracked = [Tracked(boxes[1] + 2, 1, 0.9, False), Tracked(boxes[0] + 1, 0, 0.9, False),
+               Tracked(np.array([300, 300, 350, 350], np.float32), 2, 0.9, True)]
+    assert _rolls(faces, tracked) == [None, pytest.approx(45.0), None]
+    assert _rolls(Detections(boxes, faces.scores), tracked) == [None] * 3  # no landmarks
