@@ -340,6 +340,13 @@ class Anonymizer:
             jobs.append((region, f_a, np.maximum(soft, oval)))
         return jobs
 
+    def synthesis_crops(self, frame: Frame, boxes, rolls=None) -> tuple[list, np.ndarray]:
+        """The regions and (N, S, S, 3) crops G and G^s would draw for ``boxes`` of an independent
+        image (no track's state), turned upright by ``rolls`` (eye-line degrees; None: level), for
+        tools that measure what the pipeline draws (tools/fit_donor_bias.py)."""
+        regions, _, small, _ = self._cut(frame, boxes, None, list(rolls) if rolls is not None else [0.0] * len(boxes))
+        return regions, np.stack(small)
+
     def _cut(self, frame: Frame, boxes, keys, rolls) -> tuple[list, list, list, list]:
         """Each face's crop region, the crop, the crop at S (turned upright by the face's turn) and
         that turn. A tracked face that has not moved keeps the region and turn it was last cut

@@ -722,3 +722,17 @@ def test_rolls_come_from_the_overlapping_detection_and_bad_landmarks_give_none()
                Tracked(np.array([300, 300, 350, 350], np.float32), 2, 0.9, True)]
     assert _rolls(faces, tracked) == [None, pytest.approx(45.0), None]
     assert _rolls(Detections(boxes, faces.scores), tracked) == [None] * 3  # no landmarks
+
+
+def test_synthesis_crops_are_the_pipelines_cut_level_or_turned(cdir):
+    from faceanon import pipeline
+
+    img = skdata.astronaut()
+    anon = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    box = anon.find(img)[0].boxes[0]
+    (region,), level = anon.synthesis_crops(img, [box])
+    s = anon.synthesizer.input_size
+    assert region == compositing.face_region(box, anon.composite.mask_scale) and level.shape == (1, s, s, 3)
+    assert np.array_equal(level[0], cv2.resize(compositing.cut(img, region), (s, s), interpolation=cv2.INTER_AREA))
+    _, turned = anon.synthesis_crops(img, [box], rolls=[25.0])
+    assert np.array_equal(turned[0], compositing.upright_cut(img, region, pipeline.upright_turn(25.0), s))

@@ -56,7 +56,7 @@ def main() -> int:
         if not len(faces):
             continue
         box = faces.boxes[int(np.argmax(geometry.area(faces.boxes)))]
-        regions, _, small, _ = anon._cut(frame, [box], None, [0.0])  # the pipeline's crop (CelebA: upright)
+        regions, small = anon.synthesis_crops(frame, [box])  # the pipeline's crop (CelebA's faces are level)
         where, drawings = synth.donor_drawings(small[0], boxes_in_crops([box], regions, s)[0])
         pulls.append(picker.embeddings(embed, drawings, [where] * len(drawings)))
     bias = picker.fit_bias(np.stack(pulls))
