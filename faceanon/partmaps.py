@@ -72,6 +72,68 @@ def donor_box(donor: np.ndarray) -> tuple[int, int, int, int]:
 
 EYES = PART_LABELS.index("eyes")
 MOUTH = tuple(PART_LABELS.index(n) for n in ("mouth", "lip"))
+HAIR = PART_LABELS.index("hair")
+BROWS = PART_LABELS.index("eyebrows")
+
+
+def _lab_model(lab: np.ndarray, where: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Mean and inverse covariance of the Lab pixels ``where`` (None for fewer than 30), with the
+    floor of :func:`faceanon.datagen.parts.skin_model` (lightness varies with shading more than a, b)."""
+    px = lab[where]
+    if len(px) < 30:
+        return None
+    return px.mean(0), np.linalg.inv(np.cov(px.T) + np.diag([25.0, 4.0, 4.0]))
+
+
+def _mahalanobis(lab: np.ndarray, model: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    d = lab - model[0]
+    return np.einsum("hwi,ij,hwj->hw", d, model[1], d)
+
+
+def forehead_hair(labels: np.ndarray, image: np.ndarray, far: float = 12.0) -> np.ndarray:
+    """(S, S) bool: the pixels G labelled skin above the brows that are hair falling over the
+    forehead (bangs), to be labelled hair in the map G^s draws from.
+
+    Why: the training maps call everything inside FaceMesh's face oval skin, bangs too
+    (:mod:`faceanon.datagen.parts`), so G labels bangs skin and G^s, told to draw skin there next to
+    real hair, drew a blotchy hair-textured forehead. A forehead pixel counts as hair when its Lab
+    colour (``image``, (S, S, 3) uint8 RGB, the crop G saw) is nearer the hair G found in the crop
+    than the skin between the brows and the mouth (Mahalanobis), or darker than that skin and
+    ``far`` from it (G often labels dark bangs and the hair above them skin), after a 3x3 opening
+    and 5x5 closing, and when it reaches what is not face (hair, background, the crop's edge): a
+    mole or a shadow inside the forehead stays skin. It changes only what G^s is told to draw: the
+    region it redraws still covers the detected oval (:func:`face_mask`)."""
+    s = labels.shape[0]
+    none = np.zeros((s, s), bool)
+    ys = np.nonzero(np.isin(labels, (BROWS, EYES)))[0]
+    if len(ys) < 4:
+        return none
+    top = int(ys.min())  # the brows' top
+    mouth = np.nonzero(np.isin(labels, MOUTH))[0]
+    bottom = int(mouth.min()) if len(mouth) else s
+    rows = np.arange(s)[:, None]
+    lab = cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2LAB).astype(np.float32)
+    cheeks = (labels == SKIN) & (rows > top + 0.08 * s) & (rows < bottom)
+    light = lab[..., 0]
+    if cheeks.sum() >= 30:  # the central 80 % in lightness: no shadows or highlights in the fit
+        lo, hi = np.percentile(light[cheeks], [10, 90])
+        cheeks &= (light >= lo) & (light <= hi)
+    skin_model = _lab_model(lab, cheeks)
+    if skin_model is None:
+        return none
+    forehead = (labels == SKIN) & (rows < top - 0.02 * s)
+    d_skin = _mahalanobis(lab, skin_model)
+    hairy = (d_skin > far) & (light < skin_model[0][0])
+    hair_model = _lab_model(lab, labels == HAIR)
+    if hair_model is not None:
+        hairy |= _mahalanobis(lab, hair_model) < d_skin
+    hairy = (hairy & forehead).astype(np.uint8)
+    hairy = cv2.morphologyEx(hairy, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+    hairy = cv2.morphologyEx(hairy, cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)).astype(bool) & forehead
+    outside = ~np.isin(labels, FACE)
+    outside[0, :] = outside[-1, :] = outside[:, 0] = outside[:, -1] = True
+    _, cc = cv2.connectedComponents((hairy | outside).astype(np.uint8), connectivity=8)
+    return hairy & np.isin(cc, np.unique(cc[outside]))
 
 
 def anchors(labels: np.ndarray, hull: np.ndarray | None = None) -> np.ndarray | None:

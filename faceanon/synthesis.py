@@ -25,13 +25,25 @@ from faceanon import picker, weights
 from faceanon.config import PICK
 from faceanon.device import cpu_bf16
 from faceanon.errors import ConfigError, DeviceError, OutputError, WeightsError
-from faceanon.partmaps import anchors, donor_box, face_hull, face_mask, oval, resize_labels, transplant_parts
+from faceanon.partmaps import (
+    HAIR,
+    anchors,
+    donor_box,
+    face_hull,
+    face_mask,
+    forehead_hair,
+    oval,
+    resize_labels,
+    transplant_parts,
+)
 from faceanon.types import N_PARTS
 
 G_FILE = "G.pt"
 G_S_FILE = "G_s.pt"
 DONORS_FILE = "donor_parts.npz"
 PARTS_MODES = ("donor", "own")
+FOREHEAD_HAIR = True
+"""Context G^s: label the bangs over the forehead hair in G's map (:meth:`Synthesizer._maps`)."""
 ENGINES = ("torch", "openvino")
 
 
@@ -267,7 +279,7 @@ class Synthesizer:
         """Run G and G^s on every crop (the body of :meth:`__call__`)."""
         n, s = crops.shape[0], self.input_size
         x = _to_unit(crops)
-        probs = _softmax(self._run_G(x))
+        probs = self._maps(x, crops)
         if keys is not None and forget:  # tracks not in this frame have ended: their means go
             self.forget(set(self._memory) - {int(k) for k in keys})
         if self.context and keys is not None:
@@ -311,6 +323,18 @@ class Synthesizer:
             masks = np.ones((n, s, s), np.float32)
             fake = self._run_G_s(onehot, self._noise(n, keys)) if self.z_dim else self._run_G_s(onehot)
         return _to_uint8(fake), labels, masks
+
+    def _maps(self, x: np.ndarray, crops: np.ndarray) -> np.ndarray:
+        """(N, N_PARTS, S, S) G's label probabilities of the crops (``x`` in unit range, ``crops`` the
+        same in uint8), with the bangs over the forehead moved from skin to hair (context G^s
+        only: :func:`~faceanon.partmaps.forehead_hair`), before a track's running mean."""
+        probs = _softmax(self._run_G(x))
+        if self.context and FOREHEAD_HAIR:
+            for p, crop in zip(probs, crops, strict=True):
+                bangs = forehead_hair(p.argmax(0).astype(np.uint8), crop)
+                p[:, bangs] = 0.0
+                p[HAIR, bangs] = 1.0
+        return probs
 
     def _transplant(self, own: np.ndarray, d: int, hull: np.ndarray | None) -> np.ndarray:
         """G's map ``own`` with donor ``d``'s inner parts (:func:`transplant_parts`)."""
@@ -391,7 +415,7 @@ class Synthesizer:
             raise ValueError("donor drawings need donor parts and a context G^s")
         box = _centre_box(s) if box is None else np.asarray(box)
         x = _to_unit(np.asarray(crop)[None])
-        own = _softmax(self._run_G(x)).argmax(1).astype(np.uint8)[0]
+        own = self._maps(x, np.asarray(crop)[None]).argmax(1).astype(np.uint8)[0]
         hull = face_hull(own)
         hull = np.zeros((s, s), bool) if hull is None else hull
         mask = face_mask(own, box, hull=hull).astype(np.float32)

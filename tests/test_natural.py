@@ -736,3 +736,89 @@ def test_synthesis_crops_are_the_pipelines_cut_level_or_turned(cdir):
     assert np.array_equal(level[0], cv2.resize(compositing.cut(img, region), (s, s), interpolation=cv2.INTER_AREA))
     _, turned = anon.synthesis_crops(img, [box], rolls=[25.0])
     assert np.array_equal(turned[0], compositing.upright_cut(img, region, pipeline.upright_turn(25.0), s))
+
+
+def _face_under_hair(bangs: bool, patch: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """A drawn 64² crop and G's map of it: a skin-coloured face (brows at rows 24-26) under brown
+    hair on blue. With ``bangs`` the hair falls over the forehead, which G labels skin (as its
+    training maps do); ``patch``: a hair-coloured spot on the forehead, apart from the hair."""
+    s = 64
+    yy, xx = np.mgrid[:s, :s]
+    head = ((xx - 32) / 26) ** 2 + ((yy - 30) / 30) ** 2 <= 1
+    face = ((xx - 32) / 18) ** 2 + ((yy - 36) / 24) ** 2 <= 1
+    img = np.zeros((s, s, 3), np.float32) + (40, 90, 160)
+    labels = np.zeros((s, s), np.uint8)
+    img[head], labels[head] = (90, 60, 30), L["hair"]
+    img[face], labels[face] = (225, 180, 150), L["skin"]
+    for x0 in (20, 36):
+        labels[24:27, x0:x0 + 8] = L["eyebrows"]
+        labels[29:32, x0 + 1:x0 + 7] = L["eyes"]
+    labels[48:52, 26:38] = L["lip"]
+    if bangs:
+        img[face & (yy < 20)] = (90, 60, 30)
+    if patch:
+        img[17:20, 30:34] = (90, 60, 30)
+    img += np.random.default_rng(0).normal(0, 4, img.shape)
+    return np.clip(img, 0, 255).astype(np.uint8), labels
+
+
+def test_forehead_hair_finds_bangs_over_the_forehead_and_nothing_else():
+    img, labels = _face_under_hair(bangs=True)
+    bangs = partmaps.forehead_hair(labels, img)
+    fringe = (labels == L["skin"]) & (np.arange(64)[:, None] < 20)
+    assert bangs[fringe].mean() > 0.9
+    assert not bangs[22:].any()  # never at or below the brows
+    assert not bangs[labels != L["skin"]].any()  # only skin is relabelled
+    for kind in (dict(bangs=False), dict(bangs=False, patch=True)):  # a bare forehead; a spot apart from the hair
+        img, labels = _face_under_hair(**kind)
+        assert not partmaps.forehead_hair(labels, img).any(), kind
+    img, labels = _face_under_hair(bangs=True)
+    labels[labels == L["hair"]] = 0  # G found no hair: dark bangs are still not skin
+    assert partmaps.forehead_hair(labels, img)[fringe].mean() > 0.9
+    img, labels = _face_under_hair(bangs=False)
+    shine = fringe & (np.arange(64)[None] > 26) & (np.arange(64)[None] < 38)
+    img[shine] = np.clip(img[shine].astype(int) + 40, 0, 255)  # a highlight on the forehead is skin
+    assert not partmaps.forehead_hair(labels, img).any()
+
+
+class MapG(torch.nn.Module):
+    """Stand-in G that labels every crop with one fixed map."""
+
+    def __init__(self, labels: np.ndarray):
+        super().__init__()
+        self.logits = torch.from_numpy(np.eye(N_PARTS, dtype=np.float32)[labels]).permute(2, 0, 1) * 10
+
+    def forward(self, x):
+        return self.logits.expand(x.shape[0], -1, -1, -1)
+
+
+class SegLog(torch.nn.Module):
+    """Stand-in context G^s that records the part maps it is given; draws grey."""
+
+    takes_context = True
+
+    def __init__(self):
+        super().__init__()
+        self.seen = []
+
+    def forward(self, seg, context, mask):
+        self.seen.append(seg.argmax(1).numpy())
+        return torch.zeros(seg.shape[0], 3, seg.shape[2], seg.shape[3])
+
+
+def test_g_s_is_told_to_draw_bangs_as_hair_and_still_redraws_the_whole_oval(monkeypatch):
+    img, labels = _face_under_hair(bangs=True)
+    box = np.array([[14, 12, 50, 60]], np.float32)
+    fringe = (labels == L["skin"]) & (np.arange(64)[:, None] < 20)
+    for on in (True, False):
+        monkeypatch.setattr(synthesis, "FOREHEAD_HAIR", on)
+        g_s = SegLog()
+        synth = synthesis.Synthesizer(MapG(labels), g_s, input_size=64, bf16=False)
+        _, parts, masks = synth(img[None], boxes=box)
+        told = g_s.seen[-1][0]
+        if on:
+            assert (told[fringe] == L["hair"]).mean() > 0.9
+        else:
+            assert (told[fringe] == L["skin"]).all()
+        assert np.array_equal(parts[0], told)
+        assert masks[0][partmaps.oval(64, box[0])].min() == 1.0  # fail closed: the detected oval is redrawn
