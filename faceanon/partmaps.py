@@ -76,16 +76,22 @@ HAIR = PART_LABELS.index("hair")
 BROWS = PART_LABELS.index("eyebrows")
 
 
-def _lab_model(lab: np.ndarray, where: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Mean and inverse covariance of the Lab pixels ``where`` (None for fewer than 30), with the
-    floor of :func:`faceanon.datagen.parts.skin_model` (lightness varies with shading more than a, b)."""
-    px = lab[where]
-    if len(px) < 30:
+def lab_model(px: np.ndarray, *, trim: bool = False, min_px: int = 30) -> tuple[np.ndarray, np.ndarray] | None:
+    """Mean and inverse covariance of (N, 3) CIE Lab pixels (None for fewer than ``min_px``), the
+    covariance floored because lightness varies with shading more than a, b. ``trim``: fit only
+    the central 80 % in lightness (no shadows or highlights)."""
+    px = np.asarray(px, np.float32).reshape(-1, 3)
+    if len(px) < min_px:
         return None
+    if trim:
+        lo, hi = np.percentile(px[:, 0], [10, 90])
+        px = px[(px[:, 0] >= lo) & (px[:, 0] <= hi)]
     return px.mean(0), np.linalg.inv(np.cov(px.T) + np.diag([25.0, 4.0, 4.0]))
 
 
-def _mahalanobis(lab: np.ndarray, model: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+def mahalanobis(lab: np.ndarray, model: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """(H, W) squared Mahalanobis distance of every pixel of an (H, W, 3) Lab image to ``model``
+    (:func:`lab_model`)."""
     d = lab - model[0]
     return np.einsum("hwi,ij,hwj->hw", d, model[1], d)
 
@@ -114,19 +120,15 @@ def forehead_hair(labels: np.ndarray, image: np.ndarray, far: float = 12.0) -> n
     rows = np.arange(s)[:, None]
     lab = cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2LAB).astype(np.float32)
     cheeks = (labels == SKIN) & (rows > top + 0.08 * s) & (rows < bottom)
-    light = lab[..., 0]
-    if cheeks.sum() >= 30:  # the central 80 % in lightness: no shadows or highlights in the fit
-        lo, hi = np.percentile(light[cheeks], [10, 90])
-        cheeks &= (light >= lo) & (light <= hi)
-    skin_model = _lab_model(lab, cheeks)
+    skin_model = lab_model(lab[cheeks], trim=True)
     if skin_model is None:
         return none
     forehead = (labels == SKIN) & (rows < top - 0.02 * s)
-    d_skin = _mahalanobis(lab, skin_model)
-    hairy = (d_skin > far) & (light < skin_model[0][0])
-    hair_model = _lab_model(lab, labels == HAIR)
+    d_skin = mahalanobis(lab, skin_model)
+    hairy = (d_skin > far) & (lab[..., 0] < skin_model[0][0])
+    hair_model = lab_model(lab[labels == HAIR])
     if hair_model is not None:
-        hairy |= _mahalanobis(lab, hair_model) < d_skin
+        hairy |= mahalanobis(lab, hair_model) < d_skin
     hairy = (hairy & forehead).astype(np.uint8)
     hairy = cv2.morphologyEx(hairy, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
     hairy = cv2.morphologyEx(hairy, cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)).astype(bool) & forehead

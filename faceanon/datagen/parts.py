@@ -21,6 +21,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from faceanon.partmaps import lab_model, mahalanobis
 from faceanon.types import N_PARTS, PART_LABELS
 
 L = {name: i for i, name in enumerate(PART_LABELS)}
@@ -86,24 +87,15 @@ def rasterize_inner(landmarks: np.ndarray, size: int, supersample: int = 4) -> n
 
 
 def skin_model(image: np.ndarray, skin_mask: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Mean and inverse covariance of skin pixels in CIE Lab (float), or None if too few."""
+    """Mean and inverse covariance of skin pixels in CIE Lab (float), or None if too few; fitted on
+    the central 80 % in lightness (:func:`faceanon.partmaps.lab_model`)."""
     lab = cv2.cvtColor(image, cv2.COLOR_RGB2LAB).reshape(-1, 3).astype(np.float32)
-    px = lab[skin_mask.reshape(-1)]
-    if len(px) < 20:
-        return None
-    # the central 80 % in lightness: drop shadows and highlights from the fit
-    lo, hi = np.percentile(px[:, 0], [10, 90])
-    px = px[(px[:, 0] >= lo) & (px[:, 0] <= hi)]
-    mean = px.mean(0)
-    cov = np.cov(px.T) + np.diag([25.0, 4.0, 4.0])  # floor: L varies with shading more than a, b
-    return mean, np.linalg.inv(cov)
+    return lab_model(lab[skin_mask.reshape(-1)], trim=True, min_px=20)
 
 
 def skin_likeness(image: np.ndarray, model: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
     """(H, W) squared Mahalanobis distance of every pixel to the skin model."""
-    mean, icov = model
-    lab = cv2.cvtColor(image, cv2.COLOR_RGB2LAB).astype(np.float32) - mean
-    return np.einsum("hwi,ij,hwj->hw", lab, icov, lab)
+    return mahalanobis(cv2.cvtColor(image, cv2.COLOR_RGB2LAB).astype(np.float32), model)
 
 
 def part_map(image: np.ndarray, landmarks: np.ndarray, person: np.ndarray, supersample: int = 4,
