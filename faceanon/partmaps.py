@@ -72,6 +72,8 @@ def donor_box(donor: np.ndarray) -> tuple[int, int, int, int]:
 
 EYES = PART_LABELS.index("eyes")
 MOUTH = tuple(PART_LABELS.index(n) for n in ("mouth", "lip"))
+INSIDE = PART_LABELS.index("mouth")  # the inner mouth: teeth, tongue, the dark between the lips
+LIP = PART_LABELS.index("lip")
 HAIR = PART_LABELS.index("hair")
 BROWS = PART_LABELS.index("eyebrows")
 
@@ -166,7 +168,8 @@ def similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
 
 
 def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None, *,
-                     hull: np.ndarray | None = None, donor_anchors: np.ndarray | None = None) -> np.ndarray:
+                     hull: np.ndarray | None = None, donor_anchors: np.ndarray | None = None,
+                     follow_mouth: bool = True) -> np.ndarray:
     """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
     ears and neck (majority-filtered against G's dot pattern) and its face outline, with the eyes,
     brows, nose and mouth of ``donor`` (a synthetic face's map, any size).
@@ -179,7 +182,10 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
     region the donor map is used whole (the crop is centred on the detected face).
 
     ``hull`` (``own``'s :func:`face_hull`, all False for none) and ``donor_anchors`` (the donor's
-    :func:`anchors`) may be passed when already known; they are computed otherwise."""
+    :func:`anchors`) may be passed when already known; they are computed otherwise.
+
+    ``follow_mouth``: the donor's lips are parted as far as the face's own (:func:`open_like`), so a
+    face that talks, smiles or gasps is drawn doing so, with the donor's lips."""
     size = (own.shape[1], own.shape[0])
     h_own = _known_hull(own, hull)
     if h_own is None:
@@ -195,10 +201,81 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
         sy = (ys1 - ys0 + 1) / (yd1 - yd0 + 1)
         m = np.array([[sx, 0, xs0 - sx * xd0], [0, sy, ys0 - sy * yd0]], np.float32)
     moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
+    if follow_mouth:
+        moved = open_like(moved, own, h_own)
     out = majority(own, max(5, own.shape[0] // 16) | 1)  # outside the face: G's map without its dots
     out[h_own] = SKIN
     put = h_own & np.isin(moved, INNER)
     out[put] = moved[put]
+    return out
+
+
+UPPER_SHARE = 0.3
+"""The share of a change in the mouth's opening that :func:`open_like` gives the upper lip: the jaw
+moves the lower lip, the upper one moves little."""
+CLOSED_SPLIT = 0.45
+"""Where a closed mouth's lips meet, from the top of its lips (upper lips are the thinner)."""
+
+
+def _mouth(labels: np.ndarray, where: np.ndarray) -> np.ndarray | None:
+    """(S, S) bool: the largest connected mouth region (lips and inside) of ``labels`` within
+    ``where``, or None when it has fewer than 4 pixels."""
+    m = (np.isin(labels, MOUTH) & where).astype(np.uint8)
+    n, cc, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
+    if n < 2:
+        return None
+    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    return cc == k if stats[k, cv2.CC_STAT_AREA] >= 4 else None
+
+
+def mouth_gap(labels: np.ndarray, mouth: np.ndarray) -> np.ndarray:
+    """(W,) float: how many pixels of each column of the ``mouth`` region (:func:`_mouth`, W its
+    width) are the inside of the mouth: how far the lips are parted there."""
+    xs = np.nonzero(mouth.any(0))[0]
+    return ((labels == INSIDE) & mouth).sum(0)[xs.min():xs.max() + 1].astype(np.float32)
+
+
+def open_like(donor: np.ndarray, own: np.ndarray, hull: np.ndarray) -> np.ndarray:
+    """``donor`` (a donor's part map placed on the face, :func:`transplant_parts`) with its lips parted
+    as far as those of ``own`` (G's map of the face; ``hull`` its face hull), column by column
+    across the mouth, in proportion to the mouth's width: a donor's mouth is otherwise the same in
+    every frame, and a face that talks would be drawn with a still mouth.
+
+    In each column of the donor's mouth the upper lip moves up by :data:`UPPER_SHARE` of the change
+    and the lower lip down by the rest, and what lies between is the inside of the mouth; a closed
+    mouth parts at :data:`CLOSED_SPLIT`. The lips keep the donor's shape and thickness; only how far
+    the face's own lips are parted (one number per column) is read from ``own``. Unchanged when
+    either map has no mouth."""
+    mine, theirs = _mouth(own, hull), _mouth(donor, np.ones(donor.shape, bool))
+    if mine is None or theirs is None:
+        return donor
+    want = mouth_gap(own, mine)
+    want = np.convolve(np.pad(want, 1, mode="edge"), [0.25, 0.5, 0.25], mode="valid")  # G's ragged edges
+    xs = np.nonzero(theirs.any(0))[0]
+    x0, w = int(xs.min()), int(xs.max() - xs.min() + 1)
+    # the face's gap at the same place across its mouth, scaled to the donor's mouth width
+    at = (np.arange(w) + 0.5) / w * len(want) - 0.5
+    want = np.interp(at, np.arange(len(want)), want) * w / len(want)
+    s, cols = donor.shape[0], slice(x0, x0 + w)
+    sub, inside = theirs[:, cols], theirs[:, cols] & (donor[:, cols] == INSIDE)
+    rows = np.arange(s)[:, None]
+    top, bottom = sub.argmax(0), s - sub[::-1].argmax(0)  # the lips' extent in each column
+    parted = inside.any(0)
+    split = top + np.round(CLOSED_SPLIT * (bottom - top)).astype(int)
+    u = np.where(parted, inside.argmax(0), split)  # the inside: rows u..v-1 (none when closed)
+    v = np.where(parted, s - inside[::-1].argmax(0), split)
+    change = np.round(want).astype(int) - (v - u)
+    up = np.round(UPPER_SHARE * change).astype(int)
+    down = change - up
+    out = donor.copy()
+    out[theirs] = 0  # not an inner part: the face's skin, unless a lip or the inside lands there
+    region = out[:, cols]
+    for lip, shift in ((sub & (rows < u), -up), (sub & (rows >= v), down)):  # the upper, the lower lip
+        r, c = np.nonzero(lip)
+        r = r + shift[c]
+        ok = (r >= 0) & (r < s)
+        region[r[ok], c[ok]] = LIP
+    region[(rows >= u - up) & (rows < v + down) & sub.any(0)] = INSIDE
     return out
 
 

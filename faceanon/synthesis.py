@@ -27,6 +27,7 @@ from faceanon.device import cpu_bf16
 from faceanon.errors import ConfigError, DeviceError, OutputError, WeightsError
 from faceanon.partmaps import (
     HAIR,
+    MOUTH,
     anchors,
     donor_box,
     face_hull,
@@ -44,6 +45,8 @@ DONORS_FILE = "donor_parts.npz"
 PARTS_MODES = ("donor", "own")
 FOREHEAD_HAIR = True
 """Context G^s: label the bangs over the forehead hair in G's map (:meth:`Synthesizer._maps`)."""
+FOLLOW_MOUTH = True
+"""Donor parts: the donor's lips parted as far as the face's own (:func:`~faceanon.partmaps.open_like`)."""
 ENGINES = ("torch", "openvino")
 
 
@@ -181,6 +184,10 @@ class Synthesizer:
         # by more than ``still`` grey levels, :func:`_changed`): a still face keeps its drawing
         # instead of being redrawn from each frame's sensor noise. None: redraw on schedule.
         self.still: float | None = STILL
+        # ... but a track whose running means are still moving towards a change it saw (a mouth
+        # that opened, a head that turned, then held still) is redrawn on schedule until they have
+        # settled (:func:`_settled`): else its drawing froze part of the way, with a ghost of before.
+        self._settling: set[int] = set()
         self._frame = 0
         self.seed = int(seed)
         self._rng = np.random.default_rng(self.seed)
@@ -258,7 +265,8 @@ class Synthesizer:
                 return True
             if (frame + k) % self.every:
                 return False
-            return self.still is None or seen is None or _changed(crops[i], seen, last[1], self.still)
+            return (k in self._settling or self.still is None or seen is None
+                    or _changed(crops[i], seen, last[1], self.still))
 
         flags = [is_due(i, k) for i, k in enumerate(keys)]
         due = [i for i, f in enumerate(flags) if f]
@@ -282,8 +290,11 @@ class Synthesizer:
         probs = self._maps(x, crops)
         if keys is not None and forget:  # tracks not in this frame have ended: their means go
             self.forget(set(self._memory) - {int(k) for k in keys})
+        now = probs.argmax(1)  # this frame's map, before a track's running mean
+        zones = [None] * n
         if self.context and keys is not None:
-            probs = np.stack([self._remember(int(k), 0, p) for k, p in zip(keys, probs, strict=True)])
+            zones = [self._mouth_zone(int(k), m) for k, m in zip(keys, now, strict=True)]
+            probs = np.stack([self._remember(int(k), 0, p, z) for k, p, z in zip(keys, probs, zones, strict=True)])
         own = probs.argmax(1).astype(np.uint8)
         hulls = [None] * n
         if self.donors is not None or self.context:  # each face's hull once, for parts and mask
@@ -313,11 +324,16 @@ class Synthesizer:
             for i, f in drawn.items():
                 fake[i] = f
             if keys is not None:
-                fake = np.stack([self._remember(int(k), 1, f) for k, f in zip(keys, fake, strict=True)])
-                for k, lab, mk, crop in zip(keys, labels, masks, crops, strict=True):
+                before = [self._memory[int(k)][1] for k in keys]
+                fake = np.stack([self._remember(int(k), 1, f, z) for k, f, z in zip(keys, fake, zones, strict=True)])
+                for i, (k, lab, mk, crop) in enumerate(zip(keys, labels, masks, crops, strict=True)):
                     mem = self._memory[int(k)]
                     mem[2] = (lab, mk)  # for the frames that reuse this drawing
                     mem[3] = _grey(crop)  # what it was drawn from (the "still" test)
+                    if _settled(before[i], fake[i], now[i], own[i], mk):
+                        self._settling.discard(int(k))
+                    else:
+                        self._settling.add(int(k))
             fake = m * fake + (1 - m) * x
         else:
             masks = np.ones((n, s, s), np.float32)
@@ -339,7 +355,7 @@ class Synthesizer:
     def _transplant(self, own: np.ndarray, d: int, hull: np.ndarray | None) -> np.ndarray:
         """G's map ``own`` with donor ``d``'s inner parts (:func:`transplant_parts`)."""
         return transplant_parts(own, self.donors[d], self._donor_boxes[d], hull=hull,
-                                donor_anchors=self._donor_anchors[d])
+                                donor_anchors=self._donor_anchors[d], follow_mouth=FOLLOW_MOUTH)
 
     def _picked(self, crops, x, own, hulls, masks, picks: list[int], keys) -> tuple[list[int], dict]:
         """Each face's donor with the picker: a track that has one keeps it; each new face (every
@@ -433,26 +449,41 @@ class Synthesizer:
         changed = _change_map(crop, mem[3], mem[2][1], self.still)
         return changed.size > 0 and changed.mean() <= MOVED
 
-    def _remember(self, key: int, slot: int, value):
+    def _remember(self, key: int, slot: int, value, zone: np.ndarray | None = None):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
-        drawn face), weight ``1 - smoothing`` on the new frame. Slot 2 holds the last drawing's
-        (part map, mask) and slot 3 the crop it was drawn from (as :func:`_grey`), set by
-        :meth:`_draw` for :meth:`_every_nth`."""
+        drawn face), weight ``1 - smoothing`` on the new frame, ``1 - MOUTH_SMOOTHING`` inside
+        ``zone`` ((S, S) bool, :meth:`_mouth_zone`). Slot 2 holds the last drawing's (part map,
+        mask) and slot 3 the crop it was drawn from (as :func:`_grey`), set by :meth:`_draw` for
+        :meth:`_every_nth`."""
         mem = self._memory.setdefault(key, [None, None, None, None])
         old = mem[slot]
         if old is not None and old.shape == value.shape:
-            value = self.smoothing * old + (1 - self.smoothing) * value
+            keep = self.smoothing if zone is None else np.where(zone, MOUTH_SMOOTHING, self.smoothing)
+            value = (keep * old + (1 - keep) * value).astype(np.float32)
         mem[slot] = value
         return value
+
+    def _mouth_zone(self, key: int, now: np.ndarray) -> np.ndarray:
+        """(S, S) bool: around the mouth of this frame's map ``now`` and of track ``key``'s running
+        mean, grown by S/10 px (the donor's lips, parted, reach further): where the means follow
+        the frame faster (:data:`MOUTH_SMOOTHING`), so a talking face's mouth keeps up."""
+        mouth = np.isin(now, MOUTH)
+        mem = self._memory.get(key)
+        if mem is not None and mem[0] is not None and mem[0].shape[1:] == now.shape:
+            mouth |= np.isin(mem[0].argmax(0), MOUTH)
+        k = max(3, self.input_size // 10) | 1
+        return cv2.dilate(mouth.astype(np.uint8), np.ones((k, k), np.uint8)).astype(bool)
 
     def forget(self, keys=None) -> None:
         """Drop the running means of ``keys`` (all when None): a new video, or tracks that ended."""
         if keys is None:
             self._memory.clear()
             self._donor_of.clear()
+            self._settling.clear()
         for k in keys or ():
             self._memory.pop(int(k), None)
             self._donor_of.pop(int(k), None)
+            self._settling.discard(int(k))
 
     def _noise(self, n: int, keys) -> np.ndarray:
         """(n, z_dim) float32 noise: from the running generator, or one fixed z per key."""
@@ -483,6 +514,36 @@ MOVED = 0.25
 not moved: an eye or the mouth changed. A move shifts every edge of the face. Requiring no change
 at all moved the crop of a talking face with its jittering box: flicker 2.08 against 0.79 (tuning
 photos, a mouth band opening every other frame; a scratch script)."""
+
+
+MOUTH_SMOOTHING = 0.3
+"""The running means' weight on the past around the mouth (elsewhere ``Synthesizer.smoothing``,
+0.8): at 0.8 a mouth that opened took ~10 frames to be drawn open, too slow for speech."""
+SETTLED = 1.0
+"""Grey levels: a track's running mean of its drawn face has settled when the last redraw moved it
+by at most this much (averaged over ~S/14-px neighbourhoods, as :func:`_change_map`), i.e. when
+what is left of a change is under 5 levels at the smoothing of 0.8."""
+SETTLED_LABELS = 0.01
+"""... and when the part map of its running mean differs from the frame's own map in at most this
+share of the mask (a mouth that opened is ~3 % of it)."""
+
+
+def _settled(before: np.ndarray | None, after: np.ndarray, now: np.ndarray, mean: np.ndarray,
+             mask: np.ndarray) -> bool:
+    """Whether a redraw left a track's running means where they were: its drawn face (``before`` ->
+    ``after``, (3, S, S) unit range; ``before`` None for a new track) moved by at most
+    :data:`SETTLED` grey levels everywhere inside ``mask`` (> 0.5), and the map of its mean
+    probabilities (``mean``) agrees with this frame's (``now``) but for :data:`SETTLED_LABELS`."""
+    inside = mask > 0.5
+    if not inside.any():
+        return True
+    if (now != mean)[inside].mean() > SETTLED_LABELS:
+        return False
+    if before is None or before.shape != after.shape:
+        return True
+    k = max(3, after.shape[-1] // 14) | 1
+    moved = cv2.blur(np.abs(after - before).mean(0) * 127.5, (k, k))
+    return bool(moved[inside].max() <= SETTLED)
 
 
 def _grey(img: np.ndarray) -> np.ndarray:

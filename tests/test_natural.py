@@ -611,8 +611,26 @@ def test_every_nth_frame_redraws_due_faces_and_reuses_the_last_drawing_between()
     assert len(g_s.sizes) == n + 1 and masks[0][partmaps.oval(S, (0, 0, 31, 31))].min() == 1.0
 
 
+class SteadyLog(BatchLog):
+    """Stand-in context G^s that records its calls and draws the same face every time."""
+
+    def forward(self, seg, context, mask):
+        self.sizes.append(seg.shape[0])
+        return torch.full((seg.shape[0], 3, seg.shape[2], seg.shape[3]), 0.3)
+
+
+class ContextLog(BatchLog):
+    """Stand-in context G^s that records its calls and draws the mean of the context it is given:
+    a face drawn from a brighter crop is brighter."""
+
+    def forward(self, seg, context, mask):
+        self.sizes.append(seg.shape[0])
+        level = context.sum((1, 2, 3), keepdim=True) / (1 - mask).sum((1, 2, 3), keepdim=True).clamp(min=1) / 3
+        return level.expand(-1, 3, seg.shape[2], seg.shape[3]).clone()
+
+
 def test_a_still_face_keeps_its_drawing_and_a_changed_one_is_redrawn_on_schedule():
-    g_s = BatchLog()
+    g_s = SteadyLog()
     synth = synthesis.Synthesizer(BlobG(), g_s, input_size=S, bf16=False)
     synth.every = 2
     rng = np.random.default_rng(1)
@@ -637,6 +655,32 @@ def test_a_still_face_keeps_its_drawing_and_a_changed_one_is_redrawn_on_schedule
     for _ in range(4):
         synth(frame(blink), keys=[4], boxes=boxes)
     assert len(g_s.sizes) == 4
+
+
+def test_a_changed_face_that_holds_still_is_redrawn_until_its_running_mean_has_caught_up():
+    """The running mean moves 1 - smoothing of the way per redraw. A face that changed and then held
+    still used to keep the first redraw's blend (a ghost of before, frozen); it is now redrawn on
+    schedule until the mean has settled (synthesis.SETTLED), then left alone."""
+    g_s = ContextLog()
+    synth = synthesis.Synthesizer(BlobG(), g_s, input_size=S, bf16=False)
+    synth.every = 2
+    boxes = np.array([[4, 4, 28, 28]], np.float32)
+    dark, bright = (np.full((1, S, S, 3), v, np.uint8) for v in (60, 180))
+    for _ in range(4):
+        synth(dark, keys=[4], boxes=boxes)
+    assert len(g_s.sizes) == 1
+    drawn = []
+    for _ in range(60):
+        faces, _, masks = synth(bright, keys=[4], boxes=boxes)
+        drawn.append(float(faces[0][masks[0] == 1].mean()))
+    redraws = len(g_s.sizes) - 1
+    assert redraws > 5  # not frozen after the first redraw ...
+    assert redraws < 30  # ... nor redrawn forever: it settled, and the still crop is left alone
+    assert abs(drawn[-1] - 180) <= 6 and drawn[0] < 120
+    n = len(g_s.sizes)
+    for _ in range(10):
+        synth(bright, keys=[4], boxes=boxes)
+    assert len(g_s.sizes) == n
 
 
 def test_independent_images_share_nothing(cdir):
@@ -822,3 +866,40 @@ def test_g_s_is_told_to_draw_bangs_as_hair_and_still_redraws_the_whole_oval(monk
             assert (told[fringe] == L["skin"]).all()
         assert np.array_equal(parts[0], told)
         assert masks[0][partmaps.oval(64, box[0])].min() == 1.0  # fail closed: the detected oval is redrawn
+
+
+class MouthG(torch.nn.Module):
+    """Stand-in G: the face of :func:`_face_under_hair`, its mouth open (lips parted by the inside of
+    the mouth) when the crop is dark at the mouth, closed otherwise."""
+
+    def __init__(self):
+        super().__init__()
+        _, closed = _face_under_hair(bangs=False)
+        opened = closed.copy()
+        opened[44:58, 26:38] = L["skin"]
+        opened[44:46, 26:38] = opened[52:55, 26:38] = L["lip"]
+        opened[46:52, 26:38] = L["mouth"]
+        self.maps = [torch.from_numpy(np.eye(N_PARTS, dtype=np.float32)[m]).permute(2, 0, 1) * 10
+                     for m in (closed, opened)]
+
+    def forward(self, x):
+        dark = x[:, :, 48:52, 28:36].mean((1, 2, 3)) < -0.5
+        return torch.stack([self.maps[int(d)] for d in dark])
+
+
+def test_a_tracked_face_is_drawn_with_its_mouth_opening_and_closing_as_it_does():
+    """Donor parts: the donor's lips are parted like the face's own (partmaps.open_like), and
+    around the mouth the running mean follows the frame within one frame
+    (synthesis.MOUTH_SMOOTHING), so a talking face is not drawn with a still mouth."""
+    img, closed = _face_under_hair(bangs=False)
+    talking = img.copy()
+    talking[46:52, 26:38] = 20  # the dark of an open mouth
+    box = np.array([[14, 12, 50, 60]], np.float32)
+    g_s = SegLog()
+    synth = synthesis.Synthesizer(MouthG(), g_s, input_size=64, bf16=False, donors=closed[None])
+    inside = []
+    for crop in [img] * 4 + [talking] + [img] + [talking] * 2:
+        synth(crop[None], keys=[1], boxes=box)
+        inside.append(int((g_s.seen[-1][0] == L["mouth"]).sum()))
+    assert inside[:4] == [0, 0, 0, 0]  # the donor's closed mouth
+    assert inside[4] >= 30 and inside[5] == 0 and inside[6] >= 30  # opened, closed, opened: at once

@@ -261,6 +261,53 @@ def test_transplant_keeps_the_outline_and_takes_the_inner_parts_from_the_donor()
     assert np.array_equal(partmaps.transplant_parts(own, donor, box), out)
 
 
+def mouth_face(gap: int, half_width: int = 6, lips=(2, 3), mouth_y: int = 42, s: int = 64) -> np.ndarray:
+    """A drawn 64 px part map (:func:`face_map` scaled) whose mouth is parted by ``gap`` rows: upper
+    lip, ``gap`` rows of the inside of the mouth, lower lip, ``2 * half_width + 1`` wide."""
+    m = face_map(s, face=(12, 8, 52, 60), eyes_y=24, eye_dx=10, nose=(28, 38), mouth_y=0)
+    m[m == L["lip"]] = L["skin"]
+    cx = 32
+    cols = slice(cx - half_width, cx + half_width + 1)
+    m[mouth_y:mouth_y + lips[0], cols] = L["lip"]
+    m[mouth_y + lips[0]:mouth_y + lips[0] + gap, cols] = L["mouth"]
+    m[mouth_y + lips[0] + gap:mouth_y + lips[0] + gap + lips[1], cols] = L["lip"]
+    return m
+
+
+def mouth_rows(m: np.ndarray, x: int = 32) -> tuple[int, int, int]:
+    """(top of the lips, rows of the inside, bottom of the lips) in column ``x``."""
+    rows = np.nonzero(np.isin(m[:, x], partmaps.MOUTH))[0]
+    return int(rows.min()), int((m[:, x] == L["mouth"]).sum()), int(rows.max())
+
+
+def test_the_donors_lips_part_as_far_as_the_faces_own():
+    """A donor's mouth is one fixed map: without open_like every frame of a talking face would be
+    drawn with the same mouth. The donor's lips (shape, thickness) are kept; how far they are
+    parted, in proportion to the mouth's width, is the face's own."""
+    closed_donor = mouth_face(0, half_width=8)
+    for gap in (0, 2, 4, 6):
+        own = mouth_face(gap)
+        out = partmaps.transplant_parts(own, closed_donor)
+        top, inside, bottom = mouth_rows(out)
+        width = int(np.ptp(np.nonzero(np.isin(out, partmaps.MOUTH).any(0))[0])) + 1
+        # parted like the own face, relative to the mouth's width (the donor's is wider)
+        assert abs(inside / width - gap / 13) <= 1.5 / width, (gap, inside, width)
+        # the lips are the donor's: as thick as the donor's (scaled onto the face), above and below
+        assert (out[:, 32] == L["lip"]).sum() == pytest.approx(5 * (width / 17), abs=1.5)
+        assert out[top, 32] == L["lip"] and out[bottom, 32] == L["lip"]
+    # the jaw opens the mouth: the lower lip moves further than the upper one
+    shut, wide = (mouth_rows(partmaps.transplant_parts(mouth_face(g), closed_donor)) for g in (0, 6))
+    assert wide[2] - shut[2] > shut[0] - wide[0] >= 0
+    # an open donor closes on a closed face; without follow_mouth it stays as it was drawn
+    open_donor = mouth_face(6, half_width=8)
+    assert not (partmaps.transplant_parts(mouth_face(0), open_donor) == L["mouth"]).any()
+    assert mouth_rows(partmaps.transplant_parts(mouth_face(0), open_donor, follow_mouth=False))[1] >= 5
+    # a face whose mouth G did not find keeps the donor's mouth as it is
+    mouthless = mouth_face(0)
+    mouthless[np.isin(mouthless, partmaps.MOUTH)] = L["skin"]
+    assert np.array_equal(partmaps.open_like(open_donor, mouthless, partmaps.face_hull(mouthless)), open_donor)
+
+
 def test_face_hull_ignores_scattered_pixels():
     m = face_map(hair=False)
     dotted = m.copy()
