@@ -16,7 +16,9 @@ for the donor's mouth as it is (``FOLLOW_MOUTH`` off) and parted like the face's
 Faces: (1) openpeople==0.1.2's expression sheets (10 invented people x 16 expressions, MIT;
 fetched at run time): each person's 16 faces are drawn with one donor (the first), as one track in
 a video would be, picker off; they are in the natural recipe's training set. (2) ``--n`` held-out
-CelebA photos (000900-), as a user gets them (picker on). ``--save`` writes a grid of one person's
+CelebA photos (000900-), as a user gets them (picker on). (3) Per person a still-camera clip
+that "talks": its neutral and its most open face, 6 frames each, 3 times, anonymized as a video
+(tracking, running means, redraws on schedule: every frame counts). ``--save`` writes a grid of one person's
 expressions: original | donor mouth as it is | parted like the face's own.
 """
 
@@ -90,6 +92,26 @@ def run(anon, mesh, frames, rec=None) -> tuple[list[tuple[float, float]], list[f
     return pairs, dists, cells
 
 
+def talking(tiles: list[np.ndarray], mesh: FaceMesh, repeats: int = 3, hold: int = 6) -> list[np.ndarray]:
+    """A still-camera clip of one person "talking": the first face of the sheet (neutral) and its
+    most open one, ``hold`` frames each, ``repeats`` times, at one place of a 1280x720 frame."""
+    def centre(t):  # the face's box x 1.3, as the pipeline cuts it (a tile is 2.4 x the box)
+        h, w = t.shape[:2]
+        dy, dx = int(h * 0.23), int(w * 0.23)
+        return t[dy:h - dy, dx:w - dx]
+
+    openings = [opening(mesh, centre(t)) or 0.0 for t in tiles]
+    neutral, wide = tiles[0], tiles[int(np.argmax(openings))]
+    h, w = (min(a.shape[k] for a in (neutral, wide)) for k in (0, 1))
+    frames = []
+    for _ in range(repeats):
+        for face in (neutral, wide):
+            f = np.full((720, 1280, 3), 118, np.uint8)
+            f[100:100 + h, 400:400 + w] = face[:h, :w]
+            frames += [f] * hold
+    return frames
+
+
 def summary(pairs, dists) -> str:
     a, b = (np.array(v) for v in zip(*pairs, strict=True))
     r = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else float("nan")
@@ -130,6 +152,13 @@ def main() -> int:
         syn.donors, syn.picker = donors, picker
         p, d, _ = run(anon, mesh, tqdm(photos, desc=f"CelebA, {name}", unit="photo"), rec)
         print(f"| held-out CelebA | {name} | {summary(p, d)} |")
+        pairs, dists = [], []
+        for tiles in tqdm(sheets, desc=f"talking clips, {name}", unit="clip"):
+            tracked = load_anonymizer("synth", tracking=True, device="cpu")  # a new video: new tracks
+            p, d, _ = run(tracked, mesh, talking(tiles, mesh), rec)
+            pairs += p
+            dists += d
+        print(f"| talking clips (tracked, 36 frames each) | {name} | {summary(pairs, dists)} |")
     if args.save:
         rows = [np.concatenate([cv2.resize(x, (160, 160), interpolation=cv2.INTER_AREA) for x in
                                 (a, b, c)], 1) for (a, b), (_, c) in zip(grid[False], grid[True], strict=True)]

@@ -213,6 +213,11 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
 UPPER_SHARE = 0.3
 """The share of a change in the mouth's opening that :func:`open_like` gives the upper lip: the jaw
 moves the lower lip, the upper one moves little."""
+OPEN_GAIN = 1.5
+""":func:`open_like` parts the donor's lips this many times as far as G's map parts the face's own:
+at 1 the drawn mouths opened ~0.7 x as far as the originals (FaceMesh, openpeople's expression
+sheets, ``benchmarks/bench_mouth.py``), at 1.5 as far (0.109 against 0.107); CelebA tuning photos:
+KID and identity the same at both."""
 CLOSED_SPLIT = 0.45
 """Where a closed mouth's lips meet, from the top of its lips (upper lips are the thinner)."""
 
@@ -241,11 +246,11 @@ def open_like(donor: np.ndarray, own: np.ndarray, hull: np.ndarray) -> np.ndarra
     across the mouth, in proportion to the mouth's width: a donor's mouth is otherwise the same in
     every frame, and a face that talks would be drawn with a still mouth.
 
-    In each column of the donor's mouth the upper lip moves up by :data:`UPPER_SHARE` of the change
-    and the lower lip down by the rest, and what lies between is the inside of the mouth; a closed
-    mouth parts at :data:`CLOSED_SPLIT`. The lips keep the donor's shape and thickness; only how far
-    the face's own lips are parted (one number per column) is read from ``own``. Unchanged when
-    either map has no mouth."""
+    The face's gap is scaled by :data:`OPEN_GAIN`. In each column of the donor's mouth the upper
+    lip moves up by :data:`UPPER_SHARE` of the change and the lower lip down by the rest, and what
+    lies between is the inside of the mouth; a closed mouth parts at :data:`CLOSED_SPLIT`. The lips
+    keep the donor's shape and thickness; only how far the face's own lips are parted (one number
+    per column) is read from ``own``. Unchanged when either map has no mouth."""
     mine, theirs = _mouth(own, hull), _mouth(donor, np.ones(donor.shape, bool))
     if mine is None or theirs is None:
         return donor
@@ -255,7 +260,7 @@ def open_like(donor: np.ndarray, own: np.ndarray, hull: np.ndarray) -> np.ndarra
     x0, w = int(xs.min()), int(xs.max() - xs.min() + 1)
     # the face's gap at the same place across its mouth, scaled to the donor's mouth width
     at = (np.arange(w) + 0.5) / w * len(want) - 0.5
-    want = np.interp(at, np.arange(len(want)), want) * w / len(want)
+    want = np.interp(at, np.arange(len(want)), want) * w / len(want) * OPEN_GAIN
     s, cols = donor.shape[0], slice(x0, x0 + w)
     sub, inside = theirs[:, cols], theirs[:, cols] & (donor[:, cols] == INSIDE)
     rows = np.arange(s)[:, None]

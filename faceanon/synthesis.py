@@ -115,7 +115,8 @@ class Synthesizer:
     (when it takes any), so a run is reproducible; with ``keys`` (the tracker's ids) each face's z
     depends only on (seed, key), so a tracked face keeps one new identity from frame to frame.
     ``donors``: (K, s, s) part maps (any s); when given, each face's eyes, brows, nose and mouth
-    come from donor ``key % K`` (:func:`transplant_parts`) instead of from G's map of the face itself (the paper).
+    come from donor ``key % K`` (:func:`transplant_parts`; the lips parted as far as the face's own)
+    instead of from G's map of the face itself (the paper).
     ``picker`` (:class:`faceanon.picker.DonorPicker`, context G^s with donors only): a new face (a
     track's first drawing, or every face without keys) gets the donor the recogniser predicts least
     like the original (or, with more candidates, the predicted one whose drawing it finds least

@@ -291,7 +291,7 @@ def test_the_donors_lips_part_as_far_as_the_faces_own():
         top, inside, bottom = mouth_rows(out)
         width = int(np.ptp(np.nonzero(np.isin(out, partmaps.MOUTH).any(0))[0])) + 1
         # parted like the own face, relative to the mouth's width (the donor's is wider)
-        assert abs(inside / width - gap / 13) <= 1.5 / width, (gap, inside, width)
+        assert abs(inside / width - partmaps.OPEN_GAIN * gap / 13) <= 1.5 / width, (gap, inside, width)
         # the lips are the donor's: as thick as the donor's (scaled onto the face), above and below
         assert (out[:, 32] == L["lip"]).sum() == pytest.approx(5 * (width / 17), abs=1.5)
         assert out[top, 32] == L["lip"] and out[bottom, 32] == L["lip"]
