@@ -459,8 +459,10 @@ class Synthesizer:
         mem = self._memory.setdefault(key, [None, None, None, None])
         old = mem[slot]
         if old is not None and old.shape == value.shape:
-            keep = self.smoothing if zone is None else np.where(zone, MOUTH_SMOOTHING, self.smoothing)
-            value = (keep * old + (1 - keep) * value).astype(np.float32)
+            keep = np.float32(self.smoothing)
+            if zone is not None:
+                keep = np.where(zone, np.float32(MOUTH_SMOOTHING), keep)
+            value = keep * old + (1 - keep) * value
         mem[slot] = value
         return value
 
