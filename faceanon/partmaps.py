@@ -167,9 +167,22 @@ def similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     return np.array([[p, -q, tx], [q, p, ty]], np.float32)
 
 
+def own_part(own: np.ndarray, hull: np.ndarray | None = None) -> tuple:
+    """What :func:`transplant_parts` takes from G's map ``own`` whatever the donor, to compute once
+    for several donors: (its face hull, its :func:`anchors`, the map with the face set to skin and
+    the rest majority-filtered against G's dots), or (None, None, None) when it has no face.
+    ``hull``: as for :func:`transplant_parts`."""
+    h_own = _known_hull(own, hull)
+    if h_own is None:
+        return None, None, None
+    base = majority(own, max(5, own.shape[0] // 16) | 1)  # outside the face: G's map without its dots
+    base[h_own] = SKIN
+    return h_own, anchors(own, h_own), base
+
+
 def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, int, int] | None = None, *,
                      hull: np.ndarray | None = None, donor_anchors: np.ndarray | None = None,
-                     follow_mouth: bool = True) -> np.ndarray:
+                     follow_mouth: bool = True, prepared: tuple | None = None) -> np.ndarray:
     """The part map G^s renders in "donor" mode: ``own``'s (G's map of the face) background, hair,
     ears and neck (majority-filtered against G's dot pattern) and its face outline, with the eyes,
     brows, nose and mouth of ``donor`` (a synthetic face's map, any size).
@@ -181,16 +194,16 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
     :func:`donor_box`; computed when not given) into the own face's box. When G's map has no face
     region the donor map is used whole (the crop is centred on the detected face).
 
-    ``hull`` (``own``'s :func:`face_hull`, all False for none) and ``donor_anchors`` (the donor's
-    :func:`anchors`) may be passed when already known; they are computed otherwise.
+    ``hull`` (``own``'s :func:`face_hull`, all False for none), ``donor_anchors`` (the donor's
+    :func:`anchors`) and ``prepared`` (:func:`own_part` of ``own``) may be passed when already
+    known; they are computed otherwise.
 
     ``follow_mouth``: the donor's lips are parted as far as the face's own (:func:`open_like`), so a
     face that talks, smiles or gasps is drawn doing so, with the donor's lips."""
     size = (own.shape[1], own.shape[0])
-    h_own = _known_hull(own, hull)
+    h_own, a_own, base = own_part(own, hull) if prepared is None else prepared
     if h_own is None:
         return cv2.resize(donor, size, interpolation=cv2.INTER_NEAREST)
-    a_own = anchors(own, h_own)
     a_donor = anchors(donor) if donor_anchors is None else donor_anchors
     if a_own is not None and a_donor is not None:
         m = similarity(a_donor, a_own)
@@ -203,8 +216,7 @@ def transplant_parts(own: np.ndarray, donor: np.ndarray, box: tuple[int, int, in
     moved = cv2.warpAffine(donor, m, size, flags=cv2.INTER_NEAREST, borderValue=0)
     if follow_mouth:
         moved = open_like(moved, own, h_own)
-    out = majority(own, max(5, own.shape[0] // 16) | 1)  # outside the face: G's map without its dots
-    out[h_own] = SKIN
+    out = base.copy()
     put = h_own & np.isin(moved, INNER)
     out[put] = moved[put]
     return out

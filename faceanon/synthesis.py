@@ -34,6 +34,7 @@ from faceanon.partmaps import (
     face_mask,
     forehead_hair,
     oval,
+    own_part,
     resize_labels,
     transplant_parts,
 )
@@ -313,7 +314,8 @@ class Synthesizer:
             picks = [int(k) % len(self.donors) for k in donor_keys]
             if self.picker is not None and self.context:
                 picks, drawn = self._picked(crops, x, own, hulls, masks, picks, keys)
-            labels = np.stack([self._transplant(o, d, h) for o, d, h in zip(own, picks, hulls, strict=True)])
+            labels = np.stack([drawn[i][1] if i in drawn else self._transplant(o, d, h)
+                               for i, (o, d, h) in enumerate(zip(own, picks, hulls, strict=True))])
         onehot = _onehot(labels)
         if self.context:
             m = masks[:, None]
@@ -322,7 +324,7 @@ class Synthesizer:
             fake = np.empty((n, 3, s, s), np.float32)
             if todo:
                 fake[todo] = self._run_G_s(onehot[todo], (x * (1 - m))[todo], m[todo], *(z[todo] for z in style))
-            for i, f in drawn.items():
+            for i, (f, _) in drawn.items():
                 fake[i] = f
             if keys is not None:
                 before = [self._memory[int(k)][1] for k in keys]
@@ -353,10 +355,12 @@ class Synthesizer:
                 p[HAIR, bangs] = 1.0
         return probs
 
-    def _transplant(self, own: np.ndarray, d: int, hull: np.ndarray | None) -> np.ndarray:
-        """G's map ``own`` with donor ``d``'s inner parts (:func:`transplant_parts`)."""
+    def _transplant(self, own: np.ndarray, d: int, hull: np.ndarray | None, prepared=None) -> np.ndarray:
+        """G's map ``own`` with donor ``d``'s inner parts (:func:`transplant_parts`; ``prepared``:
+        :func:`~faceanon.partmaps.own_part` of ``own``, when it takes several donors)."""
         return transplant_parts(own, self.donors[d], self._donor_boxes[d], hull=hull,
-                                donor_anchors=self._donor_anchors[d], follow_mouth=FOLLOW_MOUTH)
+                                donor_anchors=self._donor_anchors[d], follow_mouth=FOLLOW_MOUTH,
+                                prepared=prepared)
 
     def _picked(self, crops, x, own, hulls, masks, picks: list[int], keys) -> tuple[list[int], dict]:
         """Each face's donor with the picker: a track that has one keeps it; each new face (every
@@ -364,8 +368,8 @@ class Synthesizer:
         (:meth:`~faceanon.picker.DonorPicker.order`, donors worn by the frame's other faces last),
         or, with more candidates (as many as :meth:`~faceanon.picker.DonorPicker.per_face` allows
         this frame), the one of the ranking's first few whose drawing is least like the original.
-        Whatever goes wrong leaves ``picks[i]``. Returns the donors and {face: G^s's drawing} of the
-        faces whose kept candidate is already drawn."""
+        Whatever goes wrong leaves ``picks[i]``. Returns the donors and {face: (G^s's drawing, the
+        part map it was drawn from)} of the faces whose kept candidate is already drawn."""
         out, drawn = list(picks), {}
         known = [keys is not None and int(keys[i]) in self._donor_of for i in range(len(picks))]
         new = [i for i, k in enumerate(known) if not k]
@@ -390,10 +394,10 @@ class Synthesizer:
                         out[i] = cands[0]
                     else:
                         key = None if keys is None else keys[i]
-                        fakes = self._drawings(x[i], own[i], hulls[i], masks[i], cands, key)
+                        fakes, maps = self._drawings(x[i], own[i], hulls[i], masks[i], cands, key)
                         k = self.picker.choose(originals[j], _to_uint8(self._composite(fakes, x[i], masks[i])),
                                                where[i])
-                        out[i], drawn[i] = cands[k], fakes[k]
+                        out[i], drawn[i] = cands[k], (fakes[k], maps[k])
                 except Exception as e:  # noqa: BLE001 - fail closed, as above
                     out[i] = picks[i]
                     drawn.pop(i, None)
@@ -408,15 +412,18 @@ class Synthesizer:
         warnings.warn(f"picking a donor failed ({type(error).__name__}: {error}); using donor "
                       f"{', '.join(map(str, donors))}", RuntimeWarning, stacklevel=3)
 
-    def _drawings(self, x, own, hull, mask, cands: list[int], key) -> np.ndarray:
-        """(K, 3, S, S) G^s's output for the face (``x``, unit crop; ``own``, G's map) drawn with each
-        donor of ``cands``, in one G^s call, with the context around ``mask`` kept as in :meth:`_draw`."""
+    def _drawings(self, x, own, hull, mask, cands: list[int], key) -> tuple[np.ndarray, np.ndarray]:
+        """((K, 3, S, S) G^s's output, (K, S, S) the part maps it drew from) for the face (``x``, unit
+        crop; ``own``, G's map) drawn with each donor of ``cands``, in one G^s call, with the context
+        around ``mask`` kept as in :meth:`_draw`."""
         k = len(cands)
-        onehot = _onehot(np.stack([self._transplant(own, d, hull) for d in cands]))
+        prepared = own_part(own, hull)
+        maps = np.stack([self._transplant(own, d, hull, prepared) for d in cands])
+        onehot = _onehot(maps)
         m = np.broadcast_to(mask[None, None], (k, 1) + mask.shape)
         context = np.broadcast_to(x[None] * (1 - mask[None]), (k,) + x.shape)
         style = (np.repeat(self._noise(1, None if key is None else [key]), k, 0),) if self.z_dim else ()
-        return self._run_G_s(onehot, np.ascontiguousarray(context), np.ascontiguousarray(m), *style)
+        return self._run_G_s(onehot, np.ascontiguousarray(context), np.ascontiguousarray(m), *style), maps
 
     @staticmethod
     def _composite(fakes: np.ndarray, x: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -437,7 +444,8 @@ class Synthesizer:
         hull = np.zeros((s, s), bool) if hull is None else hull
         mask = face_mask(own, box, hull=hull).astype(np.float32)
         k = len(self.donors)  # in batches: one G^s call over hundreds of drawings is slower per drawing
-        drawn = [self._drawings(x[0], own, hull, mask, list(range(i, min(k, i + 32))), None) for i in range(0, k, 32)]
+        drawn = [self._drawings(x[0], own, hull, mask, list(range(i, min(k, i + 32))), None)[0]
+                 for i in range(0, k, 32)]
         return anchors(own, hull), _to_uint8(self._composite(np.concatenate(drawn), x[0], mask))
 
     def unchanged(self, key: int, crop: np.ndarray) -> bool:

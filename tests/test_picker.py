@@ -140,17 +140,20 @@ def test_with_candidates_the_drawing_least_like_the_original_is_kept(tmp_path):
     hull = partmaps.face_hull(own)
     mask = partmaps.face_mask(own, np.array([S * 0.115, S * 0.115, S * 0.885, S * 0.885]), hull=hull)
     mask = mask.astype(np.float32)
-    fakes = synth._drawings(x[0], own, hull, mask, [3, 1, 4], None)
+    fakes, maps = synth._drawings(x[0], own, hull, mask, [3, 1, 4], None)
     drawn = synthesis._to_uint8(synth._composite(fakes, x[0], mask))
     e0 = synth.picker.embed(crops[:1], [partmaps.anchors(own, hull)])[0]
     k = synth.picker.choose(e0, drawn, partmaps.anchors(own, hull))
     # the kept candidate is the face's drawing: G^s runs once per new face (its candidates), not again
     runs, run_G_s = [], synth._run_G_s
     synth._run_G_s = lambda *a: runs.append(len(a[0])) or run_G_s(*a)
-    faces, _, _ = synth(crops, keys=[5, 6])
+    faces, parts, _ = synth(crops, keys=[5, 6])
     assert synth._donor_of[5] == [3, 1, 4][k] and synth._donor_of[6] != [3, 1, 4][k]
     assert runs == [3, 3]
     assert np.array_equal(faces[0], drawn[k])
+    # ... and its part map is the one it was drawn from: the donor's parts on this face
+    assert np.array_equal(parts[0], maps[k])
+    assert np.array_equal(maps[k], partmaps.transplant_parts(own, synth.donors[[3, 1, 4][k]]))
 
 
 def test_a_failing_picker_fails_closed(tmp_path):
