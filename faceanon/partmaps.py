@@ -16,19 +16,25 @@ INNER = tuple(PART_LABELS.index(n) for n in ("nose", "eyes", "eyebrows", "mouth"
 FACE = (SKIN, *INNER)
 
 
+def _largest(mask: np.ndarray, min_area: float) -> np.ndarray | None:
+    """(S, S) bool: the largest 8-connected region of ``mask``, or None when it has fewer than
+    ``min_area`` pixels (or there is none)."""
+    n, cc, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    if n < 2:
+        return None
+    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    return cc == k if stats[k, cv2.CC_STAT_AREA] >= min_area else None
+
+
 def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
     """(S, S) bool: convex hull of the largest connected face region (skin and inner parts) of a
     part map, or None when there is none covering ``min_share`` of the map. The hull ignores the
     isolated hair/neck pixels G scatters over the skin."""
-    mask = np.isin(labels, FACE).astype(np.uint8)
-    n, cc, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-    if n < 2:
+    region = _largest(np.isin(labels, FACE), min_share * labels.size)
+    if region is None:
         return None
-    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
-    if stats[k, cv2.CC_STAT_AREA] < min_share * labels.size:
-        return None
-    pts = np.argwhere(cc == k)[:, ::-1].astype(np.int32)
-    hull = np.zeros_like(mask)
+    pts = np.argwhere(region)[:, ::-1].astype(np.int32)
+    hull = np.zeros(labels.shape, np.uint8)
     cv2.fillConvexPoly(hull, cv2.convexHull(pts), 1)
     return hull.astype(bool)
 
@@ -237,12 +243,7 @@ CLOSED_SPLIT = 0.45
 def _mouth(labels: np.ndarray, where: np.ndarray) -> np.ndarray | None:
     """(S, S) bool: the largest connected mouth region (lips and inside) of ``labels`` within
     ``where``, or None when it has fewer than 4 pixels."""
-    m = (np.isin(labels, MOUTH) & where).astype(np.uint8)
-    n, cc, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
-    if n < 2:
-        return None
-    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
-    return cc == k if stats[k, cv2.CC_STAT_AREA] >= 4 else None
+    return _largest(np.isin(labels, MOUTH) & where, 4)
 
 
 def mouth_gap(labels: np.ndarray, mouth: np.ndarray) -> np.ndarray:

@@ -292,9 +292,9 @@ class Synthesizer:
         probs = self._maps(x, crops)
         if keys is not None and forget:  # tracks not in this frame have ended: their means go
             self.forget(set(self._memory) - {int(k) for k in keys})
-        now = probs.argmax(1)  # this frame's map, before a track's running mean
-        zones = [None] * n
+        now, zones = None, [None] * n
         if self.context and keys is not None:
+            now = probs.argmax(1)  # this frame's map, before the track's running mean
             zones = [self._mouth_zone(int(k), m) for k, m in zip(keys, now, strict=True)]
             probs = np.stack([self._remember(int(k), 0, p, z) for k, p, z in zip(keys, probs, zones, strict=True)])
         own = probs.argmax(1).astype(np.uint8)
