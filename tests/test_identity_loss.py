@@ -232,3 +232,43 @@ def test_id_donors_pays_the_identity_term_on_a_drawing_from_a_donor_map(tmp_path
     assert {"G_s/adv_donor", "G_s/id", "G_s/l1", "D_s/fake"} <= set(logs) and 0 < logs["G_s/id"] <= 2
     with pytest.raises(ConfigError, match="id_donors"):
         natural.NaturalConfig(id_donors=True)  # without lambda_id
+
+
+def test_donor_adv_pays_only_the_adversarial_term_judged_on_a_map_without_the_inner_parts(tmp_path):
+    """``donor_adv``: the second drawing from a donor's map, with no recogniser: G^s is paid only
+    D^s's score of it. D^s judges that drawing, and the photo as a second real, on the face's map
+    with its inner parts blanked, which is the donor map less the donor's parts: so the map alone
+    cannot tell D^s which is the donor drawing."""
+    from faceanon.models.vgg import VGG16Features
+    from faceanon.training import natural
+
+    torch.manual_seed(0)
+    ds = _tiny_dataset(tmp_path / "ds")
+    vgg = VGG16Features(widths=(4, 8, 8), depths=(1, 1, 1)).eval()
+    cfg = natural.NaturalConfig(size=S, nf=4, spade_hidden=8, ndf=4, ngf_G=4, n_blocks_G=1, batch_size=2,
+                                datasets=(str(ds),), bf16=False, donor_adv=True)
+    tr = natural.NaturalTrainer(cfg, natural.Samples(list(cfg.datasets), cfg.size), vgg)
+    assert tr.embedder is None and len(tr.donors) == len(synthesis.load_donors())
+    x, seg, lab, mask = natural.make_batch(tr.samples, np.arange(2), cfg, np.random.default_rng(0))
+    seg_d, blank = tr._donor_maps(lab), natural.blanked(lab)
+    d, b = seg_d.argmax(1).numpy(), blank.argmax(1).numpy()
+    assert not np.isin(b, partmaps.INNER)[np.isin(lab.numpy(), partmaps.INNER)].any()  # no inner parts left
+    assert ((d == b) | np.isin(d, partmaps.INNER)).all() and np.isin(d, partmaps.INNER).any()
+    terms, comp_d = natural.donor_losses(tr.G_s, tr.D_s, x, seg_d, mask, cfg, None, blank)
+    assert set(terms) == {"adv_donor"} and torch.isfinite(terms["adv_donor"])
+    assert torch.equal(comp_d * (1 - mask), x * (1 - mask))  # the drawing replaces the face only
+    with torch.no_grad():
+        on_blank = natural._adversarial(tr.D_s(torch.cat([comp_d, blank, mask], 1)))
+        on_donor = natural._adversarial(tr.D_s(torch.cat([comp_d, seg_d, mask], 1)))
+        assert torch.isclose(terms["adv_donor"], on_blank) and not torch.isclose(on_blank, on_donor)
+        _, comp = natural.generator_losses(tr.G_s, tr.D_s, vgg, x, seg, mask, cfg)
+        plain = natural.discriminator_losses(tr.D_s, x, comp, seg, mask)
+        both = natural.discriminator_losses(tr.D_s, x, comp, seg, mask, (comp_d, blank), blank)
+        alone = natural._real_term(tr.D_s, x, blank, mask)
+    assert torch.isclose(both["real"], 0.5 * (plain["real"] + alone))
+    assert not torch.isclose(both["fake"], plain["fake"])
+    logs = tr.train_step()
+    assert {"G_s/adv_donor", "G_s/l1", "G_s/vgg", "D_s/fake"} <= set(logs) and "G_s/id" not in logs
+    for bad in ({"lambda_id": 1.0}, {"z_dim": 4}, {"id_donors": True, "lambda_id": 1.0}):
+        with pytest.raises(ConfigError, match="donor_adv"):
+            natural.NaturalConfig(donor_adv=True, **bad)

@@ -89,6 +89,12 @@ class NaturalConfig:
     # weights/donor_parts.npz transplanted into x's map, as at run time), with its own adversarial
     # term (D^s also sees it as fake); the reconstruction losses stay on the drawing from x's own map
     id_donors: bool = False
+    # True: the same second drawing from a donor's map, paying only the adversarial term: G^s is to
+    # draw a face that looks real from the transplanted maps it gets at run time, not only from a
+    # photo's own map. D^s judges it, and the photo beside it, on the map with the face's inner
+    # parts blanked to skin (partmaps.own_part's), the same for both: conditioned on the donor map
+    # D^s could tell a donor drawing by its map alone (tried: G^s then drew coloured noise)
+    donor_adv: bool = False
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
@@ -96,6 +102,8 @@ class NaturalConfig:
             raise ConfigError("natural recipe: size must be a multiple of 16, batch_size >= 1, steps >= 0")
         if self.id_donors and (self.lambda_id <= 0 or self.z_dim):
             raise ConfigError("natural recipe: id_donors needs lambda_id > 0 and no style z")
+        if self.donor_adv and (self.id_donors or self.z_dim or self.lambda_id > 0):
+            raise ConfigError("natural recipe: donor_adv takes no style z and no identity term (that is id_donors)")
 
     def arch_args(self) -> dict[str, tuple[str, dict[str, Any]]]:
         z = {"z_dim": self.z_dim} if self.z_dim else {}
@@ -253,16 +261,31 @@ def _identity_loss(comp, x, cfg: NaturalConfig, identity) -> torch.Tensor:
     return cfg.lambda_id * hinge
 
 
-def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig,
-                 identity) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
-    """The terms of the drawing from a donor's part map ``seg_d`` (``cfg.id_donors``): adversarial
-    (D^s conditioned on that map) and identity (``identity`` as in :func:`generator_losses`); no
-    reconstruction term, since no photo of this face exists. Returns them and the composite."""
+def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig, identity,
+                 cond=None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+    """The terms of the drawing from a donor's part map ``seg_d`` (``cfg.id_donors``,
+    ``cfg.donor_adv``): adversarial (D^s conditioned on that map) and, with ``identity`` (as in
+    :func:`generator_losses`), identity; no reconstruction term, since no photo of this face
+    exists. ``cond``: the map D^s is conditioned on (default ``seg_d``). Returns them and the
+    composite."""
     out = G_s(seg_d, x * (1 - mask), mask)
     comp = mask * out + (1 - mask) * x
-    terms = {"adv_donor": cfg.lambda_adv * _adversarial(D_s(torch.cat([comp, seg_d, mask], 1))),
-             "id": _identity_loss(comp, x, cfg, identity)}
+    cond = seg_d if cond is None else cond
+    terms = {"adv_donor": cfg.lambda_adv * _adversarial(D_s(torch.cat([comp, cond, mask], 1)))}
+    if identity is not None:
+        terms["id"] = _identity_loss(comp, x, cfg, identity)
     return terms, comp
+
+
+def blanked(lab: torch.Tensor) -> torch.Tensor:
+    """One-hot (B, L, S, S) of each map of ``lab`` (B, S, S) with its face set to skin and the rest
+    majority-filtered (:func:`faceanon.partmaps.own_part`): what a donor's transplant keeps of the
+    face's own map, so a photo and a drawing from a donor's map look alike on it."""
+    out = []
+    for own in lab.numpy().astype(np.uint8):
+        base = partmaps.own_part(own)[2]
+        out.append(own if base is None else base)
+    return F.one_hot(torch.from_numpy(np.stack(out)).long(), N_PARTS).permute(0, 3, 1, 2).float()
 
 
 def _adversarial(d_fake) -> torch.Tensor:
@@ -275,11 +298,20 @@ def _fake_term(D_s, comp, seg, mask) -> torch.Tensor:
     return sum(F.relu(1 + o[-1].float()).mean() for o in fake) / len(fake)
 
 
-def discriminator_losses(D_s, x, comp, seg, mask, donor: tuple | None = None) -> dict[str, torch.Tensor]:
-    """D^s's hinge terms; ``donor``: (composite, its map) of the donor drawing (``cfg.id_donors``),
-    a second fake that shares the fake term's weight with the first."""
+def _real_term(D_s, x, seg, mask) -> torch.Tensor:
     real = D_s(torch.cat([x, seg, mask], 1))
-    r = sum(F.relu(1 - o[-1].float()).mean() for o in real) / len(real)
+    return sum(F.relu(1 - o[-1].float()).mean() for o in real) / len(real)
+
+
+def discriminator_losses(D_s, x, comp, seg, mask, donor: tuple | None = None,
+                         real_cond=None) -> dict[str, torch.Tensor]:
+    """D^s's hinge terms; ``donor``: (composite, the map D^s judges it on) of the donor drawing
+    (``cfg.id_donors``, ``cfg.donor_adv``), a second fake that shares the fake term's weight with
+    the first; ``real_cond``: a second map the photo is judged on as real, sharing the real term's
+    weight (``cfg.donor_adv``: the blanked map the donor drawing is judged on)."""
+    r = _real_term(D_s, x, seg, mask)
+    if real_cond is not None:
+        r = 0.5 * (r + _real_term(D_s, x, real_cond, mask))
     f = _fake_term(D_s, comp, seg, mask)
     if donor is not None:
         f = 0.5 * (f + _fake_term(D_s, donor[0], donor[1], mask))
@@ -304,7 +336,7 @@ class NaturalTrainer:
         if cfg.lambda_id > 0:
             self.embedder = (embedder if embedder is not None else load_mobileface()).to(memory_format=cl)
         self.donors = None
-        if cfg.id_donors:
+        if cfg.id_donors or cfg.donor_adv:
             from faceanon.synthesis import load_donors
 
             maps = [partmaps.resize_labels(d, cfg.size) for d in load_donors()]
@@ -335,22 +367,23 @@ class NaturalTrainer:
         x, seg, mask = (t.contiguous(memory_format=torch.channels_last) for t in (x, seg, mask))
         logs: dict[str, float] = {}
         identity = (self.embedder, kps, self.rng) if self.embedder is not None else None
-        donor = None
+        donor = cond = None
         with self._autocast():
             terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E, self.kl_weight,
                                            None if self.donors is not None else identity)
             if self.donors is not None:
                 seg_d = self._donor_maps(lab).contiguous(memory_format=torch.channels_last)
-                d_terms, comp_d = donor_losses(self.G_s, self.D_s, x, seg_d, mask, cfg, identity)
+                cond = blanked(lab).contiguous(memory_format=torch.channels_last) if cfg.donor_adv else None
+                d_terms, comp_d = donor_losses(self.G_s, self.D_s, x, seg_d, mask, cfg, identity, cond)
                 terms.update(d_terms)
-                donor = (comp_d, seg_d)
+                donor = (comp_d, seg_d if cond is None else cond)
         total = sum(terms.values())
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
         self.opt_g.step()
         logs.update({f"G_s/{k}": float(v.detach()) for k, v in terms.items()})
         with self._autocast():
-            d_terms = discriminator_losses(self.D_s, x, comp, seg, mask, donor)
+            d_terms = discriminator_losses(self.D_s, x, comp, seg, mask, donor, cond)
         d_total = sum(d_terms.values())
         self.opt_d.zero_grad(set_to_none=True)
         d_total.backward()
