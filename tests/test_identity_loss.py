@@ -272,3 +272,39 @@ def test_donor_adv_pays_only_the_adversarial_term_judged_on_a_map_without_the_in
     for bad in ({"lambda_id": 1.0}, {"z_dim": 4}, {"id_donors": True, "lambda_id": 1.0}):
         with pytest.raises(ConfigError, match="donor_adv"):
             natural.NaturalConfig(donor_adv=True, **bad)
+
+
+def test_the_donor_drawing_pays_g_s_cross_entropy_against_the_donor_map(tmp_path):
+    """``lambda_seg_donor``: G's cross-entropy of the donor drawing against the donor map, inside
+    the mask: lower for a drawing G reads as that map than for one it does not, and its gradient
+    reaches G^s."""
+    from faceanon.models.vgg import VGG16Features
+    from faceanon.training import natural
+
+    torch.manual_seed(0)
+    ds = _tiny_dataset(tmp_path / "ds")
+    vgg = VGG16Features(widths=(4, 8, 8), depths=(1, 1, 1)).eval()
+    cfg = natural.NaturalConfig(size=S, nf=4, spade_hidden=8, ndf=4, ngf_G=4, n_blocks_G=1, batch_size=2,
+                                datasets=(str(ds),), bf16=False, donor_adv=True, lambda_seg_donor=2.0)
+    tr = natural.NaturalTrainer(cfg, natural.Samples(list(cfg.datasets), cfg.size), vgg)
+    x, seg, lab, mask = natural.make_batch(tr.samples, np.arange(2), cfg, np.random.default_rng(0))
+    seg_d = tr._donor_maps(lab)
+
+    class Reads(torch.nn.Module):  # a segmenter that reads the map straight off its input
+        def __init__(self, answer):
+            super().__init__()
+            self.answer = answer
+
+        def forward(self, img):
+            return 20 * self.answer + 0 * img.sum(1, keepdim=True)
+
+    right, _ = natural.donor_losses(tr.G_s, tr.D_s, x, seg_d, mask, cfg, None, None, Reads(seg_d))
+    wrong, _ = natural.donor_losses(tr.G_s, tr.D_s, x, seg_d, mask, cfg, None, None, Reads(seg_d.roll(1, 1)))
+    assert right["seg_donor"] < 0.01 < wrong["seg_donor"]
+    terms, _ = natural.donor_losses(tr.G_s, tr.D_s, x, seg_d, mask, cfg, None, None, tr.G)
+    tr.G_s.zero_grad()
+    terms["seg_donor"].backward()
+    assert any(p.grad is not None and p.grad.abs().sum() > 0 for p in tr.G_s.parameters())
+    assert "G_s/seg_donor" in tr.train_step()
+    off = natural.NaturalConfig(**{**cfg.__dict__, "lambda_seg_donor": 0.0})
+    assert "seg_donor" not in natural.donor_losses(tr.G_s, tr.D_s, x, seg_d, mask, off, None, None, tr.G)[0]

@@ -95,6 +95,10 @@ class NaturalConfig:
     # parts blanked to skin (partmaps.own_part's), the same for both: conditioned on the donor map
     # D^s could tell a donor drawing by its map alone (tried: G^s then drew coloured noise)
     donor_adv: bool = False
+    # > 0: the donor drawing (id_donors, donor_adv) also pays G's cross-entropy against the donor
+    # map inside the mask: it must show the donor's parts where the map puts them (the paper's
+    # G^s-G consistency, as an anchor for a drawing no photo exists of)
+    lambda_seg_donor: float = 0.0
     datasets: tuple[str, ...] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
@@ -262,18 +266,22 @@ def _identity_loss(comp, x, cfg: NaturalConfig, identity) -> torch.Tensor:
 
 
 def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig, identity,
-                 cond=None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+                 cond=None, G=None) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
     """The terms of the drawing from a donor's part map ``seg_d`` (``cfg.id_donors``,
     ``cfg.donor_adv``): adversarial (D^s conditioned on that map) and, with ``identity`` (as in
     :func:`generator_losses`), identity; no reconstruction term, since no photo of this face
-    exists. ``cond``: the map D^s is conditioned on (default ``seg_d``). Returns them and the
-    composite."""
+    exists. ``cond``: the map D^s is conditioned on (default ``seg_d``); ``G``: the segmenter whose
+    cross-entropy against ``seg_d`` the drawing pays (``cfg.lambda_seg_donor``). Returns them and
+    the composite."""
     out = G_s(seg_d, x * (1 - mask), mask)
     comp = mask * out + (1 - mask) * x
     cond = seg_d if cond is None else cond
     terms = {"adv_donor": cfg.lambda_adv * _adversarial(D_s(torch.cat([comp, cond, mask], 1)))}
     if identity is not None:
         terms["id"] = _identity_loss(comp, x, cfg, identity)
+    if G is not None and cfg.lambda_seg_donor > 0:
+        ce = F.cross_entropy(G(comp).float(), seg_d.argmax(1), reduction="none")
+        terms["seg_donor"] = cfg.lambda_seg_donor * (ce * mask[:, 0]).sum() / (mask.sum() + 1)
     return terms, comp
 
 
@@ -374,7 +382,7 @@ class NaturalTrainer:
             if self.donors is not None:
                 seg_d = self._donor_maps(lab).contiguous(memory_format=torch.channels_last)
                 cond = blanked(lab).contiguous(memory_format=torch.channels_last) if cfg.donor_adv else None
-                d_terms, comp_d = donor_losses(self.G_s, self.D_s, x, seg_d, mask, cfg, identity, cond)
+                d_terms, comp_d = donor_losses(self.G_s, self.D_s, x, seg_d, mask, cfg, identity, cond, self.G)
                 terms.update(d_terms)
                 donor = (comp_d, seg_d if cond is None else cond)
         total = sum(terms.values())
