@@ -3,7 +3,7 @@ drawn through the whole pipeline and measured by dlib, against the drawing the p
 
     python benchmarks/bench_picker.py --photos tune --k 8 [--n 100] [--weights weights]
 
-For each photo (no tracking) the pipeline runs K times. In run k the picker ranks the donors as it
+For each photo with one face (no tracking) the pipeline runs K times. In run k the picker ranks the donors as it
 does (``DonorPicker.order``), draws the first K, records faceres's cosine of each drawing to the
 original (plain, and averaged with each chip's mirror image), and keeps candidate k. dlib (a
 recogniser the pipeline does not use) then measures each output's distance to the original.
@@ -28,7 +28,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from bench_natural import heldout_frames  # noqa: E402
 
-from faceanon import geometry, picker  # noqa: E402
+from faceanon import picker  # noqa: E402
 from faceanon.evaluation.identity import load_recognizer  # noqa: E402
 from faceanon.pipeline import load_anonymizer  # noqa: E402
 
@@ -37,8 +37,8 @@ class Recording(picker.DonorPicker):
     """The shipped picker, but ``choose`` keeps candidate ``self.keep`` and records the cosines of
     all candidates (plain, and chip + mirror averaged) to the original in ``self.seen``."""
 
-    def __init__(self, base: picker.DonorPicker) -> None:
-        super().__init__(base._embed, base.bias, base.candidates)
+    def __init__(self, *args) -> None:
+        super().__init__(*args)
         self.keep, self.seen = 0, None
         self._original_chips = None
 
@@ -72,16 +72,16 @@ def main() -> int:
     torch.set_num_threads(args.threads)
     frames = heldout_frames(args.n, 1.0, args.photos)
     finder = load_anonymizer("blur", tracking=False, device="cpu")
-    kept = []
+    kept = []  # one face per photo: the picker's one embedding and choice are that face's
     for f in frames:
         faces = finder.process(f).faces
-        if len(faces):
-            kept.append((f, faces.boxes[int(np.argmax(geometry.area(faces.boxes)))]))
+        if len(faces) == 1:
+            kept.append((f, faces.boxes[0]))
     rec = load_recognizer()
     e_orig = np.stack([rec.embed(f, [b])[0] for f, b in kept])
     anon = load_anonymizer("synth", tracking=False, device="cpu", min_synth_px=24, pick=args.k,
                            weights_dir=args.weights)
-    rp = Recording(anon.synthesizer.picker)
+    rp = Recording(picker.load_embedder(args.weights), picker.load_bias(args.weights), args.k)
     anon.synthesizer.picker = rp
     dist = np.full((len(kept), args.k), np.nan)
     cos = np.full((2, len(kept), args.k), np.nan)
@@ -97,7 +97,8 @@ def main() -> int:
     ok = ~np.isnan(cos[0]).any(1) & ~np.isnan(dist).any(1)
     d, c = dist[ok], cos[:, ok]
     rows = np.arange(len(d))
-    print(f"{ok.sum()} of {len(kept)} photos with all {args.k} candidates drawn ({args.photos})\n")
+    print(f"{ok.sum()} of {len(kept)} photos with one face and all {args.k} candidates drawn "
+          f"({args.photos})\n")
     print("| drawn | faceres keeps (as shipped) | faceres, chip + mirror | dlib's own best (ceiling) |")
     print("|---|---|---|---|")
     for m in range(1, args.k + 1):

@@ -223,7 +223,7 @@ def test_id_donors_pays_the_identity_term_on_a_drawing_from_a_donor_map(tmp_path
     tr = natural.NaturalTrainer(cfg, natural.Samples(list(cfg.datasets), cfg.size), vgg, emb)
     assert len(tr.donors) == len(synthesis.load_donors()) and tr.donors[0][0].shape == (S, S)
     _, _, lab, _ = natural.make_batch(tr.samples, np.arange(2), cfg, np.random.default_rng(0))
-    seg_d = tr._donor_maps(lab)
+    seg_d = tr._donor_maps(lab)[0]
     got = seg_d.argmax(1)
     inner = torch.from_numpy(np.isin(lab.numpy(), partmaps.INNER) | np.isin(got.numpy(), partmaps.INNER))
     assert (got != lab)[inner].any()  # the inner parts are the donor's ...
@@ -250,7 +250,7 @@ def test_donor_adv_pays_only_the_adversarial_term_judged_on_a_map_without_the_in
     tr = natural.NaturalTrainer(cfg, natural.Samples(list(cfg.datasets), cfg.size), vgg)
     assert tr.embedder is None and len(tr.donors) == len(synthesis.load_donors())
     x, seg, lab, mask = natural.make_batch(tr.samples, np.arange(2), cfg, np.random.default_rng(0))
-    seg_d, blank = tr._donor_maps(lab), natural.blanked(lab)
+    seg_d, blank = tr._donor_maps(lab)
     d, b = seg_d.argmax(1).numpy(), blank.argmax(1).numpy()
     assert not np.isin(b, partmaps.INNER)[np.isin(lab.numpy(), partmaps.INNER)].any()  # no inner parts left
     assert ((d == b) | np.isin(d, partmaps.INNER)).all() and np.isin(d, partmaps.INNER).any()
@@ -288,7 +288,7 @@ def test_the_donor_drawing_pays_g_s_cross_entropy_against_the_donor_map(tmp_path
                                 datasets=(str(ds),), bf16=False, donor_adv=True, lambda_seg_donor=2.0)
     tr = natural.NaturalTrainer(cfg, natural.Samples(list(cfg.datasets), cfg.size), vgg)
     x, seg, lab, mask = natural.make_batch(tr.samples, np.arange(2), cfg, np.random.default_rng(0))
-    seg_d = tr._donor_maps(lab)
+    seg_d = tr._donor_maps(lab)[0]
 
     class Reads(torch.nn.Module):  # a segmenter that reads the map straight off its input
         def __init__(self, answer):

@@ -196,7 +196,7 @@ def make_batch(samples: Samples, idx: np.ndarray, cfg: NaturalConfig, rng: np.ra
         masks.append(m)
     x = torch.from_numpy(np.stack(xs)).permute(0, 3, 1, 2).float() / 127.5 - 1.0
     lab = torch.from_numpy(np.stack(labs)).long()
-    seg = F.one_hot(lab, N_PARTS).permute(0, 3, 1, 2).float()
+    seg = _onehot(lab)
     mask = torch.from_numpy(np.stack(masks)).float()[:, None]
     if keypoints:
         return x, seg, lab, mask, np.stack(kps)
@@ -285,15 +285,9 @@ def donor_losses(G_s, D_s, x, seg_d, mask, cfg: NaturalConfig, identity,
     return terms, comp
 
 
-def blanked(lab: torch.Tensor) -> torch.Tensor:
-    """One-hot (B, L, S, S) of each map of ``lab`` (B, S, S) with its face set to skin and the rest
-    majority-filtered (:func:`faceanon.partmaps.own_part`): what a donor's transplant keeps of the
-    face's own map, so a photo and a drawing from a donor's map look alike on it."""
-    out = []
-    for own in lab.numpy().astype(np.uint8):
-        base = partmaps.own_part(own)[2]
-        out.append(own if base is None else base)
-    return F.one_hot(torch.from_numpy(np.stack(out)).long(), N_PARTS).permute(0, 3, 1, 2).float()
+def _onehot(labels) -> torch.Tensor:
+    """(B, L, S, S) float one-hot of (B, S, S) labels (a tensor or an array)."""
+    return F.one_hot(torch.as_tensor(labels).long(), N_PARTS).permute(0, 3, 1, 2).float()
 
 
 def _adversarial(d_fake) -> torch.Tensor:
@@ -380,8 +374,8 @@ class NaturalTrainer:
             terms, comp = generator_losses(self.G_s, self.D_s, self.vgg, x, seg, mask, cfg, self.E, self.kl_weight,
                                            None if self.donors is not None else identity)
             if self.donors is not None:
-                seg_d = self._donor_maps(lab).contiguous(memory_format=torch.channels_last)
-                cond = blanked(lab).contiguous(memory_format=torch.channels_last) if cfg.donor_adv else None
+                seg_d, blank = (t.contiguous(memory_format=torch.channels_last) for t in self._donor_maps(lab))
+                cond = blank if cfg.donor_adv else None
                 d_terms, comp_d = donor_losses(self.G_s, self.D_s, x, seg_d, mask, cfg, identity, cond, self.G)
                 terms.update(d_terms)
                 donor = (comp_d, seg_d if cond is None else cond)
@@ -409,14 +403,20 @@ class NaturalTrainer:
         self.style_steps += self.E is not None
         return logs
 
-    def _donor_maps(self, lab: torch.Tensor) -> torch.Tensor:
+    def _donor_maps(self, lab: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """One-hot (B, L, S, S) maps: each sample's own map ``lab`` (B, S, S) with a random donor's
-        inner parts (:func:`faceanon.partmaps.transplant_parts`, as the run time draws them)."""
-        out = []
+        inner parts (:func:`faceanon.partmaps.transplant_parts`, as the run time draws them), and
+        the same maps blanked: the face set to skin, the rest majority-filtered (the base map of
+        :func:`~faceanon.partmaps.own_part`, computed once per sample for both). The blanked map is
+        what a donor's transplant keeps of the face's own, so a photo and a drawing from a donor's
+        map look alike on it."""
+        donor, blank = [], []
         for own in lab.numpy().astype(np.uint8):
+            prepared = partmaps.own_part(own)
             m, box, anchors = self.donors[int(self.rng.integers(len(self.donors)))]
-            out.append(partmaps.transplant_parts(own, m, box, donor_anchors=anchors))
-        return F.one_hot(torch.from_numpy(np.stack(out)).long(), N_PARTS).permute(0, 3, 1, 2).float()
+            donor.append(partmaps.transplant_parts(own, m, box, donor_anchors=anchors, prepared=prepared))
+            blank.append(own if prepared[2] is None else prepared[2])
+        return _onehot(np.stack(donor)), _onehot(np.stack(blank))
 
     @torch.no_grad()
     def sample_grid(self, n: int = 6) -> np.ndarray:
