@@ -42,9 +42,10 @@ from faceanon.tracking import StillCamera, Tracked, Tracker, bridge, joined, mov
 from faceanon.types import SKIN, Detections, Frame, check_frame
 
 # Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
-# weights/README.md "identity by face height"): with G's own map the shipped G^s keeps too much of
-# faces under 64 px; with donor parts every one of 11 real faces stayed >= 0.6 from its original at
-# 48 px and above, while at 24 and 32 px one of them did not (blur kept all 11 >= 0.6 there).
+# weights/README.md "Small faces" and "identity by face height"): with G's own map the paper-recipe
+# G^s kept too much of faces under 64 px; with donor parts and today's weights no synthesized face
+# of 48 px or more was under 0.6 from its original (459 of 1198 tuning and held-out faces, 24-95 px,
+# benchmarks/bench_floor.py), while below 48 px 14 of 742 were.
 MIN_SYNTH_OWN = 64
 MIN_SYNTH_DONOR = 48
 MIN_VISIBLE = 0.6  # regions with less of their area inside the frame are blurred
