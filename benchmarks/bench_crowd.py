@@ -1,7 +1,10 @@
 """Crowded 720p video: faceanon against the peer (deface 1.5.0) and plain decode+encode, one run.
 
     python benchmarks/bench_crowd.py [--frames 240] [--faces 12] [--runs copy,deface,blur,default]
-        [--faceanon-args "..."] [--keep DIR] [--base DIR] [--speed 1] [--repeat 1]
+        [--faceanon-args "..."] [--keep DIR] [--base DIR] [--speed 1] [--repeat 1] [--size 1280x720]
+
+On a GPU (issue 12's 1080p case): ``--size 1920x1080 --faces 8 --runs copy,blur,default
+--faceanon-args "--device cuda"`` (``benchmarks/gpu_check.sh`` runs it on the device machine).
 
 Runs "blur-eN" (e.g. blur-e2) are ``faceanon --mode blur --detect-every N``. ``--speed K`` moves the
 faces K times faster (1-3.5 px per frame at K = 1), ``--shake PX`` moves the whole picture by
@@ -252,6 +255,7 @@ def copy_worker(clip: str, out: str, mode: str = "copy", precision: str = "fp32"
 
 
 def main() -> None:
+    global W, H  # the clip's size (--size), read by the functions above
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--frames", type=int, default=240)
     ap.add_argument("--faces", type=int, default=12)
@@ -263,14 +267,24 @@ def main() -> None:
     ap.add_argument("--shake", type=float, default=0.0, help="camera shake: the picture moves by N(0, PX) px per frame")
     ap.add_argument("--repeat", type=int, default=1,
                     help="rounds of all runs, back to back; then a table of medians over the rounds")
+    ap.add_argument("--size", default=f"{W}x{H}",
+                    help="frame size WxH (the faces keep their 20-150 px; 1920x1080 with --faces 8 is the GPU case)")
     ap.add_argument("--copy-worker", nargs="+", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.repeat < 1:
         ap.error("--repeat must be at least 1")
+    try:
+        size = tuple(int(v) for v in args.size.lower().split("x"))
+    except ValueError:
+        size = ()
+    if len(size) != 2 or min(size) < 320:
+        ap.error(f"--size must be WxH, both at least 320, not {args.size!r}")
+    W, H = size
     if args.copy_worker:
         copy_worker(*args.copy_worker)
         return
-    faceanon = str(Path(sys.executable).with_name("faceanon"))
+    script = Path(sys.executable).with_name("faceanon")  # the installed command, as a user runs it
+    faceanon = [str(script)] if script.exists() else [sys.executable, "-m", "faceanon"]  # not installed: the tree
     extra = shlex.split(args.faceanon_args)
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(args.keep) if args.keep else Path(tmp)
@@ -280,9 +294,11 @@ def main() -> None:
         (d / "crowd_truth.json").write_text(json.dumps(truth))
         cmds = {
             "copy": [sys.executable, __file__, "--copy-worker", str(clip), str(d / "copy.mp4")],
-            "deface": [str(deface_exe()), str(clip), "-o", str(d / "deface.mp4")],
-            "blur": [faceanon, str(clip), "-o", str(d / "blur.mp4"), "--mode", "blur", "-q", "--overwrite", *extra],
-            "default": [faceanon, str(clip), "-o", str(d / "default.mp4"), "-q", "--overwrite", *extra],
+            # made only when it runs (a GPU machine without network runs copy, blur and default)
+            "deface": [str(deface_exe()) if "deface" in args.runs.split(",") else "deface", str(clip), "-o",
+                       str(d / "deface.mp4")],
+            "blur": [*faceanon, str(clip), "-o", str(d / "blur.mp4"), "--mode", "blur", "-q", "--overwrite", *extra],
+            "default": [*faceanon, str(clip), "-o", str(d / "default.mp4"), "-q", "--overwrite", *extra],
             # The int8 detector file has no CLI flag: the same pipeline through the library.
             **{f"{m}-int8": [sys.executable, __file__, "--copy-worker", str(clip), str(d / f"{m}-int8.mp4"),
                              "auto" if m == "default" else m, "int8"] for m in ("blur", "default")},
@@ -290,7 +306,7 @@ def main() -> None:
         runs = args.runs.split(",")
         for name in runs:
             if name.startswith("blur-e"):  # blur-eN: blur, detecting every N-th frame
-                cmds[name] = [faceanon, str(clip), "-o", str(d / f"{name}.mp4"), "--mode", "blur", "-q",
+                cmds[name] = [*faceanon, str(clip), "-o", str(d / f"{name}.mp4"), "--mode", "blur", "-q",
                               "--overwrite", *extra, "--detect-every", name[6:]]
         if args.base:
             for name in [r for r in ("blur", "default") if r in runs]:

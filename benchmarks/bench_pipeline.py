@@ -1,6 +1,6 @@
 """End-to-end speed and memory of `faceanon` on a clip, beside plain decode+encode of the same clip.
 
-    python benchmarks/bench_pipeline.py [--clip examples/astronaut.mp4] [--modes blur,synth] [--repeat 1]
+    python benchmarks/bench_pipeline.py [--clip examples/astronaut.mp4] [--modes blur,synth] [--device cpu]
 
 Each configuration runs in its own subprocess (so peak RSS is its own): "copy" decodes and
 re-encodes with the same encoder settings and no anonymization (the floor any tool pays); the
@@ -23,14 +23,14 @@ ROOT = Path(__file__).resolve().parent.parent
 STAGES = ("decode", "detect", "refine", "replace", "composite", "encode")
 
 
-def worker(clip: str, mode: str) -> dict:
+def worker(clip: str, mode: str, device: str = "cpu") -> dict:
     from faceanon import media
 
     anonymizer = None
     if mode != "copy":
         from faceanon.pipeline import load_anonymizer
 
-        anonymizer = load_anonymizer(mode, device="cpu")
+        anonymizer = load_anonymizer(mode, device=device)
     stage = dict.fromkeys(STAGES, 0.0)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out.mp4"
@@ -76,15 +76,16 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--clip", default=str(ROOT / "examples" / "astronaut.mp4"))
     ap.add_argument("--modes", default="blur")
+    ap.add_argument("--device", default="cpu", help="where the networks run: cpu, cuda or auto")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
-        print(json.dumps(worker(args.clip, args.worker)))
+        print(json.dumps(worker(args.clip, args.worker, args.device)))
         return
     rows = []
     for mode in ["copy", *args.modes.split(",")]:
-        proc = subprocess.run([sys.executable, __file__, "--clip", args.clip, "--worker", mode],
-                              capture_output=True, text=True)
+        cmd = [sys.executable, __file__, "--clip", args.clip, "--device", args.device, "--worker", mode]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             print(f"{mode}: failed: {proc.stderr.strip().splitlines()[-1:]}", file=sys.stderr)
             continue
@@ -93,7 +94,7 @@ def main() -> None:
     from faceanon import media
 
     info = media.open_source(args.clip).info
-    print(f"clip: {args.clip} ({info.width}x{info.height}, {info.n_frames} frames)")
+    print(f"clip: {args.clip} ({info.width}x{info.height}, {info.n_frames} frames), device {args.device}")
     head = ["mode", "fps", "x copy", "RSS MB", "ffmpeg MB"] + [f"{s} ms" for s in STAGES]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))

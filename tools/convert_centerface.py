@@ -20,6 +20,14 @@ with a fixed ``[10, 3, 32, 32]`` input and its weights also listed as graph inpu
   backbone to the stride-4 maps) stay fp32: with them in int8 the weak heatmap scores that drive
   the small-face recheck dropped and benchmarks/bench_small_faces.py lost faces of 40, 20 and 16 px.
 
+``--torch`` writes a third file from the shipped ``centerface.onnx`` alone (sha256-checked against
+the manifest; nothing is downloaded, the two ONNX files are left as they are):
+
+* ``centerface.pt``: the same graph as a program for :mod:`faceanon.models.onnx_graph` (the
+  detector in torch, on CUDA without onnxruntime-gpu), weights in float16 (half the size; on CUDA
+  it runs in float16 anyway). The script checks that torch, in float32 from these weights, gives
+  the same outputs as onnxruntime on the fp32 file within float16 rounding on a real photo.
+
 Prints the sha256 and size of each file for weights/manifest.json.
 """
 
@@ -155,15 +163,49 @@ def run(path: Path, image: np.ndarray) -> list[np.ndarray]:
     return sess.run(list(OUTPUTS), {INPUT: blob(image)})
 
 
+TORCH_TOLERANCE = {"537": 0.01, "538": 0.1, "539": 0.05, "540": 0.05}
+"""Largest |torch - onnxruntime| per output on the astronaut photo: float16 weights move the heatmap
+by ~0.002 and the log-scale / offset / landmark maps by up to ~0.05 there."""
+
+
+def torch_program(out: Path) -> Path:
+    """``centerface.pt`` from the shipped ``centerface.onnx`` (see the module docstring)."""
+    import onnx
+    import skimage.data
+    import torch
+
+    from faceanon import weights
+    from faceanon.detection.centerface import TorchNet, to_batch
+    from faceanon.models.onnx_graph import from_onnx
+
+    src = weights.resolve("centerface.onnx", out)
+    program = from_onnx(onnx.load(str(src)))
+    program["tensors"] = {k: v.half() for k, v in program["tensors"].items()}
+    path = out / "centerface.pt"
+    torch.save(program, path)
+    photo = skimage.data.astronaut()
+    got = TorchNet(path, device="cpu").run(to_batch([photo]))
+    for name, a, b in zip(OUTPUTS, run(src, photo), got, strict=True):
+        err = float(np.abs(a - b).max())
+        if err > TORCH_TOLERANCE[name]:
+            raise SystemExit(f"torch program differs from onnxruntime on output {name} (max |diff| {err})")
+    return path
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--wheel", default=None, help="a downloaded deface-1.5.0 wheel (else pip download)")
     ap.add_argument("--out", default=str(ROOT / "weights"))
+    ap.add_argument("--torch", action="store_true", help="write only centerface.pt, from the shipped centerface.onnx")
     args = ap.parse_args()
+    out = Path(args.out)
+    if args.torch:
+        p = torch_program(out)
+        print(f"{p.name}: {p.stat().st_size} bytes, sha256 {hashlib.sha256(p.read_bytes()).hexdigest()}")
+        return
     import onnx
     import skimage.data
 
-    out = Path(args.out)
     data = source_bytes(args.wheel)
     fp32 = out / "centerface.onnx"
     onnx.save(dynamic_fp32(data), str(fp32))

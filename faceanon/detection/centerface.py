@@ -11,7 +11,8 @@ height and width multiples of 32. Four outputs at stride 4, each (1, C, H/4, W/4
 
 Three backends run the same file: ``cv2.dnn`` (no extra dependency), onnxruntime (faster, see
 ``benchmarks/bench_detector.py``) and OpenVINO (bf16 on CPUs with AMX / AVX512-BF16: a 1280x720
-frame in 64 against onnxruntime fp32's 141 ms, ``benchmarks/bench_detector.py --threads 1``). All are
+frame in 64 against onnxruntime fp32's 141 ms, ``benchmarks/bench_detector.py --threads 1``); a
+fourth, torch, runs the same network from ``centerface.pt`` (:class:`TorchNet`: the GPU path). All are
 built from a file path that the caller has verified
 (``faceanon.weights.resolve``); constructing a backend reads the file but never picks a device on its
 own (the factory passes one).
@@ -130,6 +131,56 @@ class OpenVinoNet:
         return tuple(out[name] for name in OUTPUT_NAMES)  # type: ignore[return-value]
 
 
+class TorchNet:
+    """CenterFace in torch, from ``weights/centerface.pt`` (the same network as ``centerface.onnx``,
+    written by ``tools/convert_centerface.py --torch`` as a graph program with float16 weights, run
+    by :class:`faceanon.models.onnx_graph.OnnxGraph`): the detector on CUDA without onnxruntime-gpu.
+
+    ``device``: "cuda" or "cpu". ``dtype``: "float16" (the default on CUDA: the weights' own
+    precision, channels_last) or "float32" (the default on the CPU, where torch's float16
+    convolutions are slow). The uint8 batch goes to the device as it is and is converted there.
+    """
+
+    def __init__(self, path: Path, *, device: str = "cuda", dtype: str | None = None,
+                 threads: int | None = None) -> None:
+        import torch
+
+        from faceanon.models.onnx_graph import OnnxGraph
+
+        if device == "cuda" and not torch.cuda.is_available():
+            raise DeviceError("the detector's torch backend was asked for CUDA, but no CUDA device is available")
+        if device not in ("cuda", "cpu"):
+            raise DeviceError(f"unknown detector device {device!r} (cpu or cuda)")
+        dtype = dtype or ("float16" if device == "cuda" else "float32")
+        if dtype not in ("float16", "float32"):
+            raise DeviceError(f"the detector's torch backend runs float16 or float32, not {dtype!r}")
+        try:
+            program = torch.load(path, map_location="cpu", weights_only=True)
+            net = OnnxGraph(program)
+        except WeightsError:
+            raise
+        except Exception as e:  # a truncated or foreign file: pickle / zip errors of many kinds
+            raise WeightsError(f"cannot read the detector {path}: {type(e).__name__}: {e}") from None
+        if threads is not None and device == "cpu":
+            torch.set_num_threads(threads)
+        self._torch = torch
+        self._dtype = getattr(torch, dtype)
+        self._device = torch.device(device)
+        self._net = net.eval().to(self._device, self._dtype)
+        if device == "cuda":
+            self._net = self._net.to(memory_format=torch.channels_last)
+        self.name = f"torch:{device}:{dtype}"
+
+    def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        torch = self._torch
+        with torch.inference_mode():
+            x = torch.from_numpy(np.ascontiguousarray(batch)).to(self._device, non_blocking=True)
+            # NHWC uint8 -> NCHW float: a permuted view, which is channels_last memory already
+            x = x.permute(0, 3, 1, 2).to(self._dtype)
+            outs = self._net(x)
+            return tuple(o.float().cpu().numpy() for o in outs)  # type: ignore[return-value]
+
+
 def decode(
     heatmap: np.ndarray, scale: np.ndarray, offset: np.ndarray, landmarks: np.ndarray, threshold: float,
     index: int = 0,
@@ -191,8 +242,8 @@ def empty() -> Detections:
 class CenterFaceDetector:
     """CenterFace on one frame: ``detect(frame) -> Detections`` in frame pixels.
 
-    ``net``: a ready :class:`CenterFaceNet` (``OpenCVNet`` or ``OrtNet``). ``threshold``: minimum
-    heatmap score (checked once, by :class:`~faceanon.config.DetectionConfig`). ``nms_iou``: IoU
+    ``net``: a ready :class:`CenterFaceNet` (``OpenCVNet``, ``OrtNet``, ``OpenVinoNet``, ``TorchNet``).
+    ``threshold``: minimum heatmap score (checked once, by :class:`~faceanon.config.DetectionConfig`). ``nms_iou``: IoU
     above which candidate boxes of one face are merged.
     ``input_max``: when set, frames whose longer side exceeds it are downscaled to it before the
     network runs (boxes are mapped back); None runs at native resolution. Boxes are clipped to the

@@ -6,15 +6,16 @@ import importlib.util
 import warnings
 from pathlib import Path
 
+from faceanon import device as devices
 from faceanon import inference, weights
 from faceanon.config import DetectionConfig
 from faceanon.detection.base import Detector
-from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OpenVinoNet, OrtNet
+from faceanon.detection.centerface import CenterFaceDetector, OpenCVNet, OpenVinoNet, OrtNet, TorchNet
 from faceanon.detection.tiled import TiledDetector
 from faceanon.errors import ConfigError, DeviceError
 
-WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx"}
-BACKENDS = ("auto", "opencv", "onnxruntime", "openvino")
+WEIGHTS = {"fp32": "centerface.onnx", "int8": "centerface_int8.onnx", "torch": "centerface.pt"}
+BACKENDS = ("auto", "opencv", "onnxruntime", "openvino", "torch")
 CANDIDATE_THRESHOLD = 0.02
 """Whole-frame candidates this weak are still rechecked on upscaled crops (``TiledDetector``): at
 1080p 17 of 18 20-px faces score >= 0.02 (15 of 18 >= 0.05), with ~30 background candidates per frame
@@ -71,10 +72,14 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
     extra), "openvino" (``fast`` extra; CPU only, bf16 or fp32) or "auto": OpenVINO when the
     precision resolves to bf16 (:func:`resolve_precision`), else onnxruntime when installed, else
     opencv.
-    ``device``: "cpu", "cuda" or "auto". With "cuda"/"auto" the onnxruntime CUDA provider is used
-    when the installed onnxruntime has it; "auto" otherwise runs on the CPU, "cuda" with an explicit
-    ``backend="onnxruntime"`` raises :class:`DeviceError`, and "cuda" with backend "auto" falls back
-    to the CPU (the detector is small; ``detector.name`` says where it runs). ``threads``: CPU
+    "torch" (``weights/centerface.pt``, the same network run by torch: float16 on CUDA, float32 on
+    the CPU).
+    ``device``: "cpu", "cuda" or "auto". With "cuda"/"auto" and backend "auto" the detector runs on
+    the GPU when there is one: through onnxruntime's CUDA provider when the installed onnxruntime
+    has it (onnxruntime-gpu), else in torch (the backend "torch"), which any CUDA build of torch
+    runs. "cuda" with an explicit ``backend="onnxruntime"`` and no CUDA provider raises
+    :class:`DeviceError`; ``backend="torch"`` with "cuda" and no CUDA device too. Without a GPU,
+    "auto" runs on the CPU (``detector.name`` says where it runs). ``threads``: CPU
     threads for the backend (None = its default). ``weights_dir``: the weights folder (default
     ``faceanon.weights.weights_dir()``).
 
@@ -92,6 +97,17 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
     want_cuda = device in ("cuda", "auto") and _cuda_provider()
     if backend == "onnxruntime" and device == "cuda" and not want_cuda:
         raise DeviceError("--device cuda: the installed onnxruntime has no CUDA provider (install onnxruntime-gpu)")
+    if backend == "torch" or (backend == "auto" and device != "cpu" and not want_cuda):
+        gpu = device != "cpu" and devices.resolve_device("auto") == "cuda"
+        if backend == "torch" and device == "cuda" and not gpu:
+            raise DeviceError("--device cuda was asked for but no CUDA device is available (use --device cpu)")
+        if backend == "torch" and config.precision not in ("auto", "fp32"):
+            raise ConfigError(f"detector precision {config.precision} runs on the CPU backends, not torch")
+        if gpu:  # like the CUDA provider, the torch path runs the float network (int8 / bf16 are CPU speed-ups)
+            return _wrap(TorchNet(weights.resolve(WEIGHTS["torch"], weights_dir), device="cuda"), config)
+        if backend == "torch":
+            return _wrap(TorchNet(weights.resolve(WEIGHTS["torch"], weights_dir), device="cpu", threads=threads),
+                         config)
     if backend == "openvino" and not inference.available():
         raise ConfigError("detector backend openvino is not installed (pip install 'faceanon[fast]')")
     precision = resolve_precision(config.precision, backend, want_cuda)
@@ -123,6 +139,11 @@ def load_detector(config: DetectionConfig, backend: str = "auto", device: str = 
     elif backend == "opencv":
         net = OpenCVNet(weights.resolve(WEIGHTS["fp32"], weights_dir), threads=threads)
 
+    return _wrap(net, config, fine)
+
+
+def _wrap(net, config: DetectionConfig, fine=None) -> Detector:
+    """The network as the configured detector: plain, or with the small-face recheck and tiles."""
     if config.tile == "off":
         return CenterFaceDetector(net, threshold=config.threshold, nms_iou=config.nms_iou,
                                   input_max=config.detect_size)
