@@ -82,17 +82,27 @@ def intersection_over_first(a, b) -> np.ndarray:
 
 
 def nms(boxes, scores, iou_threshold: float) -> np.ndarray:
-    """Indices kept by greedy non-maximum suppression, highest score first."""
+    """Indices kept by greedy non-maximum suppression, highest score first.
+
+    One pass per kept box over the boxes still left, with the corners and areas taken apart once
+    (a crowded frame's whole-frame pass gives up to ~1200 candidates and keeps a few dozen). The
+    IoUs are computed with :func:`iou`'s operations in its order, so the same boxes are kept."""
     b = as_boxes(boxes)
     order = np.argsort(-np.asarray(scores, np.float32), kind="stable")
+    x1, y1, x2, y2 = b[:, 0], b[:, 1], b[:, 2], b[:, 3]
+    areas = area(b)
     keep: list[int] = []
     while len(order):
         i = int(order[0])
         keep.append(i)
-        if len(order) == 1:
-            break
         rest = order[1:]
-        overlap = iou(b[i], b[rest])[0]
+        if not len(rest):
+            break
+        w = np.clip(np.minimum(x2[i], x2[rest]) - np.maximum(x1[i], x1[rest]), 0, None)
+        h = np.clip(np.minimum(y2[i], y2[rest]) - np.maximum(y1[i], y1[rest]), 0, None)
+        inter = w * h
+        union = areas[i] + areas[rest] - inter
+        overlap = np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0).astype(np.float32)
         order = rest[overlap <= iou_threshold]
     return np.array(keep, dtype=np.int64)
 

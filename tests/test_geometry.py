@@ -24,6 +24,38 @@ def test_nms_keeps_best_of_overlapping():
     assert list(keep) == [1, 2]
 
 
+def greedy_nms(boxes, scores, thr):
+    """NMS by its definition, one iou() row per kept box: the reference for g.nms."""
+    order = np.argsort(-np.asarray(scores, np.float32), kind="stable")
+    keep = []
+    while len(order):
+        i, order = int(order[0]), order[1:]
+        keep.append(i)
+        order = order[g.iou(boxes[i], boxes[order])[0] <= thr]
+    return keep
+
+
+def test_nms_keeps_exactly_what_the_greedy_definition_keeps():
+    """Crowded candidates (overlaps, ties, duplicates, zero-area boxes, up to a whole-frame pass's
+    ~1200): the same boxes in the same order as the definition."""
+    rng = np.random.default_rng(1)
+    kept = 0
+    for t in range(60):
+        n = int(rng.integers(0, 1300 if t % 10 == 0 else 150))
+        c, wh = rng.uniform(0, 600, (n, 2)), rng.uniform(0, 60, (n, 2))
+        if t % 4 == 0:
+            wh[: n // 3] = 0
+        boxes = np.concatenate([c - wh / 2, c + wh / 2], 1).astype(np.float32)
+        if t % 5 == 0:
+            boxes = np.round(boxes / 8) * 8
+        scores, thr = rng.random(n).round(2 if t % 3 == 0 else 6), float(rng.choice([0.0, 0.3, 0.4, 0.7]))
+        got = g.nms(boxes, scores, thr)
+        assert got.dtype == np.int64
+        assert got.tolist() == greedy_nms(boxes, scores, thr), t
+        kept += len(got)
+    assert kept > 500  # the cases keep and suppress a lot
+
+
 def test_crop_frame_round_trip():
     crop = [100, 50, 300, 250]
     boxes = np.array([[10, 20, 90, 120]], np.float32)

@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import cv2
 import numpy as np
 import pytest
 import torch
@@ -314,6 +315,30 @@ def test_face_hull_ignores_scattered_pixels():
     dotted[10:22:2, 10:22:2] = L["hair"]  # G's dot pattern over the skin
     assert np.array_equal(partmaps.face_hull(dotted), partmaps.face_hull(m))
     assert partmaps.face_hull(np.zeros_like(m)) is None
+
+
+def test_face_hull_is_the_hull_of_all_the_regions_pixels():
+    """face_hull takes the hull of the region's outer contour: on noisy blobs of every shape it is
+    the polygon that the hull of all its pixels gives, pixel for pixel."""
+    rng = np.random.default_rng(0)
+    size, n = 128, 0  # G's maps are 128 px
+    for t in range(300):
+        m = np.zeros((size, size), np.uint8)
+        for _ in range(int(rng.integers(1, 5))):
+            c, ax = rng.integers(0, size, 2), rng.integers(1, size // 2, 2)
+            cv2.ellipse(m, (int(c[0]), int(c[1])), (int(ax[0]), int(ax[1])), float(rng.uniform(0, 180)), 0, 360, 1, -1)
+        m = (m.astype(bool) ^ (rng.random((size, size)) < rng.uniform(0, 0.3))).astype(np.uint8)
+        labels = np.where(m > 0, L["skin"], L["background"]).astype(np.uint8)
+        got = partmaps.face_hull(labels, min_share=0.0)
+        region = partmaps._largest(m.astype(bool), 1)
+        if region is None:
+            assert got is None
+            continue
+        want = np.zeros((size, size), np.uint8)
+        cv2.fillConvexPoly(want, cv2.convexHull(np.argwhere(region)[:, ::-1].astype(np.int32)), 1)
+        assert np.array_equal(got, want.astype(bool)), t
+        n += 1
+    assert n > 250
 
 
 def donors_in(directory: Path, maps) -> Path:
