@@ -15,6 +15,9 @@ networks on a GPU take ~nothing next to it. One frame at a time through ``Anonym
 run is faster than the sum). Needs the OpenVINO engine (the ``fast`` extra, a CPU with bf16 or
 fp32 OpenVINO) so that every network goes through ``faceanon.inference.OpenVinoModel``.
 
+``--profile N``: after the table, the N faceanon functions with the most cumulative time in one
+more free-network pass (cProfile), the places to cut next.
+
 ``--base DIR``: the same with faceanon imported from DIR (``git worktree add DIR <commit>``), rows
 interleaved (the order swapped every other round), ``--repeat`` rounds; the table gives each row's
 median. With real networks this machine's drift (~10-25 %) is larger than most glue changes: the
@@ -59,7 +62,7 @@ def free_networks() -> None:
     inference.OpenVinoModel.run, inference.OpenVinoModel.__call__ = run, call
 
 
-def worker(clip: str, mode: str, networks: str, threads: int) -> dict:
+def worker(clip: str, mode: str, networks: str, threads: int, profile: int = 0) -> dict:
     from faceanon import media
     from faceanon.pipeline import load_anonymizer
 
@@ -73,6 +76,11 @@ def worker(clip: str, mode: str, networks: str, threads: int) -> dict:
         warm.process(f)
     anon = load_anonymizer(mode, device="cpu", threads=threads)
     total, faces = dict.fromkeys(STAGES, 0.0), 0
+    if profile:
+        import cProfile
+
+        profiler = cProfile.Profile()
+        profiler.enable()
     t0 = time.perf_counter()
     for f in frames:
         r = anon.process(f)
@@ -81,6 +89,14 @@ def worker(clip: str, mode: str, networks: str, threads: int) -> dict:
             total[k] += r.timings.get(k, 0.0)
     wall = time.perf_counter() - t0
     n = len(frames)
+    if profile:
+        import io
+        import pstats
+
+        profiler.disable()
+        text = io.StringIO()
+        pstats.Stats(profiler, stream=text).sort_stats("cumulative").print_stats("faceanon", profile)
+        print(text.getvalue(), file=sys.stderr)
     return {"faces": faces / n, "wall_ms": 1000 * wall / n, **{k: 1000 * v / n for k, v in total.items()},
             "engine": getattr(anon.synthesizer, "engine", "-"), "detector": anon.detector.name}
 
@@ -94,11 +110,12 @@ def main() -> None:
     ap.add_argument("--base", default=None, help="also run faceanon imported from this source folder")
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--threads", type=int, default=2, help="CPU threads of the real networks")
-    ap.add_argument("--worker", nargs=4, help=argparse.SUPPRESS)
+    ap.add_argument("--profile", type=int, default=0, help="then the N faceanon functions with the most time")
+    ap.add_argument("--worker", nargs=5, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
-        clip, mode, networks, threads = args.worker
-        print(json.dumps(worker(clip, mode, networks, int(threads))))
+        clip, mode, networks, threads, profile = args.worker
+        print(json.dumps(worker(clip, mode, networks, int(threads), int(profile))))
         return
     import bench_crowd
 
@@ -112,11 +129,8 @@ def main() -> None:
             for networks in ("real", "free"):
                 for tree, path in trees[:: 1 if r % 2 == 0 else -1]:  # every other round the other order
                     env = {**os.environ, "PYTHONPATH": path} if path else None
-                    out = subprocess.run([sys.executable, __file__, "--worker", str(clip), args.mode, networks,
-                                          str(args.threads)], capture_output=True, text=True, env=env)
-                    if out.returncode != 0:
-                        raise SystemExit(f"{tree} / {networks} failed: {out.stderr.strip().splitlines()[-1:]}")
-                    rows.setdefault((tree, networks), []).append(json.loads(out.stdout.strip().splitlines()[-1]))
+                    rows.setdefault((tree, networks), []).append(_run(clip, args, networks, env))
+        profile = _run(clip, args, "free", None, args.profile)["profile"] if args.profile else ""
     first = next(iter(rows.values()))[0]
     print(f"clip: {args.size}, {args.frames} frames, {args.faces} faces placed ({first['faces']:.1f} found per frame), "
           f"mode {args.mode}, {first['detector']}, G/G^s engine {first['engine']}; medians of {args.repeat} rounds")
@@ -126,6 +140,21 @@ def main() -> None:
         med = {k: statistics.median(r[k] for r in runs) for k in (*STAGES, "wall_ms")}
         cells = " | ".join(f"{med[s]:.1f}" for s in STAGES)
         print(f"| {tree} | {networks} | {cells} | {med['wall_ms']:.1f} | {1000 / med['wall_ms']:.1f} |")
+    if profile:
+        print(f"\nfree networks, this tree, one pass under cProfile (its overhead included):\n{profile}")
+
+
+def _run(clip: Path, args, networks: str, env: dict | None, profile: int = 0) -> dict:
+    """One worker process: its row (and with ``profile`` its cProfile text as "profile")."""
+    out = subprocess.run([sys.executable, __file__, "--worker", str(clip), args.mode, networks, str(args.threads),
+                          str(profile)], capture_output=True, text=True, env=env)
+    if out.returncode != 0:
+        raise SystemExit(f"{networks} networks failed: {out.stderr.strip().splitlines()[-1:]}")
+    row = json.loads(out.stdout.strip().splitlines()[-1])
+    if profile:
+        text = out.stderr
+        row["profile"] = text[text.find("ncalls"):].strip() if "ncalls" in text else text.strip()
+    return row
 
 
 if __name__ == "__main__":
