@@ -163,9 +163,11 @@ class Synthesizer:
             self.G = G.to(device).eval().to(memory_format=torch.channels_last)
             self.G_s = G_s.to(device).eval().to(memory_format=torch.channels_last)
             # bf16 autocast only where the CPU computes bf16 natively (else torch emulates it, ~5x
-            # slower); read on every call, so it can be switched off on a built Synthesizer.
-            self.bf16 = bf16 and (device != "cpu" or cpu_bf16())
-            self.precision = "bf16" if self.bf16 and device == "cpu" else "fp32"
+            # slower), or on a GPU with bf16 (Ampere and later): the precision the CPU engines draw
+            # in (OpenVINO bf16, torch bf16 on AMX), whose faces were measured. Read on every call,
+            # so it can be switched off on a built Synthesizer.
+            self.bf16 = bf16 and (cpu_bf16() if device == "cpu" else torch.cuda.is_bf16_supported())
+            self.precision = "bf16" if self.bf16 else "fp32"
             self._run_G, self._run_G_s = self._torch_call(self.G), self._torch_call(self.G_s)
         self.engine, self.device = engine, device
         self.donors = donors
@@ -196,15 +198,15 @@ class Synthesizer:
 
     def _torch_call(self, module):
         """``module`` as a numpy function: float32 arrays in (4-D ones as channels_last tensors on
-        ``self.device``), float32 array out; bf16 autocast while ``self.bf16`` on the CPU."""
+        ``self.device``), float32 array out; bf16 autocast while ``self.bf16``."""
 
         def run(*arrays: np.ndarray) -> np.ndarray:
             import contextlib
 
             import torch
 
-            cast = torch.autocast("cpu", dtype=torch.bfloat16) if self.bf16 and self.device == "cpu" \
-                else contextlib.nullcontext()
+            kind = "cpu" if self.device == "cpu" else "cuda"
+            cast = torch.autocast(kind, dtype=torch.bfloat16) if self.bf16 else contextlib.nullcontext()
             with torch.inference_mode(), cast:
                 tensors = [torch.from_numpy(a).to(self.device) for a in arrays]
                 tensors = [t.contiguous(memory_format=torch.channels_last) if t.ndim == 4 else t for t in tensors]

@@ -155,6 +155,26 @@ def test_cuda_request_without_cuda_is_device_error():
         resolve_device("cuda")
 
 
+@pytest.mark.gpu
+@pytest.mark.weights
+def test_the_shipped_generators_draw_on_cuda_in_bf16_as_on_the_cpu():
+    """On a GPU with bf16 the torch engine draws in bf16 autocast (the CPU engines' precision):
+    the same faces as the CPU's fp32 drawing of the same crops, to within bf16 rounding."""
+    if not torch.cuda.is_available():
+        pytest.skip("no CUDA device")
+    crops = np.stack([cv2.resize(np.ascontiguousarray(img[y1:y2, x1:x2]), (128, 128), interpolation=cv2.INTER_AREA)
+                      for img, (x1, y1, x2, y2) in ((skdata.astronaut(), (150, 25, 300, 215)),)])
+    gpu = synthesis.load_synthesizer(device="cuda", engine="torch", seed=1, pick=0)
+    cpu = synthesis.load_synthesizer(device="cpu", engine="torch", seed=1, pick=0)
+    cpu.bf16 = False
+    assert gpu.precision == ("bf16" if torch.cuda.is_bf16_supported() else "fp32")
+    (a, _, ma), (b, _, mb) = gpu(crops), cpu(crops)
+    inside = (ma > 0.5) & (mb > 0.5)
+    assert inside.sum() > 0.95 * max((ma > 0.5).sum(), (mb > 0.5).sum())  # the same region, edges aside
+    assert inside.mean() > 0.2 and np.abs(a.astype(int) - crops.astype(int))[inside].mean() > 5  # redrawn
+    assert np.abs(a.astype(int) - b.astype(int))[inside].mean() < 4
+
+
 class Boom:
     input_size = S
 
