@@ -174,7 +174,7 @@ class TorchNet:
     def run(self, batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         torch = self._torch
         with torch.inference_mode():
-            x = torch.from_numpy(np.ascontiguousarray(batch)).to(self._device, non_blocking=True)
+            x = torch.from_numpy(np.ascontiguousarray(batch)).to(self._device)
             # NHWC uint8 -> NCHW float: a permuted view, which is channels_last memory already
             x = x.permute(0, 3, 1, 2).to(self._dtype)
             outs = self._net(x)

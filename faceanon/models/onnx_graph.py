@@ -53,7 +53,7 @@ def _check(program: Any) -> None:
             raise WeightsError(f"ONNX node {node['outputs'][0]} reads undefined {missing[0]!r}")
         if node["op"] in ("Conv", "ConvTranspose"):
             _pads(node)
-            if node["attrs"].get("auto_pad", "NOTSET") not in ("NOTSET", b"NOTSET"):
+            if node["attrs"].get("auto_pad", "NOTSET") != "NOTSET":  # from_onnx decodes strings
                 raise WeightsError(f"ONNX node {node['outputs'][0]}: auto_pad is not supported")
             if any(node["attrs"].get("output_padding", [0, 0])):
                 raise WeightsError(f"ONNX node {node['outputs'][0]}: output_padding is not supported")
