@@ -36,6 +36,7 @@ from faceanon.config import PICK
 from faceanon.datagen.real import HELDOUT_FROM
 from faceanon.evaluation import realism
 from faceanon.pipeline import load_anonymizer
+from faceanon.synthesis import PRECISIONS
 
 
 def heldout_frames(n: int, scale: float, photos: str = "heldout", tilt: float = 0.0) -> list[np.ndarray]:
@@ -93,6 +94,8 @@ def main() -> int:
     ap.add_argument("--pick", type=int, action="append", default=[],
                     help=f"donor picker: 1 the predicted donor, N the least like the original of N drawn, 0 off "
                          f"(repeatable: each weights folder once per value; default {PICK})")
+    ap.add_argument("--precision", action="append", default=[], choices=PRECISIONS,
+                    help="G / G^s precision (repeatable: each weights folder once per value; default auto)")
     ap.add_argument("--n", type=int, default=100)
     ap.add_argument("--photos", choices=["heldout", "tune"], default="heldout",
                     help="tune: CelebA 000800-000899 (training photos) to choose settings on; "
@@ -126,7 +129,7 @@ def main() -> int:
         return segmentation(args.miou, args.weights)
     frames = heldout_frames(args.n, args.scale, args.photos, args.tilt)
     if args.speed:
-        return speed(frames[:6], args.weights, args.parts, (args.pick or [PICK])[0])
+        return speed(frames[:6], args.weights, args.parts, (args.pick or [PICK])[0], args.precision or ["auto"])
     finder = load_anonymizer("blur", tracking=False, device="cpu")
     boxes = []
     for f in frames:
@@ -154,10 +157,11 @@ def main() -> int:
     hog_orig = [_hog(rec, f, b) for f, b in zip(frames, boxes)] if rec else None
 
     rows = []
-    picks = args.pick or [PICK]
-    configs = [("blur", None, 1), ("stranger (crude)", "stranger", 1)] + [
-        (str(w) if len(picks) == 1 else f"{w} pick {p}", w, p) for w in args.weights for p in picks]
-    for name, w, pick in configs:
+    picks, precisions = args.pick or [PICK], args.precision or ["auto"]
+    configs = [("blur", None, 1, "auto"), ("stranger (crude)", "stranger", 1, "auto")] + [
+        (" ".join([str(w)] + ([f"pick {p}"] if len(picks) > 1 else []) + ([q] if len(precisions) > 1 else [])),
+         w, p, q) for w in args.weights for p in picks for q in precisions]
+    for name, w, pick, precision in configs:
         outs, t_face, n_face = [], 0.0, 0
         if w == "stranger":
             outs = [stranger_paste(f, b, frames[(i + 7) % len(frames)], boxes[(i + 7) % len(frames)])
@@ -165,7 +169,8 @@ def main() -> int:
         else:
             anon = load_anonymizer("blur" if w is None else "synth", tracking=False, device="cpu",
                                    weights_dir=None if w is None else Path(w),
-                                   parts=args.parts, min_synth_px=24 if w else None, pick=pick)
+                                   parts=args.parts, min_synth_px=24 if w else None, pick=pick,
+                                   synth_precision=precision)
             for f in frames:
                 r = anon.process(f)
                 outs.append(r.frame)
@@ -205,9 +210,10 @@ def main() -> int:
         print("\n| weights | flicker in the face box, output / input (still camera, 24 frames): held still |"
               " talking |\n|---|---|---|")
         for w in args.weights:
-            still, talking = (stability(frames[:args.stability], boxes[:args.stability], w, args.parts, talk=t)
-                              for t in (False, True))
-            print(f"| {w} | {still:.3f} | {talking:.3f} |")
+            for q in precisions:
+                still, talking = (stability(frames[:args.stability], boxes[:args.stability], w, args.parts, talk=t,
+                                            precision=q) for t in (False, True))
+                print(f"| {w}{f' {q}' if len(precisions) > 1 else ''} | {still:.3f} | {talking:.3f} |")
     return 0
 
 
@@ -234,14 +240,15 @@ def segmentation(dataset: Path, weights_dirs) -> int:
     return 0
 
 
-def speed(frames, weights_dirs, parts, pick: int, rounds: int = 6) -> int:
+def speed(frames, weights_dirs, parts, pick: int, precisions=("auto",), rounds: int = 6) -> int:
     """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
     grain, matte) for each weights folder, synthesis engine (torch, bf16 autocast where the CPU has
     it; OpenVINO when installed) and 1 and 2 threads. Every photo is a new face, so it pays the
     picker: one recogniser embedding with ``--pick 1``, and ``pick`` more drawings with ``pick`` > 1
     (``--pick 0``: the cost of one drawing, as a tracked face's redraw). The configurations take turns over
     ``rounds`` rounds of every frame (the first round is warm-up), so a slow spell of a shared
-    machine hits them all alike."""
+    machine hits them all alike. ``precisions``: each OpenVINO configuration once per G / G^s
+    precision (torch runs float only)."""
     import torch
 
     from faceanon import inference, synthesis
@@ -249,13 +256,13 @@ def speed(frames, weights_dirs, parts, pick: int, rounds: int = 6) -> int:
     engines = ("torch", "openvino") if inference.available() else ("torch",)
     anons = {}
     for w in weights_dirs:
-        for engine in engines:
+        for engine, precision in [(e, q) for e in engines for q in (precisions if e == "openvino" else ["float"])]:
             for threads in (1, 2):
                 anon = load_anonymizer("synth", tracking=False, device="cpu", weights_dir=Path(w), parts=parts,
-                                       min_synth_px=24)
+                                       min_synth_px=24, synth_precision=precision)
                 anon.synthesizer = synthesis.load_synthesizer(Path(w), parts=parts, engine=engine, threads=threads,
-                                                              pick=pick)
-                anons[w, engine, threads] = anon
+                                                              pick=pick, precision=precision)
+                anons[w, f"{engine} {anon.synthesizer.precision}", threads] = anon
     per: dict = {}
     for rnd in range(rounds):
         for key, anon in anons.items():
@@ -271,13 +278,14 @@ def speed(frames, weights_dirs, parts, pick: int, rounds: int = 6) -> int:
 
 
 def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: float = 2.0,
-              talk: bool = False) -> float:
+              talk: bool = False, precision: str = "auto") -> float:
     """Mean |frame t - frame t-1| inside the face box of the anonymized clip over the same of the
     input clip: each clip is one photo held still with fresh sensor noise (sigma ``noise``) per frame,
     through the tracking pipeline. 1 = the replaced face flickers exactly as much as the original.
     ``talk``: the mouth "opens" in every other frame (a band across the lower face, x 0.35-0.65 and
     y 0.72-0.82 of the box, at half brightness), so the face changes while it does not move."""
-    anon = load_anonymizer("synth", device="cpu", weights_dir=Path(weights_dir), parts=parts, min_synth_px=24)
+    anon = load_anonymizer("synth", device="cpu", weights_dir=Path(weights_dir), parts=parts, min_synth_px=24,
+                           synth_precision=precision)
     num = den = 0.0
     for k, (f, b) in enumerate(zip(frames, boxes)):
         anon.reset()

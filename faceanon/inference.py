@@ -67,12 +67,32 @@ def _x86_without_bf16(cpuinfo: str = "/proc/cpuinfo") -> bool:
     """Whether the CPU flags (Linux, x86) list neither AVX512-BF16 nor AMX-BF16, without which
     OpenVINO has no bf16 kernels: then importing OpenVINO just to ask (~0.2 s of every start-up,
     a blur run included) is skipped. False where the flags cannot be read: OpenVINO is asked."""
+    flags = _cpu_flags(cpuinfo)
+    return flags is not None and not ({"avx512_bf16", "amx_bf16"} & flags)
+
+
+INT8_FLAGS = frozenset({"avx512_vnni", "avx_vnni", "amx_int8"})
+"""CPU flags of int8 dot-product instructions, which OpenVINO's int8 kernels run on."""
+
+
+@functools.cache
+def int8_fast(cpuinfo: str = "/proc/cpuinfo") -> bool:
+    """Whether OpenVINO is installed and the CPU (Linux, x86) has int8 dot-product instructions
+    (:data:`INT8_FLAGS`): there the int8 G and G^s run ~1.6x faster than bf16 (a 2-core AMD EPYC
+    with AVX512-VNNI and -BF16, no AMX: G^s 33.2 -> 21.1 ms, G 8.4 -> 5.0 ms, one thread). False
+    where the flags cannot be read."""
+    flags = _cpu_flags(cpuinfo)
+    return available() and bool(flags and INT8_FLAGS & flags)
+
+
+def _cpu_flags(cpuinfo: str) -> set[str] | None:
+    """The CPU's flags from ``cpuinfo`` (Linux, x86), or None where there are none to read."""
     try:
         with open(cpuinfo, encoding="ascii", errors="replace") as f:
-            flags = next((line for line in f if line.startswith("flags")), "")
+            line = next((line for line in f if line.startswith("flags")), "")
     except OSError:
-        return False
-    return bool(flags) and not ({"avx512_bf16", "amx_bf16"} & set(flags.split(":", 1)[-1].split()))
+        return None
+    return set(line.split(":", 1)[-1].split()) if line else None
 
 
 class OpenVinoModel:

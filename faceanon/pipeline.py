@@ -466,6 +466,7 @@ def load_anonymizer(
     detect_workers: int | None = 1,
     synth_every: int = SYNTH_EVERY,
     pick: int = PICK,
+    synth_precision: str = "auto",
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 
@@ -487,6 +488,8 @@ def load_anonymizer(
     :data:`faceanon.config.SYNTH_EVERY`). ``pick`` (synth, donor parts): donors drawn per new face
     (1: the one a face recogniser predicts least like the original, no extra drawing; N: the
     drawing it finds least like it of the N predicted; 0: no recogniser; :mod:`faceanon.picker`).
+    ``synth_precision`` (synth, CPU): "auto", "int8" or "float" G / G^s
+    (:data:`faceanon.synthesis.PRECISIONS`).
     """
     if synth_every < 1:
         raise ConfigError(f"synth_every must be at least 1, got {synth_every}")
@@ -511,7 +514,8 @@ def load_anonymizer(
     input_size = CompositeConfig.input_size
     if mode == "synth":
         synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts,
-                                                 threads=threads if workers > 1 else None, pick=pick)
+                                                 threads=threads if workers > 1 else None, pick=pick,
+                                                 precision=synth_precision)
         input_size = synthesizer.input_size
     if mode != "synth":
         # Repeated tight detection (Algorithm 2 step 2) exists to give G a crop full of one face;

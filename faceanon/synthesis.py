@@ -49,6 +49,15 @@ FOREHEAD_HAIR = True
 FOLLOW_MOUTH = True
 """Donor parts: the donor's lips parted as far as the face's own (:func:`~faceanon.partmaps.open_like`)."""
 ENGINES = ("torch", "openvino")
+PRECISIONS = ("auto", "int8", "float")
+"""G / G^s on the CPU: "int8" runs the quantized IR of :data:`INT8_FILES` (OpenVINO), "float" G.pt
+and G_s.pt as they are (bf16 where the CPU has the kernels, else fp32), "auto" int8 where the CPU
+has int8 dot-product instructions and the folder's int8 files were quantized from its own G.pt and
+G_s.pt (:func:`int8_installed`), else float."""
+INT8_FILES = {G_FILE: "G_int8.xml", G_S_FILE: "G_s_int8.xml"}
+"""The int8 OpenVINO IR of each generator (with its weights in the .bin beside it), written by
+``tools/quantize_generators.py``; each manifest entry names the sha256 of the file it was
+quantized from (``quantized_from``)."""
 
 
 
@@ -97,6 +106,35 @@ def save_donors(path: Path, parts: np.ndarray, **provenance) -> Path:
         raise OutputError(f"cannot write {path}: {e.strerror}") from None
     weights.add_to_manifest(path, role="donor part maps", shape=list(parts.shape), **provenance)
     return path
+
+
+def int8_installed(directory: Path | None = None) -> bool:
+    """Whether the folder holds int8 G and G^s (:data:`INT8_FILES`, .xml and .bin, listed in its
+    manifest) quantized from its own G.pt and G_s.pt: after ``faceanon export`` of new generators
+    the old int8 files no longer count (not verified here: :func:`int8_generators` does)."""
+    directory = Path(directory) if directory is not None else weights.weights_dir()
+    manifest = weights.read_manifest(directory)
+    for source, xml in INT8_FILES.items():
+        for name in (xml, xml.replace(".xml", ".bin")):
+            entry = manifest.get(name)
+            if (entry is None or source not in manifest or not (directory / name).is_file()
+                    or entry.get("quantized_from") != manifest[source]["sha256"]):
+                return False
+    return True
+
+
+def int8_generators(directory: Path | None, compiled: CompiledGenerators) -> CompiledGenerators:
+    """``compiled`` (the float IR of the same folder, for its input size and inputs) with G and G^s
+    swapped for the folder's int8 IR, every file sha256-verified (WeightsError when one fails, or
+    when they were quantized from other generators)."""
+    if not int8_installed(directory):
+        raise WeightsError("no int8 G / G^s quantized from this folder's G.pt and G_s.pt are installed "
+                           "(make them with tools/quantize_generators.py, or use --synth-precision float)")
+    paths = {}
+    for source, xml in INT8_FILES.items():
+        weights.resolve(xml.replace(".xml", ".bin"), directory)
+        paths[source] = weights.resolve(xml, directory)
+    return compiled._replace(G=paths[G_FILE], G_s=paths[G_S_FILE], int8=True)
 
 
 def _centre_box(s: int) -> np.ndarray:
@@ -150,6 +188,8 @@ class Synthesizer:
             self.precision = "bf16" if bf16 and bf16_supported() else "fp32"
             self.bf16 = self.precision == "bf16"
             kwargs = {"precision": self.precision, "threads": threads}
+            if compiled is not None and compiled.int8:  # what is not quantized runs as above
+                self.precision = "int8"
             if compiled is not None:
                 models = [OpenVinoModel.from_ir(path, **kwargs) for path in (compiled.G, compiled.G_s)]
             else:  # traced here once (cached by the modules' fingerprint)
@@ -657,6 +697,7 @@ class CompiledGenerators(NamedTuple):
     input_size: int
     context: bool  # G^s takes (part map, context, mask), + z when z_dim > 0
     z_dim: int  # else (part map, z) when z_dim > 0, else (part map)
+    int8: bool = False  # G and G_s are the int8 IR of INT8_FILES
 
 
 IR_FORMAT = 2
@@ -781,7 +822,7 @@ def load_generators(directory: Path | None):
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
                      parts: str = "auto", engine: str = "auto", threads: int | None = None,
-                     pick: int = PICK) -> Synthesizer:
+                     pick: int = PICK, precision: str = "auto") -> Synthesizer:
     """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified).
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the
@@ -794,7 +835,11 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
     ``pick``: with donor parts and the picker's files (``weights/faceres.onnx``, ``donor_bias.npz``)
     listed in the manifest, each new face gets the donor a face recogniser predicts least like the
     original; with ``pick`` > 1, the one of that many predicted donors whose drawing is least like it
-    (:class:`faceanon.picker.DonorPicker`); 0: donor ``key % K``, no recogniser."""
+    (:class:`faceanon.picker.DonorPicker`); 0: donor ``key % K``, no recogniser. ``precision``
+    (:data:`PRECISIONS`): "int8" needs OpenVINO on the CPU and the folder's int8 files (else
+    WeightsError or DeviceError), "auto" takes them where they fit and the CPU runs int8 fast."""
+    if precision not in PRECISIONS:
+        raise ConfigError(f"synthesis precision must be one of {', '.join(PRECISIONS)}, got {precision!r}")
     if not generators_installed(directory):
         raise WeightsError(
             "no generator weights are installed (weights/G.pt and weights/G_s.pt); "
@@ -819,11 +864,29 @@ def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed
     from faceanon import inference
 
     openvino = device == "cpu" and inference.available()
+    if precision == "int8" and not (openvino and engine in ("auto", "openvino")):
+        raise DeviceError("int8 G / G^s run in OpenVINO on the CPU (the fast extra, --device cpu)")
+    int8 = precision == "int8" or (precision == "auto" and inference.int8_fast() and int8_installed(directory))
     if engine in ("auto", "openvino") and openvino:
         try:
             compiled = compiled_generators(directory)  # WeightsError (a failed check) goes to the caller
         except RuntimeError:  # the child failed (say, an unwritable cache): traced here below
             compiled = None
+        if int8 and compiled is not None:
+            # files that fail their check are a WeightsError for the caller; OpenVINO failing to run
+            # them is one too when int8 was asked for, else the float networks run (below)
+            int8_compiled = int8_generators(directory, compiled)
+            try:
+                return Synthesizer(compiled=int8_compiled, engine="openvino", seed=seed, donors=donors,
+                                   threads=threads, picker=chooser)
+            except Exception as e:  # noqa: BLE001
+                if precision == "int8":
+                    raise WeightsError(f"OpenVINO cannot run the int8 G / G^s ({type(e).__name__}: {e})") from None
+                warnings.warn(f"OpenVINO cannot run the int8 G / G^s ({type(e).__name__}: {e}); running them in "
+                              "float", RuntimeWarning, stacklevel=2)
+        elif precision == "int8":
+            raise WeightsError("the float IR of G / G^s could not be written to the cache (it gives the int8 "
+                               "files' input size and inputs)")
         if compiled is not None:
             try:
                 return Synthesizer(compiled=compiled, engine="openvino", seed=seed, donors=donors, threads=threads,

@@ -247,6 +247,10 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
               help="synth mode, donor parts: give each new face the donor a face recogniser predicts least like "
                    "the original; N > 1 draws the N predicted least like it and keeps the drawing least like "
                    "the original (once per tracked face); 0: no recogniser.")
+@click.option("--synth-precision", "synth_precision", type=click.Choice(("auto", "int8", "float")), default="auto",
+              show_default=True,
+              help="synth mode, CPU: G and G^s in int8 (auto where the CPU has VNNI or AMX-INT8 and the int8 "
+                   "weights are installed: ~1.3-1.4x faster per face) or float (bf16 / fp32).")
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
               help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
@@ -291,7 +295,8 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
                    "node joined with `ray start`; local: start Ray here; or ray://HEAD:10001). Needs faceanon[ray].")
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar or summary.")
 @user_errors
-def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, pick, min_synth, synth_every,
+def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, parts, pick, synth_precision, min_synth,
+              synth_every,
               detect_every, r_thr, device, draw, seed, no_audio, crf, codec, size, fps, input_format, output_format,
               strict, keep_metadata, topics, overwrite, n_jobs, threads, ray_address, quiet):
     """Anonymize every face in INPUT: video files, images, folders (recursive), cameras
@@ -318,7 +323,7 @@ def anonymize(inputs, output, mode, threshold, mask_scale, detect_size, tile, pa
         batch.split_cores(n_jobs, len(jobs), threads)  # checks the values before anything loads
         if threads is not None and ray_address is None:
             batch.set_threads(threads)
-    kw = {"parts": parts, "pick": pick, "synth_every": synth_every,
+    kw = {"parts": parts, "pick": pick, "synth_every": synth_every, "synth_precision": synth_precision,
           **({} if detect_every is None else {"detect_every": detect_every}),
           **({} if r_thr is None else {"r_thr": r_thr}),
           **({} if min_synth is None else {"min_synth_px": min_synth})}

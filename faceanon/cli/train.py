@@ -207,10 +207,13 @@ def export(run_dir, out, checkpoint, fp32, no_manifest):
 
     if natural.is_natural_run(run_dir):
         paths = natural.export(run_dir, target, checkpoint=checkpoint, command=command, register=not no_manifest)
-        for p in paths:
-            click.echo(f"faceanon: wrote {p} ({p.stat().st_size / 1e6:.2f} MB)", err=True)
-        return
-    paths = run_export(run_dir, target, checkpoint=checkpoint, fp16=not fp32, command=command,
-                       register=not no_manifest)
+    else:
+        paths = run_export(run_dir, target, checkpoint=checkpoint, fp16=not fp32, command=command,
+                           register=not no_manifest)
     for p in paths:
         click.echo(f"faceanon: wrote {p} ({p.stat().st_size / 1e6:.2f} MB)", err=True)
+    from faceanon import synthesis
+
+    if any((target / f).exists() for f in synthesis.INT8_FILES.values()) and not synthesis.int8_installed(target):
+        click.echo(f"faceanon: note: the int8 G / G^s in {target} were quantized from the previous generators and "
+                   "are no longer used; run tools/quantize_generators.py to make them for these", err=True)
