@@ -1,7 +1,7 @@
 """Quantize the shipped G and G^s to int8 for OpenVINO, once, offline, into weights/G_int8.xml and
 weights/G_s_int8.xml (each with its .bin).
 
-    python tools/quantize_generators.py [--weights weights/] [--photos 300]   # needs nncf
+    pip install -e ".[fast,quantize]" && python tools/quantize_generators.py [--weights weights/] [--photos 300]
 
 Calibration: the default pipeline (synth, donor parts, the picker) anonymizes CelebA training
 photos (000001 up, never the tuning photos 000800-000899 nor the held-out 000900-000999) and
