@@ -10,8 +10,8 @@ Runs "blur-eN" (e.g. blur-e2) are ``faceanon --mode blur --detect-every N``. ``-
 faces K times faster (1-3.5 px per frame at K = 1), ``--shake PX`` moves the whole picture by
 N(0, PX) px each frame (a hand-held or drone camera): the stress cases for --detect-every.
 
-Run "default-float" (not in the default list) is the default run with G and G^s in float
-(``--synth-precision float``), where the default would run their int8 files.
+Run "default-synth-int8" (not in the default list) is the default run with G and G^s from their
+int8 files (``--synth-precision int8``).
 Runs "blur-int8" and "default-int8" (not in the default list) are the blur and default runs with
 the int8 detector file (``DetectionConfig.precision``), through the library as the CLI would.
 ``--base DIR``: also run "blur@base" / "default@base" (for those of blur / default in ``--runs``),
@@ -301,9 +301,9 @@ def main() -> None:
                        str(d / "deface.mp4")],
             "blur": [*faceanon, str(clip), "-o", str(d / "blur.mp4"), "--mode", "blur", "-q", "--overwrite", *extra],
             "default": [*faceanon, str(clip), "-o", str(d / "default.mp4"), "-q", "--overwrite", *extra],
-            # G and G^s in float where the default (auto) would take their int8 files
-            "default-float": [*faceanon, str(clip), "-o", str(d / "default-float.mp4"), "-q", "--overwrite", *extra,
-                              "--synth-precision", "float"],
+            # G and G^s from their int8 files (the default runs them in float)
+            "default-synth-int8": [*faceanon, str(clip), "-o", str(d / "default-synth-int8.mp4"), "-q", "--overwrite",
+                                   *extra, "--synth-precision", "int8"],
             # The int8 detector file has no CLI flag: the same pipeline through the library.
             **{f"{m}-int8": [sys.executable, __file__, "--copy-worker", str(clip), str(d / f"{m}-int8.mp4"),
                              "auto" if m == "default" else m, "int8"] for m in ("blur", "default")},

@@ -32,7 +32,7 @@ import numpy as np
 from tqdm import tqdm
 
 from faceanon import compositing, geometry, registry
-from faceanon.config import PICK
+from faceanon.config import PICK, SYNTH_PRECISION
 from faceanon.datagen.real import HELDOUT_FROM
 from faceanon.evaluation import realism
 from faceanon.pipeline import load_anonymizer
@@ -95,7 +95,8 @@ def main() -> int:
                     help=f"donor picker: 1 the predicted donor, N the least like the original of N drawn, 0 off "
                          f"(repeatable: each weights folder once per value; default {PICK})")
     ap.add_argument("--precision", action="append", default=[], choices=PRECISIONS,
-                    help="G / G^s precision (repeatable: each weights folder once per value; default auto)")
+                    help="G / G^s precision (repeatable: each weights folder once per value; default "
+                         f"{SYNTH_PRECISION})")
     ap.add_argument("--n", type=int, default=100)
     ap.add_argument("--photos", choices=["heldout", "tune"], default="heldout",
                     help="tune: CelebA 000800-000899 (training photos) to choose settings on; "
@@ -129,7 +130,8 @@ def main() -> int:
         return segmentation(args.miou, args.weights)
     frames = heldout_frames(args.n, args.scale, args.photos, args.tilt)
     if args.speed:
-        return speed(frames[:6], args.weights, args.parts, (args.pick or [PICK])[0], args.precision or ["auto"])
+        return speed(frames[:6], args.weights, args.parts, (args.pick or [PICK])[0],
+                     args.precision or [SYNTH_PRECISION])
     finder = load_anonymizer("blur", tracking=False, device="cpu")
     boxes = []
     for f in frames:
@@ -157,8 +159,8 @@ def main() -> int:
     hog_orig = [_hog(rec, f, b) for f, b in zip(frames, boxes)] if rec else None
 
     rows = []
-    picks, precisions = args.pick or [PICK], args.precision or ["auto"]
-    configs = [("blur", None, 1, "auto"), ("stranger (crude)", "stranger", 1, "auto")] + [
+    picks, precisions = args.pick or [PICK], args.precision or [SYNTH_PRECISION]
+    configs = [("blur", None, 1, SYNTH_PRECISION), ("stranger (crude)", "stranger", 1, SYNTH_PRECISION)] + [
         (" ".join([str(w)] + ([f"pick {p}"] if len(picks) > 1 else []) + ([q] if len(precisions) > 1 else [])),
          w, p, q) for w in args.weights for p in picks for q in precisions]
     for name, w, pick, precision in configs:
@@ -240,7 +242,7 @@ def segmentation(dataset: Path, weights_dirs) -> int:
     return 0
 
 
-def speed(frames, weights_dirs, parts, pick: int, precisions=("auto",), rounds: int = 6) -> int:
+def speed(frames, weights_dirs, parts, pick: int, precisions=(SYNTH_PRECISION,), rounds: int = 6) -> int:
     """Median ms per synthesized face of the pipeline's replace stage (G, donor parts, G^s, tone,
     grain, matte) for each weights folder, synthesis engine (torch, bf16 autocast where the CPU has
     it; OpenVINO when installed) and 1 and 2 threads. Every photo is a new face, so it pays the
@@ -278,7 +280,7 @@ def speed(frames, weights_dirs, parts, pick: int, precisions=("auto",), rounds: 
 
 
 def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: float = 2.0,
-              talk: bool = False, precision: str = "auto") -> float:
+              talk: bool = False, precision: str = SYNTH_PRECISION) -> float:
     """Mean |frame t - frame t-1| inside the face box of the anonymized clip over the same of the
     input clip: each clip is one photo held still with fresh sensor noise (sigma ``noise``) per frame,
     through the tracking pipeline. 1 = the replaced face flickers exactly as much as the original.

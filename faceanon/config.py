@@ -216,3 +216,11 @@ least like the original is kept (once per tracked face). 1: the predicted donor,
 0: donor ``track id % K``, no recogniser. On the 100 tuning photos (CelebA 000800-000899, 128
 donors) dlib's mean distance to the original was 0.814 / 0.819 / 0.825 for 1 / 2 / 4, and 0.823
 for a real stranger's face pasted crudely (weights/README.md, "The donor picker, second version")."""
+
+SYNTH_PRECISION = "float"
+"""G / G^s precision on the CPU (``--synth-precision``; :data:`faceanon.synthesis.PRECISIONS`).
+Float by default: the int8 files draw a face 1.3-1.4x faster on a CPU with VNNI, but at 100 % zoom
+their skin is mottled with dark and red blotches that float's is not (grids of held-out and tuning
+CelebA photos, ``bench_natural.py --precision float --precision int8 --save DIR``; KID ratio 0.029
+against 0.015 on the 100 held-out photos). "auto" (int8 where the CPU has VNNI / AMX-INT8) and
+"int8" are for users who want the speed."""

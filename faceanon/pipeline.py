@@ -30,6 +30,7 @@ from faceanon.config import (
     DETECT_EVERY_MOVING,
     PICK,
     SYNTH_EVERY,
+    SYNTH_PRECISION,
     CompositeConfig,
     DetectionConfig,
     RefineConfig,
@@ -466,7 +467,7 @@ def load_anonymizer(
     detect_workers: int | None = 1,
     synth_every: int = SYNTH_EVERY,
     pick: int = PICK,
-    synth_precision: str = "auto",
+    synth_precision: str = SYNTH_PRECISION,
 ) -> Anonymizer:
     """The one factory: plain values in, a ready :class:`Anonymizer` out.
 

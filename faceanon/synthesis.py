@@ -22,7 +22,7 @@ import cv2
 import numpy as np
 
 from faceanon import picker, weights
-from faceanon.config import PICK
+from faceanon.config import PICK, SYNTH_PRECISION
 from faceanon.device import cpu_bf16
 from faceanon.errors import ConfigError, DeviceError, OutputError, WeightsError
 from faceanon.partmaps import (
@@ -822,7 +822,7 @@ def load_generators(directory: Path | None):
 
 def load_synthesizer(directory: Path | None = None, *, device: str = "cpu", seed: int = 0,
                      parts: str = "auto", engine: str = "auto", threads: int | None = None,
-                     pick: int = PICK, precision: str = "auto") -> Synthesizer:
+                     pick: int = PICK, precision: str = SYNTH_PRECISION) -> Synthesizer:
     """Build the Synthesizer from ``weights/G.pt`` and ``weights/G_s.pt`` (sha256-verified).
 
     ``parts``: "donor" (inner parts from ``weights/donor_parts.npz``), "own" (G's map only, the

@@ -63,11 +63,12 @@ def test_int8_files_count_only_for_the_generators_they_were_quantized_from(tmp_p
     int8 = synthesis.load_synthesizer(wdir, precision="int8", seed=1)
     assert (float_.precision, int8.precision) in (("bf16", "int8"), ("fp32", "int8"))
     np.testing.assert_array_equal(int8(crops)[0], float_(crops)[0])  # the same IR under both names
-    # auto: int8 only where the CPU runs it fast
+    # auto: int8 only where the CPU runs it fast; the default is float even there
     monkeypatch.setattr(inference, "int8_fast", lambda: True)
-    assert synthesis.load_synthesizer(wdir).precision == "int8"
-    monkeypatch.setattr(inference, "int8_fast", lambda: False)
+    assert synthesis.load_synthesizer(wdir, precision="auto").precision == "int8"
     assert synthesis.load_synthesizer(wdir).precision != "int8"
+    monkeypatch.setattr(inference, "int8_fast", lambda: False)
+    assert synthesis.load_synthesizer(wdir, precision="auto").precision != "int8"
     # new generators exported into the folder: the old int8 files no longer count
     other = tiny_weights(tmp_path / "other", g_s=("context_spade_generator",
                                                   dict(size=S, label_channels=N_PARTS, nf=4, spade_hidden=6)))
@@ -76,7 +77,7 @@ def test_int8_files_count_only_for_the_generators_they_were_quantized_from(tmp_p
     manifest["files"][synthesis.G_S_FILE] = weights.read_manifest(other)[synthesis.G_S_FILE]
     (wdir / "manifest.json").write_text(json.dumps(manifest))
     assert not synthesis.int8_installed(wdir)
-    assert synthesis.load_synthesizer(wdir).precision != "int8"  # auto: float, the new generators
+    assert synthesis.load_synthesizer(wdir, precision="auto").precision != "int8"  # float, the new generators
     with pytest.raises(WeightsError, match="quantized from"):
         synthesis.load_synthesizer(wdir, precision="int8")
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import click
 
 from faceanon.cli.common import fail, user_errors
-from faceanon.config import MODES, PICK, SYNTH_EVERY, resolve_detect_every
+from faceanon.config import MODES, PICK, SYNTH_EVERY, SYNTH_PRECISION, resolve_detect_every
 from faceanon.errors import ConfigError, FaceanonError, InputError, OutputError
 
 STREAM_KINDS = ("camera", "url", "stdin")
@@ -247,10 +247,11 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
               help="synth mode, donor parts: give each new face the donor a face recogniser predicts least like "
                    "the original; N > 1 draws the N predicted least like it and keeps the drawing least like "
                    "the original (once per tracked face); 0: no recogniser.")
-@click.option("--synth-precision", "synth_precision", type=click.Choice(("auto", "int8", "float")), default="auto",
-              show_default=True,
-              help="synth mode, CPU: G and G^s in int8 (auto where the CPU has VNNI or AMX-INT8 and the int8 "
-                   "weights are installed: ~1.3-1.4x faster per face) or float (bf16 / fp32).")
+@click.option("--synth-precision", "synth_precision", type=click.Choice(("auto", "int8", "float")),
+              default=SYNTH_PRECISION, show_default=True,
+              help="synth mode, CPU: G and G^s in float (bf16 / fp32) or int8 (~1.3-1.4x faster per face on "
+                   "a CPU with VNNI, but blotchier skin); auto: int8 where the CPU has VNNI or AMX-INT8 and "
+                   "the int8 weights are installed.")
 @click.option("--min-synth-size", "min_synth", type=int, default=None, metavar="PX",
               help="synth mode: faces shorter than this are blurred, not synthesized (default 48 with donor "
                    "parts, 64 with own: smaller synthesized faces stay too recognizable, see weights/README.md).")
