@@ -118,23 +118,36 @@ well. Strict misses of the shake clip (benchmarks/bench_misses.py, shake4): 6 of
 every 2nd frame, 34 every 3rd."""
 
 
+DETECT_EVERY_SYNTH = 2
+"""synth in a video run: the detector runs on every 2nd frame while the camera is still and no
+tracked face moves fast; each frame between places every tracked face between its detections on
+either side (:func:`faceanon.tracking.tween`), so it keeps its track and drawing, and blurs what
+cannot be placed (a face that came into view, a fast one). Every frame is detected while the picture
+moves or a face moves faster than :data:`faceanon.tracking.TWEEN_SPEED`. More than 2 is refused:
+a box placed across a longer gap is no longer a detection (G needs a crop full of the face)."""
+
+
 def resolve_detect_every(mode: str, detect_every: int | None) -> int:
     """``TrackingConfig.detect_every`` for ``mode``: None takes :data:`DETECT_EVERY_CLASSIC` for
-    the classic modes and 1 for synth, which takes no other value (G needs a crop full of each
-    frame's own face; a box joined from two frames is not one)."""
+    the classic modes and :data:`DETECT_EVERY_SYNTH` for synth, which takes 1 or 2."""
     if detect_every is None:
-        return 1 if mode == "synth" else DETECT_EVERY_CLASSIC
+        return DETECT_EVERY_SYNTH if mode == "synth" else DETECT_EVERY_CLASSIC
     TrackingConfig(detect_every=detect_every)  # checks the value (>= 1)
-    if mode == "synth" and detect_every > 1:
-        raise ConfigError(f"--detect-every {detect_every} works with --mode blur, mosaic or solid, not synth")
+    if mode == "synth" and detect_every > DETECT_EVERY_SYNTH:
+        raise ConfigError(f"--detect-every {detect_every}: synth mode takes 1 or {DETECT_EVERY_SYNTH} "
+                          "(blur, mosaic and solid take more)")
     return int(detect_every)
 
 
-SYNTH_EVERY = 2
+SYNTH_EVERY = 3
 """A tracked face is redrawn by G/G^s every this many frames (``--synth-every``); in between its
 last drawing is pasted into the current crop (:attr:`faceanon.synthesis.Synthesizer.every`). The
 drawing is a running mean with weight 0.8 on the past anyway, so a redraw moves it by a fifth of
-the change: on the crowded clip the default mode ran 2.98 -> 4.17 fps (benchmarks/bench_stream.py).
+the change: on the crowded clip the default mode ran 2.98 -> 4.17 fps from 1 to 2
+(benchmarks/bench_stream.py), and the CLI took 68.5-78.4 s against 87.0-92.9 s from 2 to 3 (two
+runs each, alternating; 4: 74.4-74.7 s), with the same flicker on 10 tuning photos: held still
+1.24 / 1.24, talking 0.81 / 0.84, moving 1.5 px per frame 3.38 / 3.35 (motion-compensated change in
+the face box, output / input; a scratch script).
 With ``every`` > 1 a face due on schedule is redrawn only if its crop changed since its last drawing
 (:data:`faceanon.synthesis.STILL`): a still face keeps its drawing (and its crop, see
 :data:`faceanon.pipeline.REGION_SLACK`)."""
@@ -190,7 +203,8 @@ class TrackingConfig:
     detect_every: in a video run (:func:`faceanon.pipeline.run`), detect every this many frames;
         the frames between get the faces of the detected frames on both sides of them, joined and
         grown by ``bridge_grow`` of the face's size per side and frame (:func:`faceanon.tracking.bridge`).
-        1 detects every frame. Only the classic modes take more than 1 (G needs each frame's own box).
+        1 detects every frame. synth takes at most 2 (:data:`DETECT_EVERY_SYNTH`), and places each
+        face of a frame between on its track (:func:`faceanon.tracking.tween`).
     """
 
     iou_match: float = 0.3

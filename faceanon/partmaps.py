@@ -41,6 +41,13 @@ def face_hull(labels: np.ndarray, min_share: float = 0.05) -> np.ndarray | None:
     return hull.astype(bool)
 
 
+def _of(labels: np.ndarray, wanted) -> np.ndarray:
+    """``np.isin(labels, wanted)`` for a part map, by table lookup (several times faster)."""
+    table = np.zeros(N_PARTS, bool)
+    table[list(wanted)] = True
+    return table[labels]
+
+
 def _known_hull(labels: np.ndarray, hull: np.ndarray | None) -> np.ndarray | None:
     """``hull`` as given by a caller that computed it (all False: no face), else :func:`face_hull`."""
     if hull is None:
@@ -100,10 +107,10 @@ def lab_model(px: np.ndarray, *, trim: bool = False, min_px: int = 30) -> tuple[
 
 
 def mahalanobis(lab: np.ndarray, model: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
-    """(H, W) squared Mahalanobis distance of every pixel of an (H, W, 3) Lab image to ``model``
-    (:func:`lab_model`)."""
+    """Squared Mahalanobis distance of every pixel of a (..., 3) Lab image (or list of pixels) to
+    ``model`` (:func:`lab_model`), shape (...)."""
     d = lab - model[0]
-    return np.einsum("hwi,ij,hwj->hw", d, model[1], d)
+    return np.einsum("...i,ij,...j->...", d, model[1], d)
 
 
 def forehead_hair(labels: np.ndarray, image: np.ndarray, far: float = 12.0) -> np.ndarray:
@@ -121,11 +128,11 @@ def forehead_hair(labels: np.ndarray, image: np.ndarray, far: float = 12.0) -> n
     region it redraws still covers the detected oval (:func:`face_mask`)."""
     s = labels.shape[0]
     none = np.zeros((s, s), bool)
-    ys = np.nonzero(np.isin(labels, (BROWS, EYES)))[0]
+    ys = np.nonzero(_of(labels, (BROWS, EYES)))[0]
     if len(ys) < 4:
         return none
     top = int(ys.min())  # the brows' top
-    mouth = np.nonzero(np.isin(labels, MOUTH))[0]
+    mouth = np.nonzero(_of(labels, MOUTH))[0]
     bottom = int(mouth.min()) if len(mouth) else s
     rows = np.arange(s)[:, None]
     lab = cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2LAB).astype(np.float32)
@@ -134,18 +141,25 @@ def forehead_hair(labels: np.ndarray, image: np.ndarray, far: float = 12.0) -> n
     if skin_model is None:
         return none
     forehead = (labels == SKIN) & (rows < top - 0.02 * s)
-    d_skin = mahalanobis(lab, skin_model)
-    hairy = (d_skin > far) & (lab[..., 0] < skin_model[0][0])
+    if not forehead.any():
+        return none
+    # only the forehead's pixels can be bangs: their distances alone (~1/6 of the crop)
+    px = lab[forehead]
+    d_skin = mahalanobis(px, skin_model)
+    bangs = (d_skin > far) & (px[:, 0] < skin_model[0][0])
     hair_model = lab_model(lab[labels == HAIR])
     if hair_model is not None:
-        hairy |= mahalanobis(lab, hair_model) < d_skin
-    hairy = (hairy & forehead).astype(np.uint8)
+        bangs |= mahalanobis(px, hair_model) < d_skin
+    hairy = np.zeros((s, s), np.uint8)
+    hairy[forehead] = bangs
     hairy = cv2.morphologyEx(hairy, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
     hairy = cv2.morphologyEx(hairy, cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)).astype(bool) & forehead
-    outside = ~np.isin(labels, FACE)
+    outside = ~_of(labels, FACE)
     outside[0, :] = outside[-1, :] = outside[:, 0] = outside[:, -1] = True
-    _, cc = cv2.connectedComponents((hairy | outside).astype(np.uint8), connectivity=8)
-    return hairy & np.isin(cc, np.unique(cc[outside]))
+    n, cc = cv2.connectedComponents((hairy | outside).astype(np.uint8), connectivity=8)
+    reaches = np.zeros(n, bool)
+    reaches[cc[outside]] = True
+    return hairy & reaches[cc]
 
 
 def anchors(labels: np.ndarray, hull: np.ndarray | None = None) -> np.ndarray | None:

@@ -39,7 +39,7 @@ from faceanon.config import (
 )
 from faceanon.device import available_cores, resolve_device
 from faceanon.errors import ConfigError
-from faceanon.tracking import StillCamera, Tracked, Tracker, bridge, joined, moved
+from faceanon.tracking import StillCamera, Tracked, Tracker, bridge, joined, moved, tween
 from faceanon.types import SKIN, Detections, Frame, check_frame
 
 # Default min_synth_px by where the part map's inner parts come from (measured with dlib, see
@@ -93,6 +93,40 @@ class FrameResult:
     between: bool = False
 
 
+class _Drawn(NamedTuple):
+    """A face G^s drew (:meth:`Anonymizer._synthesize`), before :meth:`Anonymizer._finish_face`.
+
+    box: its detected box (frame px); region: the integer crop region; crop: the frame's pixels
+    there; face / part / mask: G^s's drawing, the part map and the mask of what was redrawn (at S);
+    key: its track id (grain); turn: the upright turn it was drawn at; when: () for an independent
+    image, else (frame count,) (fresh grain each frame)."""
+
+    box: np.ndarray
+    region: tuple[int, int, int, int]
+    crop: np.ndarray
+    face: np.ndarray
+    part: np.ndarray
+    mask: np.ndarray
+    key: int
+    turn: float
+    when: tuple
+
+
+@dataclass
+class Prepared:
+    """A frame tracked and drawn by :meth:`Anonymizer.prepare`, to be finished and pasted by
+    :meth:`Anonymizer.complete`. ``jobs``: per region in paste order, (region, content, alpha) or
+    a :class:`_Drawn` face still to finish; the other fields become those of :class:`FrameResult`."""
+
+    frame: Frame
+    faces: Detections
+    tracked: list[Tracked]
+    jobs: list
+    fallbacks: int
+    timings: dict[str, float]
+    between: bool = False
+
+
 class Anonymizer:
     """Anonymizes frames. Build with :func:`load_anonymizer`; call with an RGB frame.
 
@@ -122,6 +156,7 @@ class Anonymizer:
         self.draw = draw
         self.detect_workers = int(detect_workers)
         self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray, float]] = {}
+        self._alive: set[int] = set()  # the track ids of the frame being replaced (see Synthesizer.alive)
         self._frames = 0  # frames finished since reset(): each tracked frame gets fresh grain
         self._tracked_at = 0  # self._frames at the tracker's last update (frames between: detect_every)
         # the picture's move from frame to frame (a tracked video), and its sum since the tracker's
@@ -140,6 +175,7 @@ class Anonymizer:
         if self.synthesizer is not None:
             self.synthesizer.forget()
         self._regions.clear()
+        self._alive = set()
         self._frames = 0
         self._tracked_at = 0
         if self.camera is not None:
@@ -196,21 +232,31 @@ class Anonymizer:
 
     def finish(self, frame: Frame, faces: Detections, timings: dict[str, float], *,
                between: bool = False, shift=None) -> FrameResult:
-        """The rest of :meth:`process` for ``faces = find(frame)``: track, replace, paste. Frames
-        must come in stream order (the tracker's state). ``between``: ``faces`` are the regions of a
-        frame that was not detected (:func:`run`'s ``detect_every``, :func:`faceanon.tracking.bridge`):
-        anonymized as they are, and the tracker, which follows the detected frames, is not updated.
-        ``shift``: the picture's move from the frame before (:meth:`picture_shift`; None: none read)."""
+        """The rest of :meth:`process` for ``faces = find(frame)``: track, replace, paste
+        (:meth:`prepare`, then :meth:`complete`). Frames must come in stream order (the tracker's
+        state). ``between``: ``faces`` are the regions of a frame that was not detected
+        (:func:`run`'s ``detect_every``, :func:`faceanon.tracking.bridge`): anonymized as they are,
+        and the tracker, which follows the detected frames, is not updated. ``shift``: the
+        picture's move from the frame before (:meth:`picture_shift`; None: none read)."""
+        return self.complete(self.prepare(frame, faces, timings, between=between, shift=shift))
+
+    def prepare(self, frame: Frame, faces: Detections, timings: dict[str, float], *,
+                between: bool = False, shift=None, tracked: list[Tracked] | None = None) -> Prepared:
+        """The stateful part of :meth:`finish`: track, and run G / G^s on the faces due. Frames must
+        come in stream order. ``tracked`` (a frame between, synth): the regions to anonymize, with
+        their tracks (:func:`faceanon.tracking.tween`), in place of ``faces``. What is left
+        (:meth:`complete`: tone, sharpness, grain, mattes, pasting) depends on nothing but what it
+        returns, so :func:`run` does it in another thread while the next frame is prepared here."""
         h, w = frame.shape[:2]
         timings = dict(timings)
         self._frames += 1
         if shift is not None:
             self._moved = self._moved + np.asarray(shift, np.float32)
         if between:
-            resolve_detect_every(self.mode, 2)  # synth refuses frames between (G needs their own box)
-            boxes = geometry.clip(faces.boxes, w, h)
-            tracked = [Tracked(b, -1, float(sc), False)
-                       for b, sc in zip(boxes, faces.scores) if geometry.area(b)[0] > 0]
+            if tracked is None:
+                tracked = [Tracked(b, -1, float(sc), False) for b, sc in zip(faces.boxes, faces.scores)]
+            tracked = [dataclasses.replace(tr, box=geometry.clip(tr.box, w, h)[0]) for tr in tracked]
+            tracked = [tr for tr in tracked if geometry.area(tr.box)[0] > 0]
         elif self.tracker is not None:
             tracked = self.tracker.update(faces, (w, h), frames=self._frames - self._tracked_at, shift=self._moved)
             self._tracked_at = self._frames
@@ -223,6 +269,26 @@ class Anonymizer:
         t = time.perf_counter()
         jobs, fallbacks = self._replace(frame, tracked, _rolls(faces, tracked))
         timings["replace"] = time.perf_counter() - t
+        return Prepared(frame, faces, tracked, jobs, fallbacks, timings, between)
+
+    def complete(self, prepared: Prepared) -> FrameResult:
+        """The rest of :meth:`finish` for ``prepared = prepare(...)``: each drawn face toned, given
+        the frame's sharpness and grain and its matte, then every region pasted. No state: it may
+        run in another thread than :meth:`prepare`, one frame behind it. Fail closed: a face whose
+        finishing fails is blurred."""
+        frame, tracked, timings = prepared.frame, prepared.tracked, dict(prepared.timings)
+        t = time.perf_counter()
+        jobs, fallbacks = [], prepared.fallbacks
+        for job in prepared.jobs:
+            if isinstance(job, _Drawn):
+                try:
+                    job = self._finish_face(job)
+                except Exception:
+                    job = self._classic(frame, job.box, compositing.face_region(job.box, self.composite.mask_scale),
+                                        "blur")
+                    fallbacks += 1
+            jobs.append(job)
+        timings["replace"] = timings.get("replace", 0.0) + time.perf_counter() - t
 
         t = time.perf_counter()
         out = frame.copy()
@@ -235,13 +301,13 @@ class Anonymizer:
         regions = np.array([tr.box for tr in tracked], np.float32).reshape(-1, 4)
         return FrameResult(
             frame=out,
-            faces=faces,
+            faces=prepared.faces,
             regions=regions,
             held=sum(tr.held for tr in tracked),
             fallbacks=fallbacks,
             masks=[(region, alpha) for region, _, alpha in jobs],
             timings=timings,
-            between=between,
+            between=prepared.between,
         )
 
     # -- replacement --------------------------------------------------------------------------
@@ -256,7 +322,9 @@ class Anonymizer:
         for i, tr in enumerate(tracked):
             region = compositing.face_region(tr.box, cfg.mask_scale)
             face_h = float(tr.box[3] - tr.box[1])
-            if cfg.mode == "synth" and (
+            # in a video, a region without a track (a frame between: a face not placed on its
+            # track, :func:`faceanon.tracking.tween`) is blurred
+            if cfg.mode == "synth" and not tr.blur and (self.tracker is None or tr.track_id >= 0) and (
                 face_h >= cfg.min_synth_px and compositing.visible_fraction(region, w, h) >= MIN_VISIBLE
             ):
                 to_synth.append(i)
@@ -268,6 +336,8 @@ class Anonymizer:
                 # Without a tracker the faces are of independent images: no track ids, so nothing
                 # (running means, reused drawings, donor, z) carries over from one image to the next.
                 keys = None if self.tracker is None else [tracked[i].track_id for i in to_synth]
+                # every track in this frame stays alive, drawn or blurred (its identity kept)
+                self._alive = set() if self.tracker is None else {tr.track_id for tr in tracked if tr.track_id >= 0}
                 synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth], keys,
                                                [rolls[i] for i in to_synth])
                 for i, job in zip(to_synth, synthesized):
@@ -293,54 +363,59 @@ class Anonymizer:
         return region, content, compositing.box_alpha(region, box, feather)
 
     def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int] | None, rolls=None):
-        """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)), kept background. ``keys``
+        """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)) (:meth:`_finish_face` pastes
+        it over the kept background), one :class:`_Drawn` per face. ``keys``
         (track ids; None for independent images) fix each face's noise z, donor and grain, so a
         tracked face keeps its new identity. ``rolls``: each face's eye-line roll in degrees (None:
         unknown), by which a context G^s draws it upright."""
-        cfg = self.composite
         synth = self.synthesizer
         s = synth.input_size
         rolls = [r if synth.context else 0.0 for r in (rolls or [None] * len(boxes))]
         regions, crops, small, turns = self._cut(frame, boxes, keys, rolls)
         small = np.stack(small)
+        synth.alive = self._alive
         # the detected boxes in crop pixels at S: the redrawn region always covers their oval
         boxes_s = boxes_in_crops(boxes, regions, s)
         faces, parts, masks = synth(small, keys, boxes_s)
-        jobs = []
         grain_keys = keys if keys is not None else range(len(boxes))
         # The grain is new in every frame of a video, like the sensor noise it stands for (a
         # fixed pattern froze on a still face: flicker 0.07 x the original's against 1.2 fresh,
         # bench_natural.py --photos tune); independent images get the same grain for the same face.
         when = () if keys is None else (self._frames,)
-        for box, region, crop, face, part, mask, key, turn in zip(boxes, regions, crops, faces, parts, masks,
-                                                               grain_keys, turns):
-            size = (region[2] - region[0], region[3] - region[1])
-            face = compositing.calm_eye_colour(face, part)
-            f_a = compositing.from_upright(face, size, turn) if turn else _resize(face, size)
-            feather = cfg.feather * size[0]
-            oval = compositing.ellipse_alpha(region, box)
-            if synth.context:
-                # G^s drew only the face region, lit and coloured by the kept background: paste its
-                # mask (feathered outward), with the frame's own grain and sharpness.
-                if turn:  # the detected oval lies inside the turned square: covered (oval below)
-                    m = compositing.from_upright(mask, size, turn, border=cv2.BORDER_CONSTANT)
-                else:
-                    m = cv2.resize(mask, size, interpolation=cv2.INTER_LINEAR)
-                if cfg.color_match:
-                    f_a = compositing.tone_match(f_a, crop, m)
-                f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
-                f_a = compositing.match_grain(f_a, crop, m, np.random.default_rng([synth.seed, int(key), *when]))
-                alpha = np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
-                jobs.append((region, f_a, alpha))
-                continue
+        return [_Drawn(np.asarray(box, np.float32), region, crop, face, part, mask, int(key), turn, when)
+                for box, region, crop, face, part, mask, key, turn in zip(boxes, regions, crops, faces, parts, masks,
+                                                                       grain_keys, turns, strict=True)]
+
+    def _finish_face(self, d: _Drawn):
+        """(region, content, alpha) of one face G^s drew (:meth:`_synthesize`), to paste."""
+        cfg = self.composite
+        synth = self.synthesizer
+        s = synth.input_size
+        region, crop, turn = d.region, d.crop, d.turn
+        size = (region[2] - region[0], region[3] - region[1])
+        face = compositing.calm_eye_colour(d.face, d.part)
+        f_a = compositing.from_upright(face, size, turn) if turn else _resize(face, size)
+        feather = cfg.feather * size[0]
+        oval = compositing.ellipse_alpha(region, d.box)
+        if synth.context:
+            # G^s drew only the face region, lit and coloured by the kept background: paste its
+            # mask (feathered outward), with the frame's own grain and sharpness.
+            if turn:  # the detected oval lies inside the turned square: covered (oval below)
+                m = compositing.from_upright(d.mask, size, turn, border=cv2.BORDER_CONSTANT)
+            else:
+                m = cv2.resize(d.mask, size, interpolation=cv2.INTER_LINEAR)
             if cfg.color_match:
-                skin = cv2.resize((part == SKIN).astype(np.uint8), size, interpolation=cv2.INTER_NEAREST)
-                f_a = compositing.color_match(f_a, crop, skin)
-            # B(G(f_D)) keeps the original background, faded out towards the region's border so
-            # no seam shows; the face oval inside the detected box is always replaced.
-            soft = compositing.part_alpha(part, size, feather) * compositing.edge_ramp(size, feather)
-            jobs.append((region, f_a, np.maximum(soft, oval)))
-        return jobs
+                f_a = compositing.tone_match(f_a, crop, m)
+            f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
+            f_a = compositing.match_grain(f_a, crop, m, np.random.default_rng([synth.seed, d.key, *d.when]))
+            return region, f_a, np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
+        if cfg.color_match:
+            skin = cv2.resize((d.part == SKIN).astype(np.uint8), size, interpolation=cv2.INTER_NEAREST)
+            f_a = compositing.color_match(f_a, crop, skin)
+        # B(G(f_D)) keeps the original background, faded out towards the region's border so
+        # no seam shows; the face oval inside the detected box is always replaced.
+        soft = compositing.part_alpha(d.part, size, feather) * compositing.edge_ramp(size, feather)
+        return region, f_a, np.maximum(soft, oval)
 
     def synthesis_crops(self, frame: Frame, boxes, rolls=None) -> tuple[list, np.ndarray]:
         """The regions and (N, S, S, 3) crops G and G^s would draw for ``boxes`` of an independent
@@ -381,7 +456,7 @@ class Anonymizer:
             if key is not None:
                 self._regions[key] = (region, np.asarray(box, np.float32), turn)
         if keys is not None:
-            for gone in set(self._regions) - {int(k) for k in keys}:
+            for gone in set(self._regions) - {int(k) for k in keys} - self._alive:
                 del self._regions[gone]
         regions, crops, small, turns = (list(column) for column in zip(*out, strict=True))
         return regions, crops, small, turns
@@ -514,9 +589,13 @@ def load_anonymizer(
     synthesizer = None
     input_size = CompositeConfig.input_size
     if mode == "synth":
+        # G / G^s (OpenVINO) get all the threads, beside the detecting ones: the main thread that
+        # draws is the one that bounds the run, and the detecting threads leave the other core
+        # idle for part of each frame (synth detects every 2nd frame). Crowd clip, 300 frames,
+        # 2 cores, frames decoded beforehand: 47.8-55.6 s against 59.8-62.6 with one thread each,
+        # and 66.1-70.0 s either way when every frame is detected (a scratch run of pipeline.run).
         synthesizer = synthesis.load_synthesizer(weights_dir, device=device, seed=seed, parts=parts,
-                                                 threads=threads if workers > 1 else None, pick=pick,
-                                                 precision=synth_precision)
+                                                 threads=workers * threads, pick=pick, precision=synth_precision)
         input_size = synthesizer.input_size
     if mode != "synth":
         # Repeated tight detection (Algorithm 2 step 2) exists to give G a crop full of one face;
@@ -578,10 +657,12 @@ def run(
 ) -> int:
     """Anonymize every frame of ``source`` into ``sink`` (``sink.write(frame)``); returns the count.
 
-    Stages overlap so both cores work: while frame t is tracked, replaced and pasted here, frames
-    t+1 … t+``detect_workers`` are detected in worker threads (:meth:`Anonymizer.find` has no
-    state) and frame t-1 is written in another (onnxruntime, OpenCV, torch and the ffmpeg pipes
-    release the GIL). ``detect_workers`` None takes ``anonymizer.detect_workers``. Order and results
+    Stages overlap so both cores work: while frame t is tracked and drawn here
+    (:meth:`Anonymizer.prepare`), frames t+1 … t+``detect_workers`` are detected in worker threads
+    (:meth:`Anonymizer.find` has no state) and frame t-1 is finished, pasted
+    (:meth:`Anonymizer.complete`, no state either) and written in another (OpenVINO, onnxruntime,
+    OpenCV, torch and the ffmpeg pipes release the GIL). ``detect_workers`` None takes
+    ``anonymizer.detect_workers``. Order and results
     are those of calling :meth:`Anonymizer.process` frame by frame, except that a frame's detector
     is told where the tracked faces should be (:meth:`Anonymizer.expected`) from the tracker's state
     when the frame is sent, a few frames before its turn, and except with the tracker's
@@ -592,7 +673,10 @@ def run(
     :func:`faceanon.tracking.bridge` of the detected frames on either side, their faces moved with
     the picture's shift to this frame (:func:`~faceanon.tracking.moved`) and joined with the bridge
     of the faces where they were (:func:`~faceanon.tracking.joined`: a face that moves with the
-    camera). Up to N x ``detect_workers`` frames are read ahead. The caller owns opening/closing
+    camera). In synth mode (N at most 2) a frame between is one the picture did not move into and
+    while no tracked face moves fast (:meth:`~faceanon.tracking.Tracker.fast`), and it gets
+    :func:`faceanon.tracking.tween`: each tracked face placed on its track between its detections.
+    Up to N x ``detect_workers`` frames are read ahead. The caller owns opening/closing
     source and sink (so it decides what an error or Ctrl-C leaves); an error in any stage is raised here.
     """
     workers = max(1, int(detect_workers or anonymizer.detect_workers))
@@ -607,7 +691,12 @@ def run(
     ahead: deque[_Ahead] = deque()
     read, last = 0, 0  # frames read; index of the last frame sent to detection
     moving = False  # the picture moved since the last frame sent to detection
-    before = (0, None)  # (index, regions) of the last detected frame finished (the tracker's state)
+    # synth: a frame between places each tracked face on its track (tracking.tween), which needs a
+    # still picture and no fast face; the smallest face that can be drawn
+    synth = getattr(anonymizer, "mode", None) == "synth" and every > 1
+    min_px = anonymizer.composite.min_synth_px if synth else 0.0
+    # (index, regions, tracked regions, raw detections by track) of the last detected frame finished
+    before: tuple = (0, None, [], {})
     at: dict[int, np.ndarray] = {}  # frame index -> the picture's summed move since frame 0 (cuts add none)
 
     def find(index: int, frame):
@@ -631,11 +720,24 @@ def run(
             at[read] = at.get(read - 1, np.zeros(2, np.float32)) + (0 if shift is None else shift)
             moving = moving or (shift is not None and bool(shift.any()))
             gap = min(every, DETECT_EVERY_MOVING) if moving else every
+            if synth and (moving or tracker.fast(min_px)):
+                gap = 1
             detected = read == 0 or shift is None or read - last >= gap
             ahead.append(_Ahead(read, frame, find(read, frame) if detected else None, shift))
             if detected:
                 last, moving = read, False
             read += 1
+
+    def finish(prepared: Prepared) -> FrameResult:
+        result = anonymizer.complete(prepared)
+        sink.write(result.frame)
+        return result
+
+    def done(result: FrameResult) -> None:
+        nonlocal n
+        n += 1
+        if progress is not None:
+            progress(result)
 
     with ThreadPoolExecutor(workers, "faceanon-detect") as detect, ThreadPoolExecutor(1, "faceanon-write") as write:
         try:
@@ -652,24 +754,33 @@ def run(
                     # the next (a cut adds none: the after frame's faces are then taken as they are)
                     since, to_after = at[index] - at[before[0]], at[after.index] - at[index]
                     gap, grow, seen = after.index - before[0], tracker.config.bridge_grow, after.found.result()[0]
-                    faces = bridge(moved(before[1], since), moved(seen, -to_after), gap, grow)
-                    if since.any() or to_after.any():
-                        # ... and, fail closed, where they would be had they not moved with the
-                        # picture: a face that moves with the camera (a selfie, a rider) stays put
-                        faces = joined(faces, bridge(before[1], seen, gap, grow))
-                    result = anonymizer.finish(current, faces, {"detect": 0.0, "refine": 0.0}, between=True,
-                                               shift=shift)
+                    free = {"detect": 0.0, "refine": 0.0}
+                    if synth and not since.any():
+                        # each tracked face placed between its detections, on its track (the picture
+                        # did not move since the frame before: synth detected it otherwise)
+                        placed = tween(before[2], before[3], moved(seen, -to_after), index - before[0], gap, grow,
+                                       min_px)
+                        faces = Detections(np.array([tr.box for tr in placed], np.float32).reshape(-1, 4),
+                                           np.array([tr.score for tr in placed], np.float32))
+                        prepared = anonymizer.prepare(current, faces, free, between=True, shift=shift, tracked=placed)
+                    else:
+                        faces = bridge(moved(before[1], since), moved(seen, -to_after), gap, grow)
+                        if since.any() or to_after.any():
+                            # ... and, fail closed, where they would be had they not moved with the
+                            # picture: a face that moves with the camera (a selfie, a rider) stays put
+                            faces = joined(faces, bridge(before[1], seen, gap, grow))
+                        prepared = anonymizer.prepare(current, faces, free, between=True, shift=shift)
                 else:
-                    result = anonymizer.finish(current, *found.result(), shift=shift)
-                    before = (index, Detections(result.regions, np.ones(len(result.regions), np.float32)))
+                    prepared = anonymizer.prepare(current, *found.result(), shift=shift)
+                    regions = np.array([tr.box for tr in prepared.tracked], np.float32).reshape(-1, 4)
+                    before = (index, Detections(regions, np.ones(len(regions), np.float32)), prepared.tracked,
+                              tracker.raw() if synth else {})
                 if written is not None:
-                    written.result()
-                written = write.submit(sink.write, result.frame)
-                n += 1
-                if progress is not None:
-                    progress(result)
+                    done(written.result())
+                # finished, pasted and written in the other thread while the next frame is prepared
+                written = write.submit(finish, prepared)
             if written is not None:
-                written.result()
+                done(written.result())
         finally:
             for e in ahead:
                 if e.found is not None:

@@ -232,6 +232,11 @@ class Synthesizer:
         # that opened, a head that turned, then held still) is redrawn on schedule until they have
         # settled (:func:`_settled`): else its drawing froze part of the way, with a ghost of before.
         self._settling: set[int] = set()
+        # Tracks still in the video though not drawn in this call (blurred this frame: too small for
+        # a moment, at the frame's edge, or not placed in a frame between): their means, donor and
+        # drawing are kept, so the face comes back with the same new identity. The pipeline sets
+        # it before each call; a track neither drawn nor here has ended and is forgotten.
+        self.alive: set[int] = set()
         self._frame = 0
         self.seed = int(seed)
         self._rng = np.random.default_rng(self.seed)
@@ -298,7 +303,7 @@ class Synthesizer:
         """:meth:`__call__` for tracked faces with ``every`` > 1: redraw the faces due this frame
         (new tracks, and each track every ``every``-th frame), reuse the last drawing of the others."""
         frame, self._frame = self._frame, self._frame + 1
-        self.forget(set(self._memory) - set(keys))
+        self.forget(set(self._memory) - set(keys) - self.alive)
         s = self.input_size
 
         def is_due(i: int, k: int) -> bool:
@@ -333,7 +338,7 @@ class Synthesizer:
         x = _to_unit(crops)
         probs = self._maps(x, crops)
         if keys is not None and forget:  # tracks not in this frame have ended: their means go
-            self.forget(set(self._memory) - {int(k) for k in keys})
+            self.forget(set(self._memory) - {int(k) for k in keys} - self.alive)
         now, zones = None, [None] * n
         if self.context and keys is not None:
             now = probs.argmax(1)  # this frame's map, before the track's running mean

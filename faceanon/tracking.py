@@ -58,6 +58,7 @@ class Tracked:
     track_id: int  # -1: a region of a frame between detected ones (bridge)
     score: float
     held: bool  # True when the detector did not see this face in this frame
+    blur: bool = False  # a frame between could not place this tracked face (tween): blurred, track kept
 
 
 def _union(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -140,6 +141,72 @@ def bridge(before: Detections, after: Detections, gap: int, grow: float) -> Dete
         return Detections(np.zeros((0, 4), np.float32), np.zeros(0, np.float32))
     m = (gap - 1) * np.stack(margins).astype(np.float32)
     return Detections(np.stack(boxes) + np.concatenate([-m, m], 1), np.array(scores, np.float32))
+
+
+TWEEN_SPEED = 0.06
+"""tween: a face whose centre moves faster than this share of its height per frame between the two
+detected frames, or whose height changes by more than this share per frame, is not placed between
+them: its frame between covers its whole path (:func:`bridge`'s box) and is blurred. Linear motion
+is placed exactly; a face that turns back at the frame between is off the midpoint by up to half a
+frame's move, here at most 3 % of its height, inside the margin the tracked box already has (it
+contains both the smoothed and the raw detection). :func:`faceanon.pipeline.run` also detects
+every frame while a tracked face moves this fast."""
+
+
+def tween(before: list[Tracked], raw: dict[int, np.ndarray], after: Detections, step: int, gap: int,
+          grow: float, min_px: float = 0.0) -> list[Tracked]:
+    """The tracked faces of a frame ``step`` frames after a detected frame and ``gap`` - ``step``
+    before the next one (synth mode, :func:`faceanon.pipeline.run`), so that each face keeps its
+    track (its new identity and drawing) between detections. ``before``: the regions anonymized in
+    the detected frame before; ``raw``: their tracks' raw detections there (track id -> box);
+    ``after``: the faces the next detected frame finds, in this frame's picture.
+
+    A track at least ``min_px`` tall matched to a face after (as :func:`bridge` matches: centres
+    within :data:`BRIDGE_MATCH` x its size per frame between, heights within a factor 2) and moving
+    at most :data:`TWEEN_SPEED` gets its box moved on by the share ``step / gap`` of its raw
+    detection's change. Fail closed otherwise: a faster or smaller face gets the box containing both
+    (grown as :func:`bridge` grows it), blurred (``blur``; it keeps its track, so its new identity
+    comes back with its next detection), a track not found after keeps its box grown by ``grow`` x
+    its size per side and frame (held: drawn as a held face is; blurred below ``min_px``), and a
+    face found only after (it came into view) gets its box grown the same and no track (-1:
+    blurred). Regions without a track before stay as they were."""
+    known = [tr for tr in before if tr.track_id >= 0 and tr.track_id in raw]
+    a = np.stack([raw[tr.track_id] for tr in known]).astype(np.float32) if known else np.zeros((0, 4), np.float32)
+    b = after.boxes
+    pairs: dict[int, int] = {}
+    if len(a) and len(b):
+        dist, ratio = _apart(a, b)
+        ok = (dist <= BRIDGE_MATCH * (gap - 1)) & (ratio <= 2.0)
+        for i, j in sorted(zip(*np.nonzero(ok)), key=lambda ij: dist[ij]):
+            if int(i) not in pairs and int(j) not in pairs.values():
+                pairs[int(i)] = int(j)
+    out: list[Tracked] = []
+    for i, tr in enumerate(known):
+        size = a[i, 2:] - a[i, :2]
+        big = size[1] >= min_px
+        if i not in pairs:
+            m = (gap - 1) * grow * size
+            out.append(Tracked(tr.box + np.concatenate([-m, m]).astype(np.float32), tr.track_id, tr.score, True,
+                               blur=not big))
+            continue
+        j = pairs[i]
+        change = (b[j] - a[i]).astype(np.float32)
+        centre = np.abs(change[:2] + change[2:]).max() / 2
+        score = max(tr.score, float(after.scores[j]))
+        if big and max(centre, abs(change[3] - change[1])) <= TWEEN_SPEED * size[1] * gap:
+            out.append(Tracked((tr.box + change * (step / gap)).astype(np.float32), tr.track_id, score, tr.held))
+        else:
+            m = (gap - 1) * np.minimum(grow * size, centre / gap)
+            out.append(Tracked(_union(tr.box, b[j]) + np.concatenate([-m, m]).astype(np.float32), tr.track_id, score,
+                               False, blur=True))
+    matched = set(pairs.values())
+    for j in range(len(b)):
+        if j not in matched:
+            m = (gap - 1) * grow * (b[j, 2:] - b[j, :2])
+            out.append(Tracked((b[j] + np.concatenate([-m, m])).astype(np.float32), -1, float(after.scores[j]), False))
+    tweened = {id(tr) for tr in known}
+    out.extend(Tracked(tr.box, -1, tr.score, tr.held) for tr in before if id(tr) not in tweened)
+    return out
 
 
 class StillCamera:
@@ -283,6 +350,22 @@ class Tracker:
             return np.zeros((0, 4), np.float32)
         d = _picture(shift)
         return np.stack([t.raw + frames * t.velocity + d for t in self.tracks]).astype(np.float32)
+
+    def raw(self) -> dict[int, np.ndarray]:
+        """Each live track's last raw detection (moved on while held), by track id (:func:`tween`)."""
+        return {t.id: t.raw.copy() for t in self.tracks}
+
+    def fast(self, min_px: float = 0.0) -> bool:
+        """Whether a track at least ``min_px`` tall and seen in the last update moves faster than
+        :data:`TWEEN_SPEED` (its centre, or its height, per frame, in shares of its height)."""
+        for t in self.tracks:
+            h = float(t.raw[3] - t.raw[1])
+            if t.misses or t.hits < 2 or h < min_px:
+                continue
+            v = t.velocity
+            if max(abs(v[0] + v[2]) / 2, abs(v[1] + v[3]) / 2, abs(v[3] - v[1])) > TWEEN_SPEED * h:
+                return True
+        return False
 
     def update(self, detections: Detections, frame_size: tuple[int, int] | None = None,
                frames: int = 1, shift=None) -> list[Tracked]:

@@ -236,7 +236,7 @@ def test_bad_option_values(clip, tmp_path):
     one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mask-scale", "0.5"))
     assert "--synth-every" in one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--synth-every", "0"))
     assert "--detect-every" in one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--detect-every", "0"))
-    line = one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mode", "synth", "--detect-every", "2"))
+    line = one_error_line(run_cli(clip, "-o", tmp_path / "x.mp4", "--mode", "synth", "--detect-every", "3"))
     assert "--detect-every" in line and "synth" in line
     assert not (tmp_path / "x.mp4").exists()
 

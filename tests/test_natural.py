@@ -214,6 +214,29 @@ def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows
     assert res.masks[0][1][compositing.ellipse_alpha(res.masks[0][0], res.regions[0]) > 0].min() == 1.0
 
 
+def test_a_track_blurred_for_a_frame_keeps_its_drawing_state_and_an_ended_one_loses_it(cdir):
+    """A tracked face blurred in one frame while another is drawn (a frame between that could not
+    place it, or too small for a moment) is still alive: its running means, donor and drawing stay,
+    so it comes back with the same new identity. A track in no region of a frame has ended."""
+    from faceanon.tracking import Tracked
+    from faceanon.types import Detections
+
+    img = skdata.astronaut()
+    anon = load_anonymizer("synth", device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    face = anon.find(img)[0].boxes[0]
+    two = np.stack([face, face + np.array([220, 150, 220, 150], np.float32)])
+    anon.finish(img, Detections(two, np.full(2, 0.9, np.float32)), {})
+    memory = anon.synthesizer._memory
+    assert set(memory) == {0, 1}
+    drawn = memory[1][1].copy()
+    one_blurred = [Tracked(two[0], 0, 0.9, False), Tracked(two[1], 1, 0.9, False, blur=True)]
+    res = anon.complete(anon.prepare(img, Detections.empty(), {}, between=True, tracked=one_blurred))
+    assert res.fallbacks == 1 and set(memory) == {0, 1}
+    np.testing.assert_array_equal(memory[1][1], drawn)
+    anon.complete(anon.prepare(img, Detections.empty(), {}, between=True, tracked=one_blurred[:1]))
+    assert set(memory) == {0}  # track 1 is in no region: it ended
+
+
 def test_a_tracked_face_gets_new_grain_in_every_frame_and_an_image_the_same_grain(cdir):
     rng = np.random.default_rng(5)
     img = np.clip(skdata.astronaut() + rng.normal(0, 6, (512, 512, 3)), 0, 255).astype(np.uint8)  # grainy

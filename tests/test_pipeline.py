@@ -262,6 +262,47 @@ def test_run_overlapped_matches_process_frame_by_frame():
         run(iter(frames), make(), Failing())
 
 
+def test_run_synth_finishes_frames_in_another_thread_as_frame_by_frame():
+    """run() draws a frame here while the frame before is finished and pasted in the writer's
+    thread: the same frames, in order, as process() one by one, with each frame's result."""
+    from faceanon.pipeline import run
+
+    frames = [textured(seed=i) for i in range(7)]
+
+    class Sink:
+        def __init__(self):
+            self.frames = []
+
+        def write(self, f):
+            self.frames.append(f)
+
+    def make():
+        det = FixedDetector([[100, 60, 160, 140], [20, 20, 80, 100]], frames=4)
+        return Anonymizer(det, composite=CompositeConfig(mode="synth", min_synth_px=16), refine=NO_REFINE,
+                          synthesizer=FlatSynth(), tracker=Tracker(TrackingConfig(hold_frames=2)))
+
+    sink, seen = Sink(), []
+    assert run(iter(frames), make(), sink, progress=seen.append) == 7
+    one_by_one = make()
+    expected = [one_by_one.process(f) for f in frames]
+    assert all(np.array_equal(a, b.frame) for a, b in zip(sink.frames, expected, strict=True))
+    assert [r.held for r in seen] == [r.held for r in expected] and max(r.held for r in seen) == 2
+    assert all(np.array_equal(a.frame, b) for a, b in zip(seen, sink.frames, strict=True))
+
+
+def test_a_face_whose_finishing_fails_is_blurred(monkeypatch):
+    from faceanon import compositing
+
+    def boom(*a, **k):
+        raise RuntimeError("matte exploded")
+
+    monkeypatch.setattr(compositing, "part_alpha", boom)
+    frame = textured()
+    res = anonymizer("synth", FixedDetector([[100, 60, 160, 140]]), FlatSynth(), min_synth_px=16).process(frame)
+    assert res.fallbacks == 1
+    assert changed_mask(frame, res.frame)[60:140, 100:160].mean() > 0.95
+
+
 def test_run_with_several_detect_workers_keeps_stream_order():
     """Frames detected at once finish in any order; tracking and output follow the stream."""
     import time
@@ -399,10 +440,100 @@ def test_detect_every_follows_a_shaking_camera_and_detects_a_cut(cut, every):
     det, sink = run_solid(frames, TrackingConfig(hold_frames=0, detect_every=every))
     assert det.calls == 4  # frames 0, 2, 4 and the last; with the cut 0, 2, 3 (the cut) and 5
     assert_covered(sink, truth)
-    with pytest.raises(ConfigError):
-        load_anonymizer("synth", detect_every=2)
+    from faceanon.config import resolve_detect_every
+
+    assert resolve_detect_every("blur", 3) == 3 and resolve_detect_every("synth", 2) == 2
+    with pytest.raises(ConfigError, match="synth mode takes 1 or 2"):
+        resolve_detect_every("synth", 3)
     with pytest.raises(ConfigError):
         TrackingConfig(detect_every=0)
+
+
+class KeySynth(FlatSynth):
+    """:class:`FlatSynth` that records the track ids of each call."""
+
+    def __init__(self):
+        super().__init__()
+        self.keys = []
+
+    def unchanged(self, key, crop):  # the real one reuses a still face's crop placement
+        return False
+
+    def __call__(self, crops, keys=None, boxes=None):
+        self.keys.append(None if keys is None else [int(k) for k in keys])
+        return super().__call__(crops, keys, boxes)
+
+
+def run_synth(frames, detect_every=2):
+    from faceanon.pipeline import run
+
+    class Sink(list):
+        write = list.append
+
+    det, synth, sink = WhiteSquares(), KeySynth(), Sink()
+    anon = Anonymizer(det, composite=CompositeConfig(mode="synth", min_synth_px=16, color_match=False),
+                      refine=NO_REFINE, synthesizer=synth,
+                      tracker=Tracker(TrackingConfig(hold_frames=0, detect_every=detect_every)))
+    assert run(iter(frames), anon, sink) == len(frames)
+    return det, synth, sink
+
+
+def white_faces(n, moving, arriving=None, size=(320, 240)):
+    frames, truth = [], []
+    for i in range(n):
+        f = room()
+        faces = [moving(i)] + ([arriving] if arriving is not None and i >= 5 else [])
+        for x1, y1, x2, y2 in faces:
+            f[y1:y2, x1:x2] = 255
+            cx, cy = (x1 + x2) // 2, (y1 + y2) // 2
+            f[cy - 6:cy + 6, cx - 6:cx + 6] = 0  # an eye: a blur or a drawing changes it
+        frames.append(f)
+        truth.append(faces)
+    return frames, truth
+
+
+def eye_changed(out, frame, box) -> bool:
+    x1, y1, x2, y2 = box
+    cx, cy = (x1 + x2) // 2, (y1 + y2) // 2
+    diff = np.abs(out[cy - 6:cy + 6, cx - 6:cx + 6].astype(int) - frame[cy - 6:cy + 6, cx - 6:cx + 6]).max(-1)
+    return bool((diff > 30).all())
+
+
+GREEN = (10, 200, 30)
+
+
+def test_synth_frames_between_draw_each_face_on_its_track():
+    """synth detects every 2nd frame on a still camera: a frame between draws each tracked face at
+    its place between its detections, with its track (the same key), and blurs a face that came
+    into view there (no track yet); from its next detection on that face is drawn too."""
+    frames, truth = white_faces(9, lambda i: [40 + 2 * i, 60, 100 + 2 * i, 130], arriving=[200, 120, 260, 190])
+    det, synth, sink = run_synth(frames)
+    assert det.calls == 5  # frames 0, 2, 4, 6, 8
+    assert load_anonymizer("synth", device="cpu").tracker.config.detect_every == 2  # the default
+    for i, (out, faces) in enumerate(zip(sink, truth, strict=True)):
+        x1, y1, x2, y2 = faces[0]
+        inner = out[y1 + 14:y2 - 14, x1 + 12:x2 - 12]
+        assert (inner == GREEN).all(-1).mean() > 0.95, i  # drawn at its place in every frame
+        if len(faces) > 1:
+            assert eye_changed(out, frames[i], faces[1]), i  # never shown
+            x1, y1, x2, y2 = faces[1]
+            arrived = out[y1 + 14:y2 - 14, x1 + 12:x2 - 12]
+            assert ((arrived == GREEN).all(-1).mean() > 0.95) == (i != 5), i  # blurred in frame 5 only
+    assert all(keys[0] == 0 for keys in synth.keys)  # one track, one key, in all 9 frames
+    assert len(synth.keys) == 9
+
+
+def test_synth_detects_every_frame_while_a_face_moves_fast():
+    """A face moving 10 px a frame (0.14 of its height, above TWEEN_SPEED): once the tracker knows
+    its speed every frame is detected; a frame between before that covers its whole path (blurred),
+    so it is never shown."""
+    frames, truth = white_faces(12, lambda i: [10 + 10 * i, 60, 70 + 10 * i, 130])
+    det, _, sink = run_synth(frames)
+    assert det.calls >= 9
+    for i, (out, faces) in enumerate(zip(sink, truth, strict=True)):
+        assert eye_changed(out, frames[i], faces[0]), i
+        x1, y1, x2, y2 = faces[0]
+        assert (out[y1:y2, x1:x2] != 255).any(-1).mean() > 0.9, i
 
 
 def test_classic_modes_detect_every_2nd_frame_by_default():

@@ -237,3 +237,32 @@ def test_tracks_follow_the_pictures_shift_and_keep_the_faces_own_velocity():
     t.update(det([111, 103, 131, 123]), (640, 480))
     np.testing.assert_allclose(t.tracks[0].velocity, [2, 0, 2, 0], atol=1e-5)
 
+
+
+def test_tween_places_tracked_faces_between_detections_and_fails_closed():
+    """synth's frames between: a slow face is placed on its track at the share step / gap of its
+    move; a fast one and a small one get a box covering their path, blurred but on their tracks;
+    one that came into view gets a grown box and no track; a track not found after is held, grown."""
+    from faceanon.tracking import TWEEN_SPEED, Tracked, tween
+
+    slow, fast, small, lost = ([10, 10, 70, 80], [100, 10, 160, 80], [200, 10, 220, 30], [10, 120, 70, 190])
+    before = [Tracked(np.array(b, np.float32), k, 0.9, False) for k, b in enumerate([slow, fast, small, lost])]
+    raw = {tr.track_id: tr.box.copy() for tr in before}
+    move = 0.9 * TWEEN_SPEED * 70 * 2  # over two frames, just under the limit
+    after = Detections(np.array([[10 + move, 10, 70 + move, 80], [100 + 30, 10, 160 + 30, 80], [203, 10, 223, 30],
+                                 [250, 150, 300, 210]], np.float32), np.full(4, 0.8, np.float32))
+    out = tween(before, raw, after, 1, 2, grow=0.1, min_px=48)
+    by_id = {tr.track_id: tr for tr in out}
+    assert set(by_id) == {-1, 0, 1, 2, 3} and len(out) == 5
+    np.testing.assert_allclose(by_id[0].box, [10 + move / 2, 10, 70 + move / 2, 80], atol=1e-4)
+    assert [by_id[k].blur for k in range(4)] == [False, True, True, False]
+    assert not by_id[0].held and by_id[3].held
+    held = by_id[3].box
+    assert held[0] < 10 and held[2] > 70 and held[1] < 120 and held[3] > 190
+
+    def covers(box, b):
+        return box[0] <= b[0] and box[1] <= b[1] and box[2] >= b[2] and box[3] >= b[3]
+
+    assert covers(by_id[1].box, fast) and covers(by_id[1].box, after.boxes[1])
+    assert covers(by_id[2].box, small) and covers(by_id[2].box, after.boxes[2])
+    assert covers(by_id[-1].box, after.boxes[3]) and not covers(after.boxes[3], by_id[-1].box)

@@ -262,8 +262,9 @@ def _run_stream(job: Job, source, anonymizer, opts: dict, quiet: bool, extra_vid
 @click.option("--detect-every", "detect_every", type=int, default=None, metavar="N",
               help="Video: run the detector on every N-th frame (at least every 2nd while the camera moves, and "
                    "on every frame after a cut or a fast pan); a frame between covers every face found on "
-                   "either side of it, along its path, with the camera's motion and without it. Default 2 "
-                   "for blur, mosaic and solid, 1 (every frame) for synth, which takes no other value.")
+                   "either side of it, along its path, with the camera's motion and without it. Default 2. "
+                   "synth takes 1 or 2, and detects every frame while the camera moves or a face moves "
+                   "fast; its frames between draw each tracked face between its detections.")
 @click.option("--r-thr", type=float, default=None, help="R_thr: face/crop ratio where repeated detection stops.")
 @click.option("--device", type=click.Choice(("auto", "cpu", "cuda")), default="auto", show_default=True)
 @click.option("--draw", is_flag=True, help="Draw boxes, scores and track ids (debugging).")

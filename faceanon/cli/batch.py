@@ -37,8 +37,11 @@ class _Counting:
         self._tick(1)
         return result
 
-    def finish(self, frame, faces, timings, **kw):  # pipeline.run's last step per frame
-        result = self._anonymizer.finish(frame, faces, timings, **kw)
+    def finish(self, frame, faces, timings, **kw):
+        return self.complete(self._anonymizer.prepare(frame, faces, timings, **kw))
+
+    def complete(self, prepared):  # pipeline.run's last step per frame
+        result = self._anonymizer.complete(prepared)
         self._tick(1)
         return result
 
