@@ -126,6 +126,20 @@ class Prepared:
     timings: dict[str, float]
     between: bool = False
 
+    @property
+    def regions(self) -> np.ndarray:
+        """(N, 4) float32 boxes of the tracked regions, in paste order (:attr:`FrameResult.regions`)."""
+        return np.array([tr.box for tr in self.tracked], np.float32).reshape(-1, 4)
+
+
+class _Detected(NamedTuple):
+    """The last detected frame :func:`run` prepared, for the frames between it and the next."""
+
+    index: int
+    regions: Detections | None  # its regions anonymized, as faces (bridge)
+    tracked: list[Tracked]  # the same, with their tracks (tween)
+    raw: dict[int, np.ndarray]  # each track's raw detection there (tween; synth only)
+
 
 class Anonymizer:
     """Anonymizes frames. Build with :func:`load_anonymizer`; call with an RGB frame.
@@ -156,7 +170,6 @@ class Anonymizer:
         self.draw = draw
         self.detect_workers = int(detect_workers)
         self._regions: dict[int, tuple[tuple[int, int, int, int], np.ndarray, float]] = {}
-        self._alive: set[int] = set()  # the track ids of the frame being replaced (see Synthesizer.alive)
         self._frames = 0  # frames finished since reset(): each tracked frame gets fresh grain
         self._tracked_at = 0  # self._frames at the tracker's last update (frames between: detect_every)
         # the picture's move from frame to frame (a tracked video), and its sum since the tracker's
@@ -175,7 +188,6 @@ class Anonymizer:
         if self.synthesizer is not None:
             self.synthesizer.forget()
         self._regions.clear()
-        self._alive = set()
         self._frames = 0
         self._tracked_at = 0
         if self.camera is not None:
@@ -298,11 +310,10 @@ class Anonymizer:
             _draw(out, tracked)
         timings["composite"] = time.perf_counter() - t
 
-        regions = np.array([tr.box for tr in tracked], np.float32).reshape(-1, 4)
         return FrameResult(
             frame=out,
             faces=prepared.faces,
-            regions=regions,
+            regions=prepared.regions,
             held=sum(tr.held for tr in tracked),
             fallbacks=fallbacks,
             masks=[(region, alpha) for region, _, alpha in jobs],
@@ -337,9 +348,9 @@ class Anonymizer:
                 # (running means, reused drawings, donor, z) carries over from one image to the next.
                 keys = None if self.tracker is None else [tracked[i].track_id for i in to_synth]
                 # every track in this frame stays alive, drawn or blurred (its identity kept)
-                self._alive = set() if self.tracker is None else {tr.track_id for tr in tracked if tr.track_id >= 0}
+                alive = set() if self.tracker is None else {tr.track_id for tr in tracked if tr.track_id >= 0}
                 synthesized = self._synthesize(frame, [tracked[i].box for i in to_synth], keys,
-                                               [rolls[i] for i in to_synth])
+                                               [rolls[i] for i in to_synth], alive)
                 for i, job in zip(to_synth, synthesized):
                     jobs[i] = job
             except Exception:
@@ -362,18 +373,20 @@ class Anonymizer:
         feather = self.composite.feather * (region[2] - region[0])
         return region, content, compositing.box_alpha(region, box, feather)
 
-    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int] | None, rolls=None):
+    def _synthesize(self, frame: Frame, boxes: list[np.ndarray], keys: list[int] | None, rolls=None,
+                    alive: set[int] = frozenset()):
         """Algorithm 2 step 3 for a batch of faces: f_A = G^s(G(f_D)) (:meth:`_finish_face` pastes
         it over the kept background), one :class:`_Drawn` per face. ``keys``
         (track ids; None for independent images) fix each face's noise z, donor and grain, so a
         tracked face keeps its new identity. ``rolls``: each face's eye-line roll in degrees (None:
-        unknown), by which a context G^s draws it upright."""
+        unknown), by which a context G^s draws it upright. ``alive``: the track ids of every region
+        of the frame, drawn or not (:attr:`~faceanon.synthesis.Synthesizer.alive`): the others ended."""
         synth = self.synthesizer
         s = synth.input_size
         rolls = [r if synth.context else 0.0 for r in (rolls or [None] * len(boxes))]
-        regions, crops, small, turns = self._cut(frame, boxes, keys, rolls)
+        regions, crops, small, turns = self._cut(frame, boxes, keys, rolls, alive)
         small = np.stack(small)
-        synth.alive = self._alive
+        synth.alive = set(alive)
         # the detected boxes in crop pixels at S: the redrawn region always covers their oval
         boxes_s = boxes_in_crops(boxes, regions, s)
         faces, parts, masks = synth(small, keys, boxes_s)
@@ -424,7 +437,7 @@ class Anonymizer:
         regions, _, small, _ = self._cut(frame, boxes, None, list(rolls) if rolls is not None else [0.0] * len(boxes))
         return regions, np.stack(small)
 
-    def _cut(self, frame: Frame, boxes, keys, rolls) -> tuple[list, list, list, list]:
+    def _cut(self, frame: Frame, boxes, keys, rolls, alive: set[int] = frozenset()) -> tuple[list, list, list, list]:
         """Each face's crop region, the crop, the crop at S (turned upright by the face's turn) and
         that turn. A tracked face that has not moved keeps the region and turn it was last cut
         for: while its box stays within :data:`REGION_SLACK` of that cut's box and the synthesizer
@@ -432,7 +445,8 @@ class Anonymizer:
         drawing (:meth:`~faceanon.synthesis.Synthesizer.unchanged`). Any other face gets the
         region of its current box, and the :func:`upright_turn` of its roll in ``rolls`` (None:
         the track's last turn, else 0). Only the crop's placement is kept: the matte still covers
-        this frame's detected oval."""
+        this frame's detected oval. The kept placements of tracks neither in ``keys`` nor ``alive``
+        are dropped (those tracks ended)."""
         s = self.synthesizer.input_size
 
         def at_size(region, crop, turn):
@@ -456,7 +470,7 @@ class Anonymizer:
             if key is not None:
                 self._regions[key] = (region, np.asarray(box, np.float32), turn)
         if keys is not None:
-            for gone in set(self._regions) - {int(k) for k in keys} - self._alive:
+            for gone in set(self._regions) - {int(k) for k in keys} - set(alive):
                 del self._regions[gone]
         regions, crops, small, turns = (list(column) for column in zip(*out, strict=True))
         return regions, crops, small, turns
@@ -695,15 +709,14 @@ def run(
     # still picture and no fast face; the smallest face that can be drawn
     synth = getattr(anonymizer, "mode", None) == "synth" and every > 1
     min_px = anonymizer.composite.min_synth_px if synth else 0.0
-    # (index, regions, tracked regions, raw detections by track) of the last detected frame finished
-    before: tuple = (0, None, [], {})
+    before = _Detected(0, None, [], {})  # the last detected frame prepared (the tracker's state)
     at: dict[int, np.ndarray] = {}  # frame index -> the picture's summed move since frame 0 (cuts add none)
 
     def find(index: int, frame):
         # where the tracked faces should be by then, from the tracker's state now (this thread)
-        for old in [i for i in at if i < before[0]]:
+        for old in [i for i in at if i < before.index]:
             del at[old]
-        expected = anonymizer.expected(max(1, index - before[0]), at[index] - at[before[0]])
+        expected = anonymizer.expected(max(1, index - before.index), at[index] - at[before.index])
         return detect.submit(anonymizer.find, frame, expected)
 
     def read_ahead() -> None:
@@ -752,29 +765,29 @@ def run(
                     after = next(e for e in ahead if e.found is not None)
                     # the picture's moves from the last detected frame to this one and from here to
                     # the next (a cut adds none: the after frame's faces are then taken as they are)
-                    since, to_after = at[index] - at[before[0]], at[after.index] - at[index]
-                    gap, grow, seen = after.index - before[0], tracker.config.bridge_grow, after.found.result()[0]
+                    since, to_after = at[index] - at[before.index], at[after.index] - at[index]
+                    gap, grow, seen = after.index - before.index, tracker.config.bridge_grow, after.found.result()[0]
                     free = {"detect": 0.0, "refine": 0.0}
                     if synth and not since.any():
                         # each tracked face placed between its detections, on its track (the picture
                         # did not move since the frame before: synth detected it otherwise)
-                        placed = tween(before[2], before[3], moved(seen, -to_after), index - before[0], gap, grow,
-                                       min_px)
+                        placed = tween(before.tracked, before.raw, moved(seen, -to_after), index - before.index, gap,
+                                       grow, min_px)
                         faces = Detections(np.array([tr.box for tr in placed], np.float32).reshape(-1, 4),
                                            np.array([tr.score for tr in placed], np.float32))
                         prepared = anonymizer.prepare(current, faces, free, between=True, shift=shift, tracked=placed)
                     else:
-                        faces = bridge(moved(before[1], since), moved(seen, -to_after), gap, grow)
+                        faces = bridge(moved(before.regions, since), moved(seen, -to_after), gap, grow)
                         if since.any() or to_after.any():
                             # ... and, fail closed, where they would be had they not moved with the
                             # picture: a face that moves with the camera (a selfie, a rider) stays put
-                            faces = joined(faces, bridge(before[1], seen, gap, grow))
+                            faces = joined(faces, bridge(before.regions, seen, gap, grow))
                         prepared = anonymizer.prepare(current, faces, free, between=True, shift=shift)
                 else:
                     prepared = anonymizer.prepare(current, *found.result(), shift=shift)
-                    regions = np.array([tr.box for tr in prepared.tracked], np.float32).reshape(-1, 4)
-                    before = (index, Detections(regions, np.ones(len(regions), np.float32)), prepared.tracked,
-                              tracker.raw() if synth else {})
+                    regions = prepared.regions
+                    before = _Detected(index, Detections(regions, np.ones(len(regions), np.float32)),
+                                       prepared.tracked, tracker.raw() if synth else {})
                 if written is not None:
                     done(written.result())
                 # finished, pasted and written in the other thread while the next frame is prepared
