@@ -38,6 +38,11 @@ from faceanon.evaluation import realism
 from faceanon.pipeline import load_anonymizer
 from faceanon.synthesis import PRECISIONS
 
+WALK = 2.6
+"""px per frame the photo walks in the stability measure's third clip (sub-pixel steps): ~2 % of its ~120 px face's
+height per frame, a person strolling across a still camera's view (faster faces are detected in
+every frame, ``Tracker.fast``)."""
+
 
 def heldout_frames(n: int, scale: float, photos: str = "heldout", tilt: float = 0.0) -> list[np.ndarray]:
     """The first ``n`` photos of CelebA's held-out split (000900-000999), or with ``photos="tune"``
@@ -113,7 +118,7 @@ def main() -> int:
     ap.add_argument("--speed", action="store_true",
                     help="only time G + G^s + blending per face (engines x 1 and 2 threads, interleaved) and exit")
     ap.add_argument("--stability", type=int, default=10, metavar="K",
-                    help="also measure flicker on K still-camera clips (0: skip)")
+                    help="also measure flicker on K still-camera clips, each held still, talking and walking (0: skip)")
     ap.add_argument("--sharpen", metavar="BASE,SLOPE",
                     help="compositing.SHARPEN_BASE / SHARPEN_SLOPE for this run (the sweep of sharpen_cap's docstring)")
     args = ap.parse_args()
@@ -210,12 +215,13 @@ def main() -> int:
     print(f"\nKID(blur, original) = {kid_blur:.4f}; n = {len(frames)}; scale {args.scale}")
     if args.stability:
         print("\n| weights | flicker in the face box, output / input (still camera, 24 frames): held still |"
-              " talking |\n|---|---|---|")
+              f" talking | walking {WALK} px per frame |\n|---|---|---|---|")
         for w in args.weights:
             for q in precisions:
-                still, talking = (stability(frames[:args.stability], boxes[:args.stability], w, args.parts, talk=t,
-                                            precision=q) for t in (False, True))
-                print(f"| {w}{f' {q}' if len(precisions) > 1 else ''} | {still:.3f} | {talking:.3f} |")
+                still, talking, walking = (stability(frames[:args.stability], boxes[:args.stability], w, args.parts,
+                                                     talk=t, precision=q, move=v)
+                                           for t, v in ((False, 0.0), (True, 0.0), (False, WALK)))
+                print(f"| {w}{f' {q}' if len(precisions) > 1 else ''} | {still:.3f} | {talking:.3f} | {walking:.3f} |")
     return 0
 
 
@@ -280,12 +286,15 @@ def speed(frames, weights_dirs, parts, pick: int, precisions=(SYNTH_PRECISION,),
 
 
 def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: float = 2.0,
-              talk: bool = False, precision: str = SYNTH_PRECISION) -> float:
+              talk: bool = False, precision: str = SYNTH_PRECISION, move: float = 0.0) -> float:
     """Mean |frame t - frame t-1| inside the face box of the anonymized clip over the same of the
     input clip: each clip is one photo held still with fresh sensor noise (sigma ``noise``) per frame,
     through the tracking pipeline. 1 = the replaced face flickers exactly as much as the original.
     ``talk``: the mouth "opens" in every other frame (a band across the lower face, x 0.35-0.65 and
-    y 0.72-0.82 of the box, at half brightness), so the face changes while it does not move."""
+    y 0.72-0.82 of the box, at half brightness), so the face changes while it does not move.
+    ``move``: the photo walks right by this many px per frame (sub-pixel, bilinear) over a still
+    background (the photo enlarged 2x and blurred), and both clips are compared in the moving face
+    box: the change that is not the face's own motion, i.e. flicker plus swim."""
     anon = load_anonymizer("synth", device="cpu", weights_dir=Path(weights_dir), parts=parts, min_synth_px=24,
                            synth_precision=precision)
     num = den = 0.0
@@ -294,14 +303,26 @@ def stability(frames, boxes, weights_dir, parts, n_frames: int = 24, noise: floa
         rng = np.random.default_rng(k)
         x1, y1, x2, y2 = geometry.to_int(b)
         prev_in = prev_out = None
-        w, h = x2 - x1, y2 - y1
+        h, w = f.shape[:2]
+        stage = cv2.GaussianBlur(cv2.resize(f, (2 * w, 2 * h)), (0, 0), 6) if move else None
         for t in range(n_frames):
             img = f.astype(np.float32)
             if talk and t % 2:
-                img[y1 + int(0.72 * h):y1 + int(0.82 * h), x1 + int(0.35 * w):x1 + int(0.65 * w)] *= 0.5
-            noisy = np.clip(img + rng.normal(0, noise, f.shape), 0, 255).astype(np.uint8)
+                img[y1 + int(0.72 * (y2 - y1)):y1 + int(0.82 * (y2 - y1)),
+                    x1 + int(0.35 * (x2 - x1)):x1 + int(0.65 * (x2 - x1))] *= 0.5
+            dx = dy = 0
+            if move:
+                dx, frac = divmod(move * t, 1.0)
+                dx = int(dx)
+                moved = cv2.warpAffine(img, np.float32([[1, 0, frac], [0, 1, 0]]), (w, h), flags=cv2.INTER_LINEAR,
+                                       borderMode=cv2.BORDER_REPLICATE)
+                img = stage.astype(np.float32)
+                dy = h // 4
+                img[dy:dy + h, dx:dx + w] = moved
+            noisy = np.clip(img + rng.normal(0, noise, img.shape), 0, 255).astype(np.uint8)
             out = anon(noisy)
-            cur_in, cur_out = noisy[y1:y2, x1:x2].astype(np.float32), out[y1:y2, x1:x2].astype(np.float32)
+            at = (slice(y1 + dy, y2 + dy), slice(x1 + dx, x2 + dx))
+            cur_in, cur_out = noisy[at].astype(np.float32), out[at].astype(np.float32)
             if prev_in is not None:
                 den += np.abs(cur_in - prev_in).mean()
                 num += np.abs(cur_out - prev_out).mean()

@@ -505,6 +505,34 @@ class Synthesizer:
         changed = _change_map(crop, mem[3], mem[2][1], self.still)
         return changed.size > 0 and changed.mean() <= MOVED
 
+    def drift(self, key: int, crop: np.ndarray) -> tuple[float, float] | None:
+        """(dx, dy) in crop pixels at S: how far the face in ``crop`` ((S, S, 3) uint8) lies moved
+        from where it was in the crop track ``key``'s last drawing was made from. The crop's centre
+        half (the face itself, as the pipeline cuts faces: no background, which stays where it is)
+        is found in ``crop`` by normalized cross-correlation of the lightly blurred grey images,
+        within :data:`DRIFT_REACH` of the crop's size, then below a pixel by a gradient step.
+        None without a drawing, or where the best match correlates below :data:`DRIFT_MATCH`."""
+        mem = self._memory.get(int(key))
+        s = crop.shape[0]
+        if mem is None or mem[3] is None or mem[3].shape != crop.shape[:2]:
+            return None
+        q, r = s // 4, max(2, int(DRIFT_REACH * s))
+        grey, face = _grey(crop), mem[3][q:s - q, q:s - q]
+        score = cv2.matchTemplate(grey[q - r:s - q + r, q - r:s - q + r], face, cv2.TM_CCOEFF_NORMED)
+        _, best, _, (x, y) = cv2.minMaxLoc(score)
+        if best < DRIFT_MATCH:
+            return None
+        # the rest below a pixel: one Lucas-Kanade step (where the face sits now ~ the face moved by
+        # d, i.e. now - face ~ -d . grad(face)); 0 for an unchanged crop, unlike a fitted peak
+        now = grey[y + q - r:y + s - q - r, x + q - r:x + s - q - r]
+        gy, gx = np.gradient(face)
+        a = np.array([[(gx * gx).sum(), (gx * gy).sum()], [(gx * gy).sum(), (gy * gy).sum()]])
+        b = -np.array([(gx * (now - face)).sum(), (gy * (now - face)).sum()])
+        if abs(np.linalg.det(a)) < 1e-6:
+            return float(x - r), float(y - r)
+        fx, fy = np.clip(np.linalg.solve(a, b), -1.0, 1.0)
+        return float(x - r + fx), float(y - r + fy)
+
     def _remember(self, key: int, slot: int, value, zone: np.ndarray | None = None):
         """Exponential running mean of ``value`` for track ``key`` (slot 0: G's probabilities, 1: the
         drawn face), weight ``1 - smoothing`` on the new frame, ``1 - MOUTH_SMOOTHING`` inside
@@ -572,6 +600,13 @@ MOVED = 0.25
 not moved: an eye or the mouth changed. A move shifts every edge of the face. Requiring no change
 at all moved the crop of a talking face with its jittering box: flicker 2.08 against 0.79 (tuning
 photos, a mouth band opening every other frame; a scratch script)."""
+
+
+DRIFT_MATCH = 0.8
+"""Normalized cross-correlation below which :meth:`Synthesizer.drift` finds no face to follow."""
+DRIFT_REACH = 0.1
+"""How far :meth:`Synthesizer.drift` looks, in shares of the crop's size (12.8 px at S = 128): a face
+moving up to ~10 % of its size per frame (the pipeline first moves the crop with the face's box)."""
 
 
 MOUTH_SMOOTHING = 0.3

@@ -208,10 +208,52 @@ def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows
     talking[150:158, 205:235] //= 2  # a local change (the mouth): the face has not moved
     res = jittered(talking, np.array([2, -3, 2, -3], np.float32))
     assert res.masks[0][0] == region
-    moved = np.roll(img, (4, 3), axis=(0, 1))  # the whole face moved: the crop of its current box
-    res = jittered(moved, np.array([5, 1, 5, 1], np.float32))
-    assert res.masks[0][0] != region
+    other = np.ascontiguousarray(img[:, ::-1])  # the face changed (turned): the crop of its current box
+    res = jittered(other, np.array([5, 1, 5, 1], np.float32))
+    assert res.masks[0][0] == compositing.face_region(res.regions[0], anon.composite.mask_scale) != region
     assert res.masks[0][1][compositing.ellipse_alpha(res.masks[0][0], res.regions[0]) > 0].min() == 1.0
+
+
+def test_a_moving_face_keeps_its_place_in_its_crop_and_its_drawing_moves_with_it(cdir, monkeypatch):
+    """A tracked face that moves without changing is followed by its content, not by its jittering
+    box: its crop moves with it in whole pixels, so the drawing and the running means stay on the
+    face and it is not redrawn; the matte still covers each frame's detected oval."""
+    from faceanon.types import Detections
+
+    img = skdata.astronaut()
+    anon = load_anonymizer("synth", device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
+    found = anon.find(img)[0]
+    (region, _), = anon.finish(img, found, {}).masks
+    draws = []
+    real_draw = anon.synthesizer._draw
+    monkeypatch.setattr(anon.synthesizer, "_draw", lambda crops, *a, **k: draws.append(len(crops)) or
+                        real_draw(crops, *a, **k))
+    for step, jitter in zip(range(1, 7), (1, -1, 2, 0, -2, 1), strict=True):
+        dx, dy = 4 * step, -3 * step  # 4 px right and 3 up per frame, the box jittering by up to 2 px
+        moved = np.roll(img, (dy, dx), axis=(0, 1))
+        box = found.boxes + np.float32([dx + jitter, dy - jitter, dx + jitter, dy - jitter])
+        res = anon.finish(moved, Detections(box, found.scores, found.landmarks), {})
+        (at, alpha), = res.masks
+        assert at == (region[0] + dx, region[1] + dy, region[2] + dx, region[3] + dy), step
+        assert alpha[compositing.ellipse_alpha(at, res.regions[0]) > 0].min() == 1.0 and res.fallbacks == 0
+    assert draws == []  # every frame reused the first drawing, moved with the face
+
+
+def test_drift_finds_how_far_a_face_moved_in_its_crop(cdir):
+    synth = synthesis.load_synthesizer(cdir, parts="own")
+    big = cv2.resize(skdata.astronaut()[20:220, 140:340], (4 * S, 4 * S), interpolation=cv2.INTER_AREA)
+
+    def crop(x, y):  # the face at S, its content moved by (x, y) px
+        m = np.float32([[1, 0, x], [0, 1, y]])
+        return cv2.warpAffine(big, m, big.shape[1::-1], flags=cv2.INTER_LINEAR)[S:2 * S, S:2 * S][None].copy()
+
+    assert synth.drift(5, crop(0, 0)[0]) is None  # no drawing yet
+    synth(crop(0, 0), keys=[5])
+    assert synth.drift(5, crop(0, 0)[0]) == (0.0, 0.0)
+    for x, y in ((1, 0), (-2, 1), (0.5, -1.5), (2.7, 0.3)):
+        np.testing.assert_allclose(synth.drift(5, crop(x, y)[0]), (x, y), atol=0.2)
+    noise = np.random.default_rng(0).integers(0, 256, (S, S, 3), dtype=np.uint8)
+    assert synth.drift(5, noise) is None  # another picture: no face to follow
 
 
 def test_a_track_blurred_for_a_frame_keeps_its_drawing_state_and_an_ended_one_loses_it(cdir):

@@ -459,6 +459,9 @@ class KeySynth(FlatSynth):
     def unchanged(self, key, crop):  # the real one reuses a still face's crop placement
         return False
 
+    def drift(self, key, crop):  # ... and follows a moving face's content with it
+        return None
+
     def __call__(self, crops, keys=None, boxes=None):
         self.keys.append(None if keys is None else [int(k) for k in keys])
         return super().__call__(crops, keys, boxes)
