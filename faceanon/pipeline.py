@@ -487,9 +487,9 @@ class Anonymizer:
         changed 1.05x the input's from frame to frame, against 1.86x when the crop followed the box
         (10 held-out photos, ``bench_natural.py --photos heldout --n 10 --no-identity``)."""
         region, was, turn = held
-        (ax, ay, aw, ah), (bx, by, bw, bh) = (np.concatenate(geometry.center_size(v)) for v in (was, box))
-        if abs(bw / max(aw, 1e-6) - 1) > REGION_SLACK or abs(bh / max(ah, 1e-6) - 1) > REGION_SLACK:
+        if not _same_size(was, box, REGION_SLACK):
             return None
+        (ax, ay), (bx, by) = (np.concatenate(geometry.center_size(v)[:2]) for v in (was, box))
         base = (0, 0) if _near(was, box, REGION_SLACK) else (int(round(bx - ax)), int(round(by - ay)))
 
         def placed(dx, dy):
@@ -542,11 +542,15 @@ def upright_turn(roll: float, last: float | None = None) -> float:
 
 def _near(a: np.ndarray, b: np.ndarray, slack: float) -> bool:
     """Whether box ``b``'s centre lies within ``slack`` x ``a``'s size of ``a``'s and its width and
-    height within a factor 1 +- ``slack`` of ``a``'s."""
-    (ax, ay, aw, ah), (bx, by, bw, bh) = (np.concatenate(geometry.center_size(v)) for v in (a, b))
-    size = max(aw, ah)
-    return bool(max(abs(bx - ax), abs(by - ay)) <= slack * size
-                and abs(bw / max(aw, 1e-6) - 1) <= slack and abs(bh / max(ah, 1e-6) - 1) <= slack)
+    height within a factor 1 +- ``slack`` of ``a``'s (:func:`_same_size`)."""
+    (ax, ay, aw, ah), (bx, by, _, _) = (np.concatenate(geometry.center_size(v)) for v in (a, b))
+    return bool(max(abs(bx - ax), abs(by - ay)) <= slack * max(aw, ah)) and _same_size(a, b, slack)
+
+
+def _same_size(a: np.ndarray, b: np.ndarray, slack: float) -> bool:
+    """Whether box ``b``'s width and height lie within a factor 1 +- ``slack`` of box ``a``'s."""
+    (aw, ah), (bw, bh) = (np.concatenate(geometry.center_size(v)[2:]) for v in (a, b))
+    return bool(abs(bw / max(aw, 1e-6) - 1) <= slack and abs(bh / max(ah, 1e-6) - 1) <= slack)
 
 
 def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:
