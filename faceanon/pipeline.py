@@ -480,7 +480,8 @@ class Anonymizer:
         :data:`REGION_SLACK` of the cut's box: that region where it was (while the box's centre stays
         within the slack too) or moved with the box's centre, and then moved on by how far the face
         in it lies from where it was in the crop of its last drawing
-        (:meth:`~faceanon.synthesis.Synthesizer.drift`; level faces), in whole pixels; taken where
+        (:meth:`~faceanon.synthesis.Synthesizer.drift`, found in the crop at S, which a tilted face's
+        turn makes upright: its move is turned back into the frame), in whole pixels; taken where
         the synthesizer finds the crop unchanged (:meth:`~faceanon.synthesis.Synthesizer.unchanged`).
         A face that moved keeps its place in its crop, so its drawing and running means stay on the
         face instead of on its jittering box: a face walking 2.6 px per frame across a still camera
@@ -498,11 +499,14 @@ class Anonymizer:
             return at, crop, at_size(at, crop, turn), turn
 
         tries = [placed(*base)]
-        # a turned crop is not in the frame's pixels: it follows its box only
-        drift = None if turn else self.synthesizer.drift(key, tries[0][2])
+        drift = self.synthesizer.drift(key, tries[0][2])
         if drift is not None:
             k = (region[2] - region[0]) / self.synthesizer.input_size  # frame px per crop px at S
-            move = (base[0] + int(round(drift[0] * k)), base[1] + int(round(drift[1] * k)))
+            vx, vy = drift
+            if turn:  # the upright crop is the region turned by ``turn``: its move, turned back
+                c, s = np.cos(np.radians(turn)), np.sin(np.radians(turn))
+                vx, vy = c * vx - s * vy, s * vx + c * vy
+            move = (base[0] + int(round(vx * k)), base[1] + int(round(vy * k)))
             if move != base:
                 tries.insert(0, placed(*move))
         for placement in tries:

@@ -214,16 +214,22 @@ def test_a_still_face_keeps_its_crop_while_its_box_jitters_and_the_matte_follows
     assert res.masks[0][1][compositing.ellipse_alpha(res.masks[0][0], res.regions[0]) > 0].min() == 1.0
 
 
-def test_a_moving_face_keeps_its_place_in_its_crop_and_its_drawing_moves_with_it(cdir, monkeypatch):
+@pytest.mark.parametrize("tilt", [0.0, 25.0, -25.0])
+def test_a_moving_face_keeps_its_place_in_its_crop_and_its_drawing_moves_with_it(cdir, monkeypatch, tilt):
     """A tracked face that moves without changing is followed by its content, not by its jittering
     box: its crop moves with it in whole pixels, so the drawing and the running means stay on the
-    face and it is not redrawn; the matte still covers each frame's detected oval."""
+    face and it is not redrawn; the matte still covers each frame's detected oval. A tilted face
+    too, whose crop is cut turned upright (its move found there is turned back into the frame)."""
     from faceanon.types import Detections
 
     img = skdata.astronaut()
+    if tilt:
+        turn = cv2.getRotationMatrix2D((225.0, 120.0), tilt, 1.0)  # about the face
+        img = cv2.warpAffine(img, turn, img.shape[1::-1], flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REFLECT)
     anon = load_anonymizer("synth", device="cpu", weights_dir=cdir, parts="own", min_synth_px=24)
     found = anon.find(img)[0]
     (region, _), = anon.finish(img, found, {}).masks
+    assert (anon._regions[0][2] != 0) == bool(tilt)  # the tilted face is cut turned upright
     draws = []
     real_draw = anon.synthesizer._draw
     monkeypatch.setattr(anon.synthesizer, "_draw", lambda crops, *a, **k: draws.append(len(crops)) or
