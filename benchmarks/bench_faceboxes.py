@@ -39,7 +39,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_small_faces import make_frame, score  # noqa: E402
+from bench_small_faces import make_frame, recall_table  # noqa: E402
 
 from faceanon import geometry, inference  # noqa: E402
 from faceanon.config import DetectionConfig  # noqa: E402
@@ -228,29 +228,10 @@ def main() -> None:
         "FaceBoxes x2": FaceBoxesDetector(net, scale=2.0, threshold=t, threads=args.threads),
     }
     print(f"{args.frames} frames x 18 faces per height, 1920x1080, threshold {t}, threads {args.threads}")
-    frames = {h: [make_frame(h, seed=100 * h + i) for i in range(args.frames)] for h in heights}
-    results = {}
-    for name, det in detectors.items():
-        det.detect(frames[heights[0]][0][0])  # warm-up (and OpenVINO's compile for the size)
-        for h in heights:
-            found = fp = n = 0
-            spent = 0.0
-            for frame, truth in frames[h]:
-                t0 = time.perf_counter()
-                d = det.detect(frame)
-                spent += time.perf_counter() - t0
-                f, p = score(d.boxes, truth)
-                found, fp, n = found + f, fp + p, n + len(truth)
-            results[name, h] = (found / n, fp, 1000 * spent / len(frames[h]))
-    names = list(detectors)
-    print("| face height px | " + " | ".join(f"{n}: recall / fp / ms" for n in names) + " |")
-    print("|" + "---|" * (len(names) + 1))
-    for h in heights:
-        print(f"| {h} | " + " | ".join(f"{results[n, h][0]:.2f} / {results[n, h][1]} / {results[n, h][2]:.0f}"
-                                      for n in names) + " |")
+    recall_table(detectors, heights, args.frames)
 
     # one whole-frame pass at the crowd clip's size, interleaved so the machine's load hits both alike
-    frame = cv2.resize(frames[heights[0]][0][0], (1280, 720), interpolation=cv2.INTER_AREA)
+    frame = cv2.resize(make_frame(heights[0], seed=100 * heights[0])[0], (1280, 720), interpolation=cv2.INTER_AREA)
     passes = {"CenterFace single pass": detectors["CenterFace single pass"],
               "FaceBoxes x1": detectors["FaceBoxes x1"], "FaceBoxes x2": detectors["FaceBoxes x2"]}
     times: dict[str, list[float]] = {k: [] for k in passes}

@@ -96,6 +96,32 @@ def score(found: np.ndarray, truth: np.ndarray, min_iou: float = 0.3) -> tuple[i
     return int((m.max(axis=1) >= min_iou).sum()), int((m.max(axis=0) < min_iou).sum())
 
 
+def recall_table(detectors: dict, heights: list[int], n_frames: int) -> dict:
+    """Run each detector on ``n_frames`` :func:`make_frame` frames per face height and print the
+    table; returns {(name, height): (recall, false positives, ms per frame)}."""
+    frames = {h: [make_frame(h, seed=100 * h + i) for i in range(n_frames)] for h in heights}
+    results = {}
+    for name, det in detectors.items():
+        det.detect(frames[heights[0]][0][0])  # warm-up (and a compile for the frame size)
+        for h in heights:
+            found = fp = n = 0
+            t = 0.0
+            for frame, truth in frames[h]:
+                t0 = time.perf_counter()
+                d = det.detect(frame)
+                t += time.perf_counter() - t0
+                f, p = score(d.boxes, truth)
+                found, fp, n = found + f, fp + p, n + len(truth)
+            results[name, h] = (found / n, fp, 1000 * t / len(frames[h]))
+    names = list(detectors)
+    print("| face height px | " + " | ".join(f"{n}: recall / fp / ms" for n in names) + " |")
+    print("|" + "---|" * (len(names) + 1))
+    for h in heights:
+        cells = [f"{results[n, h][0]:.2f} / {results[n, h][1]} / {results[n, h][2]:.0f}" for n in names]
+        print(f"| {h} | " + " | ".join(cells) + " |")
+    return results
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--heights", default="80,60,40,30,24,20,16,12")
@@ -122,27 +148,8 @@ def main() -> None:
     assert isinstance(inner, CenterFaceDetector)
     print(f"backend: {inner.name}, threads {args.threads}, {args.frames} frames x 18 faces per height,"
           f" threshold {args.threshold}")
-    frames = {h: [make_frame(h, seed=100 * h + i) for i in range(args.frames)] for h in heights}
-    results = {}
-    for name, det in detectors.items():
-        det.detect(frames[heights[0]][0][0])  # warm-up
-        for h in heights:
-            found = fp = n = 0
-            t = 0.0
-            for frame, truth in frames[h]:
-                t0 = time.perf_counter()
-                d = det.detect(frame)
-                t += time.perf_counter() - t0
-                f, p = score(d.boxes, truth)
-                found, fp, n = found + f, fp + p, n + len(truth)
-            results[name, h] = (found / n, fp, 1000 * t / len(frames[h]))
+    results = recall_table(detectors, heights, args.frames)
     names = list(detectors)
-    head = "| face height px | " + " | ".join(f"{n}: recall / fp / ms" for n in names) + " |"
-    print(head)
-    print("|" + "---|" * (len(names) + 1))
-    for h in heights:
-        cells = [f"{results[n, h][0]:.2f} / {results[n, h][1]} / {results[n, h][2]:.0f}" for n in names]
-        print(f"| {h} | " + " | ".join(cells) + " |")
     for n in names:
         ok = [h for h in heights if results[n, h][0] >= 0.9]
         print(f"smallest height with recall >= 0.9, {n}: {min(ok) if ok else 'none'} px")
