@@ -36,6 +36,8 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+import torch
+import torch.nn.functional as F
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -44,6 +46,8 @@ from bench_small_faces import make_frame, recall_table  # noqa: E402
 from faceanon import geometry, inference  # noqa: E402
 from faceanon.config import DetectionConfig  # noqa: E402
 from faceanon.detection import load_detector  # noqa: E402
+from faceanon.models.tfjs_graph import read_weights  # noqa: E402
+from faceanon.training.identity import fetch_model  # noqa: E402
 from faceanon.types import Detections  # noqa: E402
 
 ANCHORS = ([(32, 4), (64, 2), (128, 1)], [(256, 1)], [(512, 1)])
@@ -53,74 +57,71 @@ PAD = 128  # the input is padded (right, bottom) to a multiple of the last strid
 MAX_CANDIDATES = 1000  # the best-scoring boxes kept for NMS
 
 
-def build_net():
-    """FaceBoxes as a torch module: (N, 3, H, W) float RGB 0..255, H and W multiples of 128 -> the six
-    raw maps (box codes and class logits of each of the three prediction layers)."""
-    import torch
-    import torch.nn.functional as F
+def _pad_same(x, k: int, s: int, value: float = 0.0):
+    """TensorFlow's SAME padding for a ``k`` x ``k`` window at stride ``s``: the odd pixel goes to the
+    bottom / right."""
+    h, w = x.shape[-2:]
+    ph = max((math.ceil(h / s) - 1) * s + k - h, 0)
+    pw = max((math.ceil(w / s) - 1) * s + k - w, 0)
+    return F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), value=value)
 
-    from faceanon.models.tfjs_graph import read_weights
-    from faceanon.training.identity import fetch_model
 
+class FaceBoxesNet(torch.nn.Module):
+    """FaceBoxes from the package's ``weights`` (name -> array, :func:`read_weights`): (N, 3, H, W)
+    float RGB 0..255, H and W multiples of 128 -> the six raw maps (box codes and class logits of
+    each of the three prediction layers). Each conv's batch norm is folded into its bias already."""
+
+    def __init__(self, weights: dict[str, np.ndarray]) -> None:
+        super().__init__()
+        for name, kernel in weights.items():
+            if not name.endswith(("/Conv2D_weights", "/weights")):
+                continue
+            layer = name.rsplit("/", 1)[0]
+            bias = weights[layer + ("/Conv2D_bn_offset" if name.endswith("Conv2D_weights") else "/biases")]
+            key = layer.replace("/", "_")
+            self.register_buffer(key, torch.from_numpy(np.ascontiguousarray(kernel.astype(np.float32)
+                                                                           .transpose(3, 2, 0, 1))))
+            self.register_buffer(key + "_b", torch.from_numpy(bias.astype(np.float32)))
+
+    def conv(self, x, layer: str, stride: int = 1, relu: bool = True):
+        key = layer.replace("/", "_")
+        kernel = getattr(self, key)
+        y = F.conv2d(_pad_same(x, kernel.shape[-1], stride), kernel, getattr(self, key + "_b"), stride=stride)
+        return F.relu(y) if relu else y
+
+    @staticmethod
+    def pool(x, stride: int):
+        return F.max_pool2d(_pad_same(x, 3, stride, float("-inf")), 3, stride)
+
+    def inception(self, x, scope: str):
+        a = self.conv(x, f"{scope}/conv_1x1_path1")
+        b = self.conv(self.pool(x, 1), f"{scope}/conv_1x1_path2")
+        c = self.conv(self.conv(x, f"{scope}/conv_1x1_path3"), f"{scope}/conv_3x3_path3")
+        d = self.conv(self.conv(self.conv(x, f"{scope}/conv_1x1_path4"), f"{scope}/conv_3x3_path4"),
+                      f"{scope}/conv_3x3_second_path4")
+        return torch.cat([a, b, c, d], 1)
+
+    def forward(self, x):
+        x = x * (2.0 / 255.0) - 1.0
+        for layer, stride in (("conv1", 4), ("conv2", 2)):  # conv, CReLU, max-pool
+            x = self.conv(x, layer, stride, relu=False)
+            x = F.relu(self.pool(torch.cat([x, -x], 1), 2))
+        for scope in ("inception1", "inception2", "inception3"):
+            x = self.inception(x, scope)
+        maps = [x]
+        maps.append(self.conv(self.conv(maps[-1], "conv3_1"), "conv3_2", 2))
+        maps.append(self.conv(self.conv(maps[-1], "conv4_1"), "conv4_2", 2))
+        out = []
+        for i, m in enumerate(maps):
+            out.append(self.conv(m, f"prediction_layers/box_encoding_predictor_{i}", relu=False))
+            out.append(self.conv(m, f"prediction_layers/class_predictor_{i}", relu=False))
+        return tuple(out)
+
+
+def build_net() -> FaceBoxesNet:
+    """The package's FaceBoxes (fetched and sha256-checked once), eval mode."""
     js, blob = fetch_model("faceboxes")
-    w = read_weights(json.loads(js.read_bytes())["weightsManifest"], blob.read_bytes())
-
-    def pad_same(x, k: int, s: int, value: float = 0.0):
-        # TensorFlow's SAME padding: the odd pixel goes to the bottom / right
-        h, wd = x.shape[-2:]
-        ph = max((math.ceil(h / s) - 1) * s + k - h, 0)
-        pw = max((math.ceil(wd / s) - 1) * s + k - wd, 0)
-        return F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), value=value)
-
-    class FaceBoxesNet(torch.nn.Module):
-        def __init__(self) -> None:
-            super().__init__()
-            self.layers = {}
-            for name, kernel in w.items():
-                if not name.endswith(("/Conv2D_weights", "/weights")):
-                    continue
-                layer = name.rsplit("/", 1)[0]
-                bias = w[layer + ("/Conv2D_bn_offset" if name.endswith("Conv2D_weights") else "/biases")]
-                key = layer.replace("/", "_")
-                self.register_buffer(key, torch.from_numpy(np.ascontiguousarray(kernel.astype(np.float32)
-                                                                               .transpose(3, 2, 0, 1))))
-                self.register_buffer(key + "_b", torch.from_numpy(bias.astype(np.float32)))
-
-        def conv(self, x, layer: str, stride: int = 1, relu: bool = True):
-            kernel = getattr(self, layer.replace("/", "_"))
-            y = F.conv2d(pad_same(x, kernel.shape[-1], stride), kernel, getattr(self, layer.replace("/", "_") + "_b"),
-                         stride=stride)
-            return F.relu(y) if relu else y
-
-        @staticmethod
-        def pool(x, stride: int):
-            return F.max_pool2d(pad_same(x, 3, stride, float("-inf")), 3, stride)
-
-        def inception(self, x, scope: str):
-            a = self.conv(x, f"{scope}/conv_1x1_path1")
-            b = self.conv(self.pool(x, 1), f"{scope}/conv_1x1_path2")
-            c = self.conv(self.conv(x, f"{scope}/conv_1x1_path3"), f"{scope}/conv_3x3_path3")
-            d = self.conv(self.conv(self.conv(x, f"{scope}/conv_1x1_path4"), f"{scope}/conv_3x3_path4"),
-                          f"{scope}/conv_3x3_second_path4")
-            return torch.cat([a, b, c, d], 1)
-
-        def forward(self, x):
-            x = x * (2.0 / 255.0) - 1.0
-            for layer, stride in (("conv1", 4), ("conv2", 2)):  # conv, CReLU, max-pool
-                x = self.conv(x, layer, stride, relu=False)
-                x = F.relu(self.pool(torch.cat([x, -x], 1), 2))
-            for scope in ("inception1", "inception2", "inception3"):
-                x = self.inception(x, scope)
-            maps = [x]
-            maps.append(self.conv(self.conv(maps[-1], "conv3_1"), "conv3_2", 2))
-            maps.append(self.conv(self.conv(maps[-1], "conv4_1"), "conv4_2", 2))
-            out = []
-            for i, m in enumerate(maps):
-                out.append(self.conv(m, f"prediction_layers/box_encoding_predictor_{i}", relu=False))
-                out.append(self.conv(m, f"prediction_layers/class_predictor_{i}", relu=False))
-            return tuple(out)
-
-    return FaceBoxesNet().eval()
+    return FaceBoxesNet(read_weights(json.loads(js.read_bytes())["weightsManifest"], blob.read_bytes())).eval()
 
 
 def anchors(h: int, w: int) -> np.ndarray:
@@ -171,8 +172,6 @@ class FaceBoxesDetector:
         if key not in self._compiled:
             run = self._torch
             if inference.available():
-                import torch
-
                 precision = "bf16" if inference.bf16_supported() else "fp32"
                 run = inference.OpenVinoModel(inference.trace(self.net, (torch.from_numpy(x),)),
                                               precision=precision, threads=self.threads)
@@ -181,8 +180,6 @@ class FaceBoxesDetector:
         return run(x), anchor_boxes
 
     def _torch(self, x: np.ndarray):
-        import torch
-
         with torch.no_grad():
             return [t.numpy() for t in self.net(torch.from_numpy(x))]
 
@@ -215,8 +212,6 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=5, help="rounds of the 1280x720 timing")
     args = ap.parse_args()
     cv2.setNumThreads(args.threads)
-    import torch
-
     torch.set_num_threads(args.threads)
     heights = [int(h) for h in args.heights.split(",")]
     net = build_net()
