@@ -243,9 +243,9 @@ def match_sharpness(face: np.ndarray, original: np.ndarray, mask: np.ndarray, ma
     (:func:`_detail`, over the mask's inner part) reaches that of ``original`` there, by an unsharp
     mask (σ = 1 px) of amount ``a = sqrt(want / have) - 1`` (the high band grows by 1 + a), at most
     ``max_amount`` (the caller's cap; see :func:`sharpen_cap`). A face upscaled from the generator's
-    S px is softer than the frame; only one number of the original (how sharp it is) is read,
-    nothing of its shape."""
-    if max_amount <= 0.0:  # not upscaled: most video faces, drawn at S and shrunk to the frame
+    S px is softer than the frame, and G^s's drawing is softer than a photo even shrunk; only one
+    number of the original (how sharp it is) is read, nothing of its shape."""
+    if max_amount <= 0.0:
         return face
     inner = cv2.erode((mask > 0.5).astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
     if inner.sum() < 16:
@@ -261,14 +261,19 @@ def match_sharpness(face: np.ndarray, original: np.ndarray, mask: np.ndarray, ma
 
 
 def sharpen_cap(upscale: float) -> float:
-    """The largest :func:`match_sharpness` amount for a synthesis upscaled ``upscale`` x to the frame:
-    none at or below its own size (a face drawn at S and shrunk keeps its detail), else
-    ``SHARPEN_BASE + SHARPEN_SLOPE * (upscale - 1)``, at most 0.8. Chosen on the tuning photos
-    (``bench_natural.py --photos tune``, faces upscaled ~1.2x, OpenVINO engine), base / slope ->
-    KID ratio, detail, flicker: 0 / 0.3 (before) 0.024, 0.470, 1.64; 0.1 / 0.3 0.021, 0.501, 1.67;
-    0.2 / 0.3 0.019, 0.534, 1.69; 0.8 / 0 0.011, 0.584, 1.75. Sharper is more real here, but each
-    step adds flicker (the amount follows each frame's noise), so the middle one."""
-    return min(0.8, SHARPEN_BASE + SHARPEN_SLOPE * (upscale - 1.0)) if upscale > 1.0 else 0.0
+    """The largest :func:`match_sharpness` amount for a synthesis resized ``upscale`` x to the frame:
+    ``SHARPEN_BASE + SHARPEN_SLOPE * (upscale - 1)`` for an upscaled face, at most 0.8, and
+    ``SHARPEN_BASE`` for a face drawn at S and shrunk (most video faces: under ~98 px).
+
+    Upscaled, chosen on the tuning photos (``bench_natural.py --photos tune``, faces upscaled
+    ~1.2x, OpenVINO engine), base / slope -> KID ratio, detail, flicker: 0 / 0.3 (before) 0.024,
+    0.470, 1.64; 0.1 / 0.3 0.021, 0.501, 1.67; 0.2 / 0.3 0.019, 0.534, 1.69; 0.8 / 0 0.011, 0.584,
+    1.75. Sharper is more real here, but each step adds flicker (the amount follows each frame's
+    noise), so the middle one. Shrunk faces were not sharpened before, but a drawing shrunk to a
+    ~60 px face is still softer than the photo (``--scale 0.5``, tuning photos, a cap for shrunk
+    faces only: 0 / 0.15 / 0.3 / 0.5 -> KID ratio 0.012 / 0.006 / 0.003 / 0.002, detail 0.519 /
+    0.606 / 0.705 / 0.806, walking flicker 0.90 / 0.94 / 0.96 / 0.99), so they get the same floor."""
+    return min(0.8, SHARPEN_BASE + SHARPEN_SLOPE * max(0.0, upscale - 1.0))
 
 
 SHARPEN_BASE = 0.2

@@ -357,7 +357,9 @@ def test_match_sharpness_restores_detail_inside_the_mask_only_and_up_to_its_cap(
     assert detail(compositing.match_sharpness(soft, sharp, mask, 0.2)) < detail(out)  # the cap holds
     assert np.array_equal(compositing.match_sharpness(soft, sharp, mask, 0.0), soft)
     assert np.array_equal(compositing.match_sharpness(sharp, soft, mask, 0.8), sharp)  # never blurs
-    assert compositing.sharpen_cap(1.0) == 0.0 and 0 < compositing.sharpen_cap(2.0) <= 0.8
+    # a face shrunk from S is sharpened as much as one drawn at its size, an upscaled one more
+    caps = [compositing.sharpen_cap(u) for u in (0.4, 1.0, 1.5, 2.0, 9.0)]
+    assert caps[0] == caps[1] == compositing.SHARPEN_BASE > 0 and caps[1] < caps[2] < caps[3] <= caps[4] == 0.8
 
 
 def test_grow_alpha_never_below_the_mask():
