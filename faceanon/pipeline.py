@@ -418,7 +418,7 @@ class Anonymizer:
             else:
                 m = cv2.resize(d.mask, size, interpolation=cv2.INTER_LINEAR)
             if cfg.color_match:
-                f_a = compositing.tone_match(f_a, crop, m)
+                f_a = compositing.tone_match(f_a, crop, _skin_of(d, size, m))
             f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
             f_a = compositing.match_grain(f_a, crop, m, np.random.default_rng([synth.seed, d.key, *d.when]))
             return region, f_a, np.maximum(compositing.grow_alpha(m, 0.25 * feather), oval)
@@ -555,6 +555,24 @@ def _same_size(a: np.ndarray, b: np.ndarray, slack: float) -> bool:
     """Whether box ``b``'s width and height lie within a factor 1 +- ``slack`` of box ``a``'s."""
     (aw, ah), (bw, bh) = (np.concatenate(geometry.center_size(v)[2:]) for v in (a, b))
     return bool(abs(bw / max(aw, 1e-6) - 1) <= slack and abs(bh / max(ah, 1e-6) - 1) <= slack)
+
+
+SKIN_ERODE = 5
+"""px (at S) of :func:`_skin_of`'s erosion of the drawing's skin."""
+
+
+def _skin_of(d: _Drawn, size: tuple[int, int], mask: np.ndarray) -> np.ndarray:
+    """Where ``mask`` (the redrawn region at ``size``) is skin in the map the face was drawn from
+    (eroded by 2 px at S, so the parts' rims do not count): the pixels a tone match compares, so
+    that the original's teeth, eyes and brows, which the drawing has elsewhere or smaller, do not
+    shift the new skin. ``mask`` itself where that leaves under a fifth of it."""
+    skin = cv2.erode((d.part == SKIN).astype(np.uint8), np.ones((SKIN_ERODE, SKIN_ERODE), np.uint8)).astype(np.float32)
+    if d.turn:
+        skin = compositing.from_upright(skin, size, d.turn, border=cv2.BORDER_CONSTANT)
+    else:
+        skin = cv2.resize(skin, size, interpolation=cv2.INTER_NEAREST)
+    out = mask * skin
+    return out if (out > 0.5).sum() >= 0.2 * (mask > 0.5).sum() else mask
 
 
 def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:

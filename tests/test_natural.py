@@ -362,6 +362,41 @@ def test_match_sharpness_restores_detail_inside_the_mask_only_and_up_to_its_cap(
     assert caps[0] == caps[1] == compositing.SHARPEN_BASE > 0 and caps[1] < caps[2] < caps[3] <= caps[4] == 0.8
 
 
+@pytest.mark.parametrize("turn", [0.0, 25.0])
+def test_the_tone_match_compares_skin_with_skin_so_a_bright_smile_does_not_pale_the_new_face(turn):
+    from faceanon import pipeline
+
+    part = np.full((S, S), L["background"], np.uint8)
+    part[4:28, 6:26] = L["skin"]
+    part[18:24, 10:22] = L["mouth"]  # the drawing's mouth, where the original's teeth are
+    size = (64, 64)
+    mask = np.zeros(size[::-1], np.float32)
+    mask[6:58, 10:54] = 1.0
+    mouth = (part == L["mouth"]).astype(np.float32)  # in the region's pixels (a turned face: turned back)
+    mouth = (compositing.from_upright(mouth, size, turn, border=cv2.BORDER_CONSTANT) if turn else
+             cv2.resize(mouth, size, interpolation=cv2.INTER_NEAREST)) > 0.5
+    original = np.full(size[::-1] + (3,), (110, 72, 55), np.uint8)  # dark skin
+    original[mouth] = (245, 245, 240)  # a broad smile
+    drawing = np.full_like(original, (190, 140, 115))  # lighter skin ...
+    drawing[mouth] = (90, 30, 35)  # ... and a closed, dark mouth
+    d = pipeline._Drawn(np.zeros(4, np.float32), (0, 0, *size), original, drawing, part,
+                        np.ones((S, S), np.float32), 0, turn, ())
+    skin = pipeline._skin_of(d, size, mask)
+    core = (skin > 0.5) & ~cv2.dilate(mouth.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+    assert core.sum() > 0.2 * (mask > 0.5).sum() and not (skin > 0.5)[mouth].any()
+
+    def lab(img):
+        return cv2.cvtColor(img, cv2.COLOR_RGB2LAB).astype(np.float32)[core].mean(0)
+
+    want = lab(original)
+    assert np.abs(lab(compositing.tone_match(drawing, original, skin)) - want).max() < 2.0
+    # over the whole redrawn region the teeth lift the target: the new skin came out far paler
+    assert lab(compositing.tone_match(drawing, original, mask))[0] - want[0] > 8.0
+    # a map with almost no skin falls back to the whole region
+    d_none = d._replace(part=np.full((S, S), L["hair"], np.uint8))
+    assert np.array_equal(pipeline._skin_of(d_none, size, mask), mask)
+
+
 def test_grow_alpha_never_below_the_mask():
     m = np.zeros((40, 40), np.float32)
     m[10:30, 10:30] = 1
