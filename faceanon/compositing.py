@@ -155,14 +155,31 @@ def color_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarra
 def tone_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarray:
     """``src`` shifted in Lab so that its mean where ``mask`` > 0.5 is ``ref``'s there: the redrawn
     face keeps the original's overall skin tone and exposure (the rest of the body and the ears
-    still show them), while its own contrast, shading and features stay."""
+    still show them), while its own contrast, shading and features stay. Each mean leaves out the
+    darkest :data:`TONE_DARKEST` of its own pixels (by L): brows, lashes, nostrils and hair strands
+    that the skin mask the pipeline gives (:func:`faceanon.pipeline._skin_of`) still holds, which
+    otherwise darken the target wherever they lie apart from the drawing's own."""
     m = mask > 0.5
     if m.sum() < 16:
         return src
     s = cv2.cvtColor(src, cv2.COLOR_RGB2LAB).astype(np.float32)
     r = cv2.cvtColor(ref, cv2.COLOR_RGB2LAB)
-    shift = r[m].mean(0) - s[m].mean(0)
+    shift = _light_mean(r[m]) - _light_mean(s[m])
     return cv2.cvtColor(np.clip(np.rint(s + shift), 0, 255).astype(np.uint8), cv2.COLOR_LAB2RGB)
+
+
+TONE_DARKEST = 0.1
+"""Share of the darkest pixels :func:`tone_match` leaves out of each mean. Chosen with
+``benchmarks/bench_tone.py`` on openpeople's 226 faces (the training set's invented people), ΔE of
+the new skin to the old: all pixels 3.09; the darkest 5 % out (and the lightest 5 %) 2.66; 10 %
+(and 5 %) 2.27; 10 % (and 1 %) 2.06; **10 %** 2.03; 15 % (and 10 %) 2.48; 25 % (and 15 %) 2.57."""
+
+
+def _light_mean(lab: np.ndarray) -> np.ndarray:
+    """(3,) mean of (N, 3) Lab pixels without the darkest :data:`TONE_DARKEST` of them."""
+    lab = lab.astype(np.float32)
+    keep = lab[:, 0] >= np.quantile(lab[:, 0], TONE_DARKEST)
+    return lab[keep].mean(0) if keep.sum() >= 16 else lab.mean(0)
 
 
 BLUR_PX = 48  # faces larger than this are blurred downscaled to it (see blurred)

@@ -390,6 +390,12 @@ def test_the_tone_match_compares_skin_with_skin_so_a_bright_smile_does_not_pale_
 
     want = lab(original)
     assert np.abs(lab(compositing.tone_match(drawing, original, skin)) - want).max() < 2.0
+    # the original's brows where the drawing has skin (under a tenth of it) do not darken the new skin
+    browed = original.copy()
+    brows = np.zeros(core.shape, bool)
+    brows.flat[np.flatnonzero(core)[:int(0.06 * (skin > 0.5).sum())]] = True  # the skin's top rows
+    browed[brows] = (20, 14, 12)
+    assert np.abs(lab(compositing.tone_match(drawing, browed, skin)) - want).max() < 2.0
     # over the whole redrawn region the teeth lift the target: the new skin came out far paler
     assert lab(compositing.tone_match(drawing, original, mask))[0] - want[0] > 8.0
     # a map with almost no skin falls back to the whole region
