@@ -171,8 +171,9 @@ def tone_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarray
 TONE_DARKEST = 0.1
 """Share of the darkest pixels :func:`tone_match` leaves out of each mean. Chosen with
 ``benchmarks/bench_tone.py`` on openpeople's 226 faces (the training set's invented people), ΔE of
-the new skin to the old, over the skin mask: all its pixels 3.09; the darkest 5 % out (and the lightest 5 %) 2.66; 10 %
-(and 5 %) 2.27; 10 % (and 1 %) 2.06; **10 %** 2.03; 15 % (and 10 %) 2.48; 25 % (and 15 %) 2.57."""
+the new skin to the old, over the skin mask: all its pixels 3.09; the darkest 5 % out (and the
+lightest 5 %) 2.66; 10 % (and 5 %) 2.27; 10 % (and 1 %) 2.06; **10 %** 2.03; 15 % (and 10 %) 2.48;
+25 % (and 15 %) 2.57."""
 
 
 def _light_mean(lab: np.ndarray) -> np.ndarray:
