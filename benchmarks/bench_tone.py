@@ -32,6 +32,7 @@ import grid_natural  # noqa: E402 - the public photos
 
 from faceanon import compositing, geometry, registry  # noqa: E402
 from faceanon.pipeline import load_anonymizer  # noqa: E402
+from faceanon.synthesis import _to_unit  # noqa: E402 - what G takes, as the Synthesizer gives it
 from faceanon.types import SKIN  # noqa: E402
 
 BINS = ((0, 130), (130, 160), (160, 256))
@@ -56,8 +57,7 @@ def skin_difference(anon, original: np.ndarray, output: np.ndarray, box) -> tupl
     s = synth.input_size
     region = geometry.to_int(geometry.square(geometry.expand(box, 1.3)))
     a, c = (cv2.resize(compositing.cut(x, region), (s, s), interpolation=cv2.INTER_AREA) for x in (original, output))
-    x = np.ascontiguousarray(np.stack([a, c]).transpose(0, 3, 1, 2), np.float32) / 127.5 - 1.0
-    maps = synth._run_G(x).argmax(1)
+    maps = synth._run_G(_to_unit(np.stack([a, c]))).argmax(1)
     skin = cv2.erode(((maps[0] == SKIN) & (maps[1] == SKIN)).astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
     if skin.sum() < 100:
         return None

@@ -157,7 +157,7 @@ def tone_match(src: np.ndarray, ref: np.ndarray, mask: np.ndarray) -> np.ndarray
     face keeps the original's overall skin tone and exposure (the rest of the body and the ears
     still show them), while its own contrast, shading and features stay. Each mean leaves out the
     darkest :data:`TONE_DARKEST` of its own pixels (by L): brows, lashes, nostrils and hair strands
-    that the skin mask the pipeline gives (:func:`faceanon.pipeline._skin_of`) still holds, which
+    that a skin mask drawn from the new face's part map still holds over the original, which
     otherwise darken the target wherever they lie apart from the drawing's own."""
     m = mask > 0.5
     if m.sum() < 16:

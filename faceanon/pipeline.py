@@ -413,10 +413,8 @@ class Anonymizer:
         if synth.context:
             # G^s drew only the face region, lit and coloured by the kept background: paste its
             # mask (feathered outward), with the frame's own grain and sharpness.
-            if turn:  # the detected oval lies inside the turned square: covered (oval below)
-                m = compositing.from_upright(d.mask, size, turn, border=cv2.BORDER_CONSTANT)
-            else:
-                m = cv2.resize(d.mask, size, interpolation=cv2.INTER_LINEAR)
+            # a turned face: the detected oval lies inside the turned square, covered (oval below)
+            m = _matte_to_region(d.mask, size, turn, cv2.INTER_LINEAR)
             if cfg.color_match:
                 f_a = compositing.tone_match(f_a, crop, _skin_of(d, size, m))
             f_a = compositing.match_sharpness(f_a, crop, m, compositing.sharpen_cap(size[0] / s))
@@ -566,13 +564,17 @@ def _skin_of(d: _Drawn, size: tuple[int, int], mask: np.ndarray) -> np.ndarray:
     (eroded by 2 px at S, so the parts' rims do not count): the pixels a tone match compares, so
     that the original's teeth, eyes and brows, which the drawing has elsewhere or smaller, do not
     shift the new skin. ``mask`` itself where that leaves under a fifth of it."""
-    skin = cv2.erode((d.part == SKIN).astype(np.uint8), np.ones((SKIN_ERODE, SKIN_ERODE), np.uint8)).astype(np.float32)
-    if d.turn:
-        skin = compositing.from_upright(skin, size, d.turn, border=cv2.BORDER_CONSTANT)
-    else:
-        skin = cv2.resize(skin, size, interpolation=cv2.INTER_NEAREST)
-    out = mask * skin
+    skin = cv2.erode((d.part == SKIN).astype(np.uint8), np.ones((SKIN_ERODE, SKIN_ERODE), np.uint8))
+    out = mask * _matte_to_region(skin.astype(np.float32), size, d.turn, cv2.INTER_NEAREST)
     return out if (out > 0.5).sum() >= 0.2 * (mask > 0.5).sum() else mask
+
+
+def _matte_to_region(matte: np.ndarray, size: tuple[int, int], turn: float, interpolation: int) -> np.ndarray:
+    """An (S, S) float matte drawn at S (upright when ``turn``) in its region's own pixels (``size``):
+    turned back, with 0 outside the turned square, or resized with ``interpolation``."""
+    if turn:
+        return compositing.from_upright(matte, size, turn, border=cv2.BORDER_CONSTANT)
+    return cv2.resize(matte, size, interpolation=interpolation)
 
 
 def _resize(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:
